@@ -1,0 +1,6 @@
+# Every dependency is a Debian package; scripts/install-deps.sh installs them.
+find_package(mujoco 2.2.2 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(Threads REQUIRED)

@@ -1,0 +1,26 @@
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+install(TARGETS finwing EXPORT finwingTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS finwing_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/plugins/
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/finwing/plugins
+  FILES_MATCHING PATTERN "*.h")
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/models/
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/finwing/models
+  FILES_MATCHING PATTERN "*.xml")
+install(EXPORT finwingTargets NAMESPACE finwing::
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/finwing)
+
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/finwingConfig.cmake.in
+  ${CMAKE_BINARY_DIR}/finwingConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/finwing)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/finwingConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/finwingConfig.cmake
+  ${CMAKE_BINARY_DIR}/finwingConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/finwing)

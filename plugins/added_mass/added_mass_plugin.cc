@@ -1,0 +1,111 @@
+#include "plugins/added_mass/added_mass_plugin.h"
+
+#include "plugins/host/kinematics.h"
+#include "plugins/host/plugin_set.h"
+
+namespace finwing {
+
+void AddedMassPlugin::Init(const mjModel* m, Config& config,
+                           const PluginSet& plugins) {
+  plugins_ = &plugins;
+  where_ = config.where();
+  rho_ = plugins.medium(where_).density;
+  names_ = config.RequiredList(kFoils);
+  const std::string form =
+      config.Choice(kForm, "ellipse", {"ellipse", "flat_plate"});
+  form_ = form == "flat_plate" ? laws::AddedMassForm::kFlatPlate
+                               : laws::AddedMassForm::kSlenderEllipse;
+  config.Finish({kFoils, kForm});
+  jacp_.resize(3 * m->nv);
+  jacr_.resize(3 * m->nv);
+  normal_row_.resize(m->nv);
+  spin_row_.resize(m->nv);
+}
+
+void AddedMassPlugin::Link(PluginSet& plugins) {
+  for (const auto& name : names_) {
+    auto* foil = plugins.Find<FoilPlugin>(name);
+    if (!foil) {
+      throw ConfigError(where_ + ": key '" + kFoils + "': '" + name +
+                        "' is not a foil instance (finwing:foil:" + name +
+                        ")");
+    }
+    for (auto* f : foils_) {
+      if (f == foil) {
+        throw ConfigError(where_ + ": key '" + kFoils + "': '" + name +
+                          "' is listed twice");
+      }
+    }
+    foils_.push_back(foil);
+    added_.push_back(laws::FoilAddedMass(form_, rho_, foil->section().chord,
+                                         foil->section().span));
+  }
+}
+
+void AddedMassPlugin::Compute(const mjModel* m, mjData* d, Capability cap) {
+  if (cap == kMassMatrix) {
+    AddToMassMatrix(m, d);
+  } else {
+    ApplyBiasForces(m, d);
+  }
+}
+
+void AddedMassPlugin::AddToMassMatrix(const mjModel* m, mjData* d) {
+  const int nv = m->nv;
+  if (chains_.size() != foils_.size()) {
+    for (auto* foil : foils_) chains_.push_back(DofChain(m, foil->body()));
+  }
+  for (size_t k = 0; k < foils_.size(); ++k) {
+    FoilPlugin* foil = foils_[k];
+    foil->UpdateFrame(m, d);
+    const auto& s = foil->state();
+    Eigen::Vector3d p_mid = s.p_mid;
+    mj_jac(m, d, jacp_.data(), jacr_.data(), p_mid.data(), foil->body());
+    // Rows of J_f: b2^T J_p (normal translation) and e3^T J_r (spin).
+    for (int i = 0; i < nv; ++i) {
+      normal_row_[i] = s.b2[0] * jacp_[i] + s.b2[1] * jacp_[nv + i] +
+                       s.b2[2] * jacp_[2 * nv + i];
+      spin_row_[i] = s.e3[0] * jacr_[i] + s.e3[1] * jacr_[nv + i] +
+                     s.e3[2] * jacr_[2 * nv + i];
+    }
+    // qM holds, for dof i, the entries (i, j) for j = i and its ancestors.
+    const laws::AddedMass& a = added_[k];
+    for (int i : chains_[k]) {
+      int adr = m->dof_Madr[i];
+      for (int j = i; j >= 0; j = m->dof_parentid[j], ++adr) {
+        d->qM[adr] += a.m2 * normal_row_[i] * normal_row_[j] +
+                      a.m3 * spin_row_[i] * spin_row_[j];
+      }
+    }
+  }
+}
+
+void AddedMassPlugin::ApplyBiasForces(const mjModel* m, mjData* d) {
+  const uint64_t evaluation = plugins_->evaluation();
+  for (size_t k = 0; k < foils_.size(); ++k) {
+    FoilPlugin* foil = foils_[k];
+    foil->UpdateKinematics(m, d, evaluation);
+    const auto& s = foil->state();
+    Eigen::Vector3d a_bias, alpha_bias;
+    BiasAcceleration(m, d, foil->body(), s.p_mid, &a_bias, &alpha_bias);
+    const Eigen::Vector3d u = s.v_mid - s.flow_mid;  // -(3.11)
+    laws::Wrench w = laws::AddedMassBiasWrench(added_[k], s.b2, s.e3, u,
+                                               s.omega, a_bias, alpha_bias);
+    Eigen::Vector3d point = s.p_mid;
+    mj_applyFT(m, d, w.force.data(), w.moment.data(), point.data(),
+               foil->body(), d->qfrc_passive);
+  }
+}
+
+void AddedMassPlugin::Describe(std::ostream& os) const {
+  os << "  form = "
+     << (form_ == laws::AddedMassForm::kFlatPlate ? "flat_plate"
+                                                   : "ellipse (3.9)")
+     << "\n";
+  for (size_t k = 0; k < foils_.size(); ++k) {
+    os << "  " << names_[k] << ": m_A2 = " << added_[k].m2
+       << " kg, m_A3 = " << added_[k].m3 << " kg m^2 (times span)\n";
+  }
+}
+
+}  // namespace finwing

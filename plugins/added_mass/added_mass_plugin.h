@@ -1,0 +1,51 @@
+// Added mass of foils (Sec. 3.2.2.1, (3.9)-(3.13)). Class name "added_mass".
+// Per foil, in its frame at its midpoint: nothing along the chord, m_A2 along
+// the normal, m_A3 about the span axis, times the span. The acceleration part
+// J^T A J enters the mass matrix (between mj_crb and mj_factorM); the
+// velocity part (Kirchhoff's equations with the relative velocity to the
+// local flow, free stream plus downwash, (3.11)) enters qfrc_passive.
+//   <text name="finwing:added_mass:am" data="foils=body,fin1"/>
+#pragma once
+
+#include <vector>
+
+#include "plugins/foil/foil_plugin.h"
+#include "plugins/host/plugin.h"
+#include "plugins/laws/added_mass.h"
+
+namespace finwing {
+
+class AddedMassPlugin : public Plugin {
+ public:
+  // Foil instance names. Required. Peduncles are not foils: they have none.
+  static constexpr const char* kFoils = "foils";
+  // ellipse: (3.9) as printed (default); flat_plate: semi-chord l/2.
+  static constexpr const char* kForm = "form";
+
+  void Init(const mjModel* m, Config& config, const PluginSet& plugins) override;
+  void Link(PluginSet& plugins) override;
+  unsigned Capabilities() const override { return kPassive | kMassMatrix; }
+  int Stage() const override { return 2; }
+  void Compute(const mjModel* m, mjData* d, Capability capability) override;
+  void Describe(std::ostream& os) const override;
+
+  const std::vector<FoilPlugin*>& foils() const { return foils_; }
+  const std::vector<laws::AddedMass>& coefficients() const { return added_; }
+  laws::AddedMassForm form() const { return form_; }
+
+ private:
+  void AddToMassMatrix(const mjModel* m, mjData* d);
+  void ApplyBiasForces(const mjModel* m, mjData* d);
+
+  std::vector<std::string> names_;
+  laws::AddedMassForm form_ = laws::AddedMassForm::kSlenderEllipse;
+  std::string where_;
+  double rho_ = 0;
+  const PluginSet* plugins_ = nullptr;
+  std::vector<FoilPlugin*> foils_;
+  std::vector<laws::AddedMass> added_;
+  std::vector<std::vector<int>> chains_;
+  std::vector<mjtNum> jacp_, jacr_, normal_row_, spin_row_;
+};
+
+}  // namespace finwing

@@ -1,0 +1,78 @@
+#include "plugins/downwash/downwash_plugin.h"
+
+#include <cmath>
+
+#include "plugins/host/plugin_set.h"
+
+namespace finwing {
+
+void DownwashPlugin::Init(const mjModel* /*m*/, Config& config,
+                          const PluginSet& plugins) {
+  plugins_ = &plugins;
+  where_ = config.where();
+  names_ = config.RequiredList(kFoils);
+  const size_t n = names_.size();
+  c_gamma_ = config.NumberList(kCGamma, std::vector<double>(n, 1.0), n,
+                               Range::NonNegative(), "");
+  span_given_ = config.Has(kVortexSpan);
+  vortex_span_ = config.NumberList(kVortexSpan, {}, n, Range::Positive(), "m",
+                                   /*allow_inf=*/true);
+  const std::string form = config.Choice(kForm, "kutta", {"kutta", "eq331"});
+  form_ = form == "eq331" ? laws::DownwashForm::kEquation331
+                          : laws::DownwashForm::kKuttaBiotSavart;
+  config.Finish({kFoils, kCGamma, kVortexSpan, kForm});
+}
+
+void DownwashPlugin::Link(PluginSet& plugins) {
+  for (const auto& name : names_) {
+    auto* foil = plugins.Find<FoilPlugin>(name);
+    if (!foil) {
+      throw ConfigError(where_ + ": key '" + kFoils + "': '" + name +
+                        "' is not a foil instance (finwing:foil:" + name +
+                        ")");
+    }
+    for (auto* f : foils_) {
+      if (f == foil) {
+        throw ConfigError(where_ + ": key '" + kFoils + "': '" + name +
+                          "' is listed twice");
+      }
+    }
+    foils_.push_back(foil);
+  }
+  if (!span_given_) {
+    for (auto* f : foils_) vortex_span_.push_back(f->section().span);
+  }
+  gamma_.assign(foils_.size(), Eigen::Vector3d::Zero());
+}
+
+void DownwashPlugin::Compute(const mjModel* m, mjData* d, Capability) {
+  const uint64_t evaluation = plugins_->evaluation();
+  for (size_t i = 0; i < foils_.size(); ++i) {
+    FoilPlugin* foil = foils_[i];
+    foil->UpdateKinematics(m, d, evaluation);
+    Eigen::Vector3d w_qc = Eigen::Vector3d::Zero();
+    Eigen::Vector3d w_mid = Eigen::Vector3d::Zero();
+    for (size_t j = 0; j < i; ++j) {
+      const Eigen::Vector3d& p_j = foils_[j]->state().p_qc;
+      w_qc += laws::InducedVelocity(foil->state().p_qc - p_j, gamma_[j],
+                                    c_gamma_[j], vortex_span_[j], form_);
+      w_mid += laws::InducedVelocity(foil->state().p_mid - p_j, gamma_[j],
+                                     c_gamma_[j], vortex_span_[j], form_);
+    }
+    foil->SetDownwash(w_qc, w_mid);
+    gamma_[i] = foil->Circulation();
+  }
+}
+
+void DownwashPlugin::Describe(std::ostream& os) const {
+  os << "  form        = "
+     << (form_ == laws::DownwashForm::kEquation331 ? "eq331 (3.31)"
+                                                    : "kutta (3.19)+(3.20)")
+     << "\n";
+  for (size_t i = 0; i < names_.size(); ++i) {
+    os << "  foil " << i << " = " << names_[i] << ": c_gamma = " << c_gamma_[i]
+       << ", vortex_span = " << vortex_span_[i] << " m\n";
+  }
+}
+
+}  // namespace finwing

@@ -1,0 +1,27 @@
+// Point kinematics read from mjData (world frame).
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Dense>
+#include <vector>
+
+namespace finwing {
+
+// Classical acceleration of the body-fixed point p_W of `body` and the body's
+// angular acceleration, with qacc = 0 (the velocity-dependent "bias" parts
+// J_dot * qvel). Needs mj_comVel (cdof_dot, cvel) to have run.
+void BiasAcceleration(const mjModel* m, const mjData* d, int body,
+                      const Eigen::Vector3d& p_W, Eigen::Vector3d* a_W,
+                      Eigen::Vector3d* alpha_W);
+
+// Velocity of the body-fixed point p_W and the body's angular velocity.
+void PointVelocity(const mjModel* m, const mjData* d, int body,
+                   const Eigen::Vector3d& p_W, Eigen::Vector3d* v_W,
+                   Eigen::Vector3d* omega_W);
+
+// The dofs that move `body`: its own and its ancestors', from the body's last
+// dof to the root (each entry's parent dof follows it).
+std::vector<int> DofChain(const mjModel* m, int body);
+
+}  // namespace finwing

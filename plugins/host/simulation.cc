@@ -1,0 +1,280 @@
+#include "plugins/host/simulation.h"
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <sstream>
+
+namespace finwing {
+namespace {
+
+// RK4 tableau (classical): stage weights A, final weights B, nodes C.
+constexpr mjtNum kRkA[3][3] = {{0.5, 0, 0}, {0, 0.5, 0}, {0, 0, 1}};
+constexpr mjtNum kRkB[4] = {1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0};
+constexpr mjtNum kRkC[3] = {0.5, 0.5, 1.0};
+
+void AddScaled(mjtNum* res, const mjtNum* vec, mjtNum scale, int n) {
+  for (int i = 0; i < n; ++i) res[i] += vec[i] * scale;
+}
+
+struct HookedScope {
+  explicit HookedScope(Attachment* a) : attachment(a) {
+    attachment->set_hooked(true);
+  }
+  ~HookedScope() { attachment->set_hooked(false); }
+  Attachment* attachment;
+};
+
+mjModel* LoadModel(const std::string& path, mjVFS* vfs,
+                   const std::string& label) {
+  InstallMujocoHandlers();
+  char error[1024] = "";
+  mjModel* m = nullptr;
+  try {
+    m = mj_loadXML(path.c_str(), vfs, error, sizeof(error));
+  } catch (const MujocoError& e) {
+    throw ConfigError(label + ": " + e.what());
+  }
+  if (!m) throw ConfigError(label + ": " + error);
+  return m;
+}
+
+}  // namespace
+
+std::string DofName(const mjModel* m, int dof) {
+  const int joint = m->dof_jntid[dof];
+  const char* name = m->names + m->name_jntadr[joint];
+  if (name[0]) return name;
+  return "dof " + std::to_string(dof);
+}
+
+std::unique_ptr<Simulation> Simulation::Load(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw ConfigError(path + ": cannot read the file (it does not exist or "
+                             "is not a regular file)");
+  }
+  return std::make_unique<Simulation>(LoadModel(path, nullptr, path), path);
+}
+
+std::unique_ptr<Simulation> Simulation::FromXml(const std::string& xml,
+                                                const std::string& label) {
+  auto vfs = std::make_unique<mjVFS>();
+  mj_defaultVFS(vfs.get());
+  const char* kName = "finwing_model.xml";
+  if (mj_makeEmptyFileVFS(vfs.get(), kName, static_cast<int>(xml.size()))) {
+    throw ConfigError(label + ": cannot create the in-memory file");
+  }
+  const int index = mj_findFileVFS(vfs.get(), kName);
+  std::memcpy(vfs->filedata[index], xml.data(), xml.size());
+  mjModel* m = nullptr;
+  try {
+    m = LoadModel(kName, vfs.get(), label);
+  } catch (...) {
+    mj_deleteVFS(vfs.get());
+    throw;
+  }
+  mj_deleteVFS(vfs.get());
+  return std::make_unique<Simulation>(m, label);
+}
+
+std::unique_ptr<Simulation> Simulation::FromModel(const mjModel* m,
+                                                  const std::string& source) {
+  InstallMujocoHandlers();
+  return std::make_unique<Simulation>(mj_copyModel(nullptr, m), source);
+}
+
+Simulation::Simulation(mjModel* owned_model, const std::string& source)
+    : m_(owned_model) {
+  InstallMujocoHandlers();
+  try {
+    plugins_ = PluginSet::FromModel(m_, source);
+  } catch (...) {
+    mj_deleteModel(m_);
+    throw;
+  }
+  d_ = mj_makeData(m_);
+  attachment_ = std::make_unique<Attachment>(m_, d_, plugins_.get());
+  switch (m_->opt.integrator) {
+    case mjINT_EULER:
+      integrator_ = Integrator::kEuler;
+      break;
+    case mjINT_RK4:
+      integrator_ = Integrator::kRK4;
+      break;
+    default:
+      mj_deleteData(d_);
+      mj_deleteModel(m_);
+      throw ConfigError(source +
+                        ": <option integrator=\"implicit\"> is not supported "
+                        "with finwing's hooked pipeline; use Euler or RK4");
+  }
+  const int n = m_->nq + m_->nv + m_->na;
+  for (int i = 0; i < 4; ++i) {
+    rk_x_[i].resize(n);
+    rk_f_[i].resize(m_->nv + m_->na);
+  }
+  rk_dx_.resize(2 * m_->nv + m_->na);
+  plugins_->Reset(m_, d_);
+}
+
+Simulation::~Simulation() {
+  attachment_.reset();
+  plugins_.reset();
+  if (d_) mj_deleteData(d_);
+  if (m_) mj_deleteModel(m_);
+}
+
+void Simulation::Forward(bool sensors) {
+  HookedScope scope(attachment_.get());
+  const mjModel* m = m_;
+  mjData* d = d_;
+  // Position stage, as mj_fwdPosition, with the mass-matrix hook.
+  mj_kinematics(m, d);
+  mj_comPos(m, d);
+  mj_camlight(m, d);
+  mj_tendon(m, d);
+  mj_crb(m, d);
+  plugins_->Compute(m, d, kMassMatrix);
+  mj_factorM(m, d);
+  mj_collision(m, d);
+  mj_makeConstraint(m, d);
+  mj_transmission(m, d);
+  mj_projectConstraint(m, d);
+  if (sensors) mj_sensorPos(m, d);
+  if (mjENABLED(mjENBL_ENERGY)) mj_energyPos(m, d);
+  // Velocity stage: mj_passive inside calls mjcb_passive -> plugins.
+  mj_fwdVelocity(m, d);
+  if (sensors) mj_sensorVel(m, d);
+  if (mjENABLED(mjENBL_ENERGY)) mj_energyVel(m, d);
+  // Acceleration stage: the servo sets ctrl after any user control callback.
+  if (mjcb_control) mjcb_control(m, d);
+  plugins_->Compute(m, d, kControl);
+  mj_fwdActuation(m, d);
+  mj_fwdAcceleration(m, d);
+  mj_fwdConstraint(m, d);
+  if (sensors) mj_sensorAcc(m, d);
+}
+
+void Simulation::Step() {
+  try {
+    if (integrator_ == Integrator::kEuler) {
+      StepEuler();
+    } else {
+      StepRK4();
+    }
+  } catch (const MujocoError& e) {
+    throw SimulationError(source() + ": t = " + std::to_string(d_->time) +
+                              " s: MuJoCo error: " + e.what(),
+                          d_->time);
+  }
+  CheckFinite("step");
+}
+
+void Simulation::StepEuler() {
+  Forward(true);
+  CheckFinite("forward");
+  mj_Euler(m_, d_);
+}
+
+void Simulation::StepRK4() {
+  const mjModel* m = m_;
+  mjData* d = d_;
+  const int nq = m->nq, nv = m->nv, na = m->na;
+  const mjtNum h = m->opt.timestep;
+  const mjtNum t0 = d->time;
+
+  Forward(true);
+  CheckFinite("forward");
+  auto store_state = [&](std::vector<mjtNum>& x) {
+    std::memcpy(x.data(), d->qpos, sizeof(mjtNum) * nq);
+    std::memcpy(x.data() + nq, d->qvel, sizeof(mjtNum) * nv);
+    if (na) std::memcpy(x.data() + nq + nv, d->act, sizeof(mjtNum) * na);
+  };
+  auto load_state = [&](const std::vector<mjtNum>& x) {
+    std::memcpy(d->qpos, x.data(), sizeof(mjtNum) * nq);
+    std::memcpy(d->qvel, x.data() + nq, sizeof(mjtNum) * nv);
+    if (na) std::memcpy(d->act, x.data() + nq + nv, sizeof(mjtNum) * na);
+  };
+  auto store_rate = [&](std::vector<mjtNum>& f) {
+    std::memcpy(f.data(), d->qacc, sizeof(mjtNum) * nv);
+    if (na) std::memcpy(f.data() + nv, d->act_dot, sizeof(mjtNum) * na);
+  };
+  store_state(rk_x_[0]);
+  store_rate(rk_f_[0]);
+  mjtNum* dx = rk_dx_.data();
+  for (int i = 1; i < 4; ++i) {
+    std::fill(rk_dx_.begin(), rk_dx_.end(), 0.0);
+    for (int j = 0; j < i; ++j) {
+      AddScaled(dx, rk_x_[j].data() + nq, kRkA[i - 1][j], nv);
+      AddScaled(dx + nv, rk_f_[j].data(), kRkA[i - 1][j], nv + na);
+    }
+    rk_x_[i] = rk_x_[0];
+    mj_integratePos(m, rk_x_[i].data(), dx, h);
+    AddScaled(rk_x_[i].data() + nq, dx + nv, h, nv + na);
+    load_state(rk_x_[i]);
+    d->time = t0 + kRkC[i - 1] * h;
+    Forward(false);
+    store_rate(rk_f_[i]);
+  }
+  std::fill(rk_dx_.begin(), rk_dx_.end(), 0.0);
+  for (int j = 0; j < 4; ++j) {
+    AddScaled(dx, rk_x_[j].data() + nq, kRkB[j], nv);
+    AddScaled(dx + nv, rk_f_[j].data(), kRkB[j], nv + na);
+  }
+  d->time = t0;
+  load_state(rk_x_[0]);
+  // Advance as MuJoCo's mj_advance: activations (clamped), velocities,
+  // positions with the averaged velocity, time.
+  if (na) {
+    AddScaled(d->act, dx + 2 * nv, h, na);
+    for (int i = 0; i < na; ++i) {
+      const int u = i + m->nu - na;
+      if (m->actuator_actlimited[u]) {
+        const mjtNum* range = m->actuator_actrange + 2 * u;
+        d->act[i] = mju_clip(d->act[i], range[0], range[1]);
+      }
+    }
+  }
+  AddScaled(d->qvel, dx + nv, h, nv);
+  mj_integratePos(m, d->qpos, dx, h);
+  d->time = t0 + h;
+}
+
+void Simulation::CheckFinite(const char* stage) const {
+  auto bad = [](mjtNum v) { return !std::isfinite(v) || std::fabs(v) > 1e12; };
+  const char* what = nullptr;
+  int index = -1;
+  for (int i = 0; i < m_->nv && !what; ++i) {
+    if (bad(d_->qvel[i])) what = "velocity", index = i;
+    if (bad(d_->qacc[i])) what = "acceleration", index = i;
+  }
+  for (int i = 0; i < m_->nq && !what; ++i) {
+    if (bad(d_->qpos[i])) what = "position", index = -1 - i;
+  }
+  if (!what) return;
+  std::ostringstream os;
+  os << source() << ": t = " << d_->time << " s (" << stage << "): the "
+     << what << " of ";
+  if (index >= 0) {
+    os << "joint '" << DofName(m_, index) << "'";
+  } else {
+    os << "qpos[" << (-1 - index) << "]";
+  }
+  os << " is not finite or exceeds 1e12. Likely cause: the time step "
+     << m_->opt.timestep << " s is too large for the fastest motion ";
+  if (plugins_->Has(kMassMatrix)) {
+    os << "(added mass makes light links stiff)";
+  } else {
+    os << "(a large force or gait rate)";
+  }
+  os << "; reduce <option timestep> or the gait rate.";
+  throw SimulationError(os.str(), d_->time);
+}
+
+void Simulation::Reset() {
+  mj_resetData(m_, d_);
+  plugins_->Reset(m_, d_);
+}
+
+}  // namespace finwing

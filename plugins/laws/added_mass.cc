@@ -1,0 +1,55 @@
+#include "plugins/laws/added_mass.h"
+
+#include <numbers>
+
+namespace finwing::laws {
+
+AddedMass FoilAddedMass(AddedMassForm form, double rho, double chord,
+                        double span) {
+  const double a = form == AddedMassForm::kFlatPlate ? 0.5 * chord : chord;
+  const double a2 = a * a;
+  AddedMass am;
+  am.m2 = std::numbers::pi * rho * a2 * span;
+  am.m3 = std::numbers::pi * rho * a2 * a2 / 8.0 * span;
+  return am;
+}
+
+double FluidKineticEnergy(const AddedMass& am, const Vec3& b2, const Vec3& e3,
+                          const Vec3& u, const Vec3& omega) {
+  const double un = b2.dot(u);
+  const double w = e3.dot(omega);
+  return 0.5 * am.m2 * un * un + 0.5 * am.m3 * w * w;
+}
+
+Wrench AddedMassBiasWrench(const AddedMass& am, const Vec3& b2, const Vec3& e3,
+                           const Vec3& u, const Vec3& omega,
+                           const Vec3& a_bias, const Vec3& alpha_bias) {
+  const Vec3 b2_dot = omega.cross(b2);
+  const Vec3 e3_dot = omega.cross(e3);
+  const double un = b2.dot(u);
+  const double w = e3.dot(omega);
+  const Vec3 impulse = am.m2 * un * b2;
+  // d/dt [m2 (b2.u) b2] with du/dt = a_bias (frozen local flow).
+  const Vec3 impulse_dot =
+      am.m2 * ((b2_dot.dot(u) + b2.dot(a_bias)) * b2 + un * b2_dot);
+  // d/dt [m3 (e3.omega) e3] with domega/dt = alpha_bias; e3_dot.omega = 0.
+  const Vec3 angular_dot = am.m3 * (e3.dot(alpha_bias) * e3 + w * e3_dot);
+  Wrench out;
+  out.force = -impulse_dot;
+  out.moment = -angular_dot - u.cross(impulse);
+  return out;
+}
+
+Eigen::Vector3d FossenPlanarReaction(const AddedMass& am,
+                                     const Eigen::Vector3d& nu_r,
+                                     const Eigen::Vector3d& nu_r_dot) {
+  const double u = nu_r[0];
+  const double v = nu_r[1];
+  const double r = nu_r[2];
+  // M_A = diag(X=0, Y=m2, N=m3); C_A from Fossen (1994) for 3 DOF.
+  Eigen::Vector3d m_nu_dot(0.0, am.m2 * nu_r_dot[1], am.m3 * nu_r_dot[2]);
+  Eigen::Vector3d c_nu(-am.m2 * v * r, 0.0, am.m2 * v * u);
+  return -m_nu_dot - c_nu;
+}
+
+}  // namespace finwing::laws

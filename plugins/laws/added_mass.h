@@ -1,0 +1,57 @@
+// Added mass of a thin foil (Sec. 3.2.2.1) and the fluid's reaction on it.
+// Pure functions: no MuJoCo types. World frame, SI units.
+#pragma once
+
+#include <Eigen/Dense>
+
+namespace finwing::laws {
+
+using Vec3 = Eigen::Vector3d;
+
+enum class AddedMassForm {
+  kSlenderEllipse,  // (3.9) as printed: m_A2 = pi rho l^2, m_A3 = pi rho l^4/8
+  kFlatPlate,       // semi-chord a = l/2: pi rho a^2, pi rho a^4 / 8
+};
+
+// Added mass of one foil: zero along the chord b1, m2 along the normal b2,
+// m3 about the span axis e3; already multiplied by the span.
+struct AddedMass {
+  double m2 = 0;  // [kg]
+  double m3 = 0;  // [kg m^2]
+};
+
+AddedMass FoilAddedMass(AddedMassForm form, double rho, double chord,
+                        double span);
+
+// Kinetic energy of the fluid (3.10) for one foil: T_A = 1/2 m2 (b2.u)^2 +
+// 1/2 m3 (e3.omega)^2, with u = v_mid - v_flow the midpoint velocity relative
+// to the local flow (minus v_inf,rel of (3.11)).
+double FluidKineticEnergy(const AddedMass& am, const Vec3& b2, const Vec3& e3,
+                          const Vec3& u, const Vec3& omega);
+
+struct Wrench {
+  Vec3 force = Vec3::Zero();
+  Vec3 moment = Vec3::Zero();
+};
+
+// Velocity-dependent part of the fluid's reaction on the foil (Kirchhoff's
+// equations in the world frame, equal to Fossen's relative-velocity form for a
+// flow that is uniform and steady about the foil): with the fluid impulse
+// P = m2 (b2.u) b2 and H = m3 (e3.omega) e3 the reaction is
+//   F = -dP/dt,  M = -dH/dt - u x P,
+// evaluated with the acceleration of the midpoint and of the foil set to
+// their velocity-dependent (bias) parts a_bias and alpha_bias. The
+// acceleration-dependent part -A (a - a_bias) is the mass matrix term.
+// The moment is about the midpoint.
+Wrench AddedMassBiasWrench(const AddedMass& am, const Vec3& b2, const Vec3& e3,
+                           const Vec3& u, const Vec3& omega,
+                           const Vec3& a_bias, const Vec3& alpha_bias);
+
+// Fossen's planar form in body axes (surge, sway, yaw) for cross-checks:
+// tau_A = -M_A nu_r_dot - C_A(nu_r) nu_r with M_A = diag(0, m2, m3).
+// nu_r = (u_r, v_r, r): velocity relative to the fluid in body axes.
+Eigen::Vector3d FossenPlanarReaction(const AddedMass& am,
+                                     const Eigen::Vector3d& nu_r,
+                                     const Eigen::Vector3d& nu_r_dot);
+
+}  // namespace finwing::laws

@@ -1,0 +1,11 @@
+// Subcommands of the finwing program; each file adds one to the app.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace finwing::cli {
+
+void AddValidateCommand(CLI::App& app);
+void AddBenchCommand(CLI::App& app);
+
+}  // namespace finwing::cli

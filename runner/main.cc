@@ -1,0 +1,38 @@
+// finwing: swim and fly by moving fins and wings, on MuJoCo.
+#include <mujoco/mujoco.h>
+
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
+
+#include "plugins/host/config.h"
+#include "plugins/host/simulation.h"
+#include "runner/commands.h"
+#include "runner/version.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "finwing: quasi-steady fins and wings on MuJoCo " +
+      std::string(finwing::kVersion) + " (MuJoCo " + mj_versionString() +
+      ")"};
+  app.set_version_flag("--version", std::string(finwing::kVersion) + " (" +
+                                        finwing::kGitRevision + ")");
+  app.require_subcommand(1);
+  finwing::cli::AddValidateCommand(app);
+  finwing::cli::AddBenchCommand(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const finwing::ConfigError& e) {
+    std::cerr << "finwing: " << e.what() << "\n";
+    return 1;
+  } catch (const finwing::SimulationError& e) {
+    std::cerr << "finwing: " << e.what() << "\n";
+    return 3;
+  } catch (const std::exception& e) {
+    std::cerr << "finwing: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

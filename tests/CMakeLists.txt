@@ -1,0 +1,28 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One executable per area; each test file is small and self-contained.
+function(finwing_test name)
+  add_executable(${name} ${name}.cc ${ARGN})
+  target_link_libraries(${name} PRIVATE finwing finwing_flags
+    GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  set_target_properties(${name} PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "FINWING_MODELS=${PROJECT_SOURCE_DIR}/models")
+endfunction()
+
+finwing_test(laws_foil_test)
+finwing_test(laws_downwash_test)
+finwing_test(foil_model_test)
+finwing_test(host_bad_input_test)
+finwing_test(host_threads_test)
+
+add_executable(host_callback_test host_callback_test.cc)
+target_link_libraries(host_callback_test PRIVATE finwing finwing_flags
+  GTest::gtest)
+target_include_directories(host_callback_test PRIVATE ${PROJECT_SOURCE_DIR})
+set_target_properties(host_callback_test PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+gtest_discover_tests(host_callback_test DISCOVERY_TIMEOUT 60)
