@@ -1,2 +1,10 @@
-# The bundled MJCF models are data; the generator that writes them lives in
-# models/generator (added with the fish models).
+# The bundled MJCF models are data; models/generator writes the fish models.
+find_package(tomlplusplus REQUIRED)
+add_library(finwing_models STATIC
+  generator/morphology.cc
+  generator/fish_generator.cc
+)
+target_include_directories(finwing_models PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(finwing_models
+  PUBLIC finwing tomlplusplus::tomlplusplus
+  PRIVATE finwing_flags)

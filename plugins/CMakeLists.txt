@@ -14,6 +14,10 @@ add_library(finwing SHARED
   foil/foil_plugin.cc
   downwash/downwash_plugin.cc
   added_mass/added_mass_plugin.cc
+  damper/damper_plugin.cc
+  gait/waveform.cc
+  gait/gait.cc
+  gait/gait_servo_plugin.cc
   register_builtin.cc
 )
 add_library(finwing::finwing ALIAS finwing)

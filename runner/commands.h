@@ -7,5 +7,7 @@ namespace finwing::cli {
 
 void AddValidateCommand(CLI::App& app);
 void AddBenchCommand(CLI::App& app);
+void AddModelCommand(CLI::App& app);
+void AddRunCommand(CLI::App& app);
 
 }  // namespace finwing::cli

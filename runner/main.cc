@@ -8,6 +8,7 @@
 #include "plugins/host/config.h"
 #include "plugins/host/simulation.h"
 #include "runner/commands.h"
+#include "runner/provenance.h"
 #include "runner/version.h"
 
 int main(int argc, char** argv) {
@@ -18,6 +19,9 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string(finwing::kVersion) + " (" +
                                         finwing::kGitRevision + ")");
   app.require_subcommand(1);
+  finwing::cli::SetCommandLine(argc, argv);
+  finwing::cli::AddModelCommand(app);
+  finwing::cli::AddRunCommand(app);
   finwing::cli::AddValidateCommand(app);
   finwing::cli::AddBenchCommand(app);
   try {

@@ -11,6 +11,7 @@ PACKAGES=(
   libosmesa6-dev libassimp-dev liblodepng-dev
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev ffmpeg
   libgtest-dev libgmock-dev libbenchmark-dev
+  libssl-dev
   python3 python3-matplotlib python3-numpy
   clang-14 libclang-rt-14-dev clang-tidy-14 clang-format-14 cppcheck
 )

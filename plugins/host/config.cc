@@ -61,7 +61,20 @@ Config::Config(std::string where, const std::string& data)
   }
 }
 
+Config::Config(std::string where, std::map<std::string, std::string> values)
+    : where_(std::move(where)), values_(std::move(values)) {}
+
 bool Config::Has(const std::string& key) const { return values_.count(key); }
+
+std::map<std::string, std::string> Config::Values(
+    const std::vector<std::string>& keys) const {
+  std::map<std::string, std::string> out;
+  for (const auto& k : keys) {
+    auto it = values_.find(k);
+    if (it != values_.end()) out[k] = it->second;
+  }
+  return out;
+}
 
 std::string Config::KeyMessage(const std::string& key,
                                const std::string& what) const {

@@ -47,6 +47,7 @@ class Config {
   // `where` locates the configuration for messages, e.g.
   // "models/tuna.xml: <text name=\"finwing:foil:fin1\">".
   Config(std::string where, const std::string& data);
+  Config(std::string where, std::map<std::string, std::string> values);
 
   const std::string& where() const { return where_; }
   bool Has(const std::string& key) const;
@@ -70,6 +71,11 @@ class Config {
   std::string Choice(const std::string& key, const std::string& fallback,
                      const std::vector<std::string>& choices);
   bool Bool(const std::string& key, bool fallback);
+
+  // The raw values of the given keys that are present (for merging with
+  // overrides, e.g. a gait from the model and one from the command line).
+  std::map<std::string, std::string> Values(
+      const std::vector<std::string>& keys) const;
 
   // Throws if any key was not read by an accessor.
   void Finish(const std::vector<std::string>& known) const;

@@ -39,7 +39,10 @@ std::unique_ptr<PluginSet> PluginSet::FromModel(const mjModel* m,
   }
   for (int i = 0; i < m->ntext; ++i) {
     const std::string name = m->names + m->name_textadr[i];
-    if (name.rfind(kTextPrefix, 0) != 0 || name == kMediumText) continue;
+    if (name.rfind(kTextPrefix, 0) != 0 || name == kMediumText ||
+        name == kMorphologyText) {
+      continue;
+    }
     const std::string data = m->text_data + m->text_adr[i];
     const std::string where = TextElement(source, name);
     const std::string rest = name.substr(prefix_len);

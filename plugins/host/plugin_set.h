@@ -17,6 +17,9 @@ namespace finwing {
 // Name prefix of the custom texts that configure finwing.
 inline constexpr const char* kTextPrefix = "finwing:";
 inline constexpr const char* kMediumText = "finwing:medium";
+// The fish morphology the model was generated from (read by the runner and
+// the analytic model, not by plugins).
+inline constexpr const char* kMorphologyText = "finwing:morphology";
 
 class PluginSet {
  public:

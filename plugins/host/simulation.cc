@@ -174,6 +174,7 @@ void Simulation::Step() {
 void Simulation::StepEuler() {
   Forward(true);
   CheckFinite("forward");
+  if (observer_) observer_();
   mj_Euler(m_, d_);
 }
 
@@ -186,6 +187,7 @@ void Simulation::StepRK4() {
 
   Forward(true);
   CheckFinite("forward");
+  if (observer_) observer_();
   auto store_state = [&](std::vector<mjtNum>& x) {
     std::memcpy(x.data(), d->qpos, sizeof(mjtNum) * nq);
     std::memcpy(x.data() + nq, d->qvel, sizeof(mjtNum) * nv);

@@ -5,6 +5,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <functional>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -69,6 +70,13 @@ class Simulation {
   // mj_resetData plus the plugins' reset.
   void Reset();
 
+  // Called inside Step() right after the forward pass at the step's initial
+  // state: forces, accelerations and sensors then belong to d->time exactly
+  // (for recording). Empty to remove.
+  void set_step_observer(std::function<void()> observer) {
+    observer_ = std::move(observer);
+  }
+
   // Passive evaluations that bypassed the hooked pipeline (see Attachment).
   long unhooked_evaluations() const {
     return attachment_->unhooked_evaluations();
@@ -84,6 +92,7 @@ class Simulation {
   std::unique_ptr<PluginSet> plugins_;
   std::unique_ptr<Attachment> attachment_;
   Integrator integrator_ = Integrator::kRK4;
+  std::function<void()> observer_;
   // RK4 scratch: stage states X (qpos, qvel, act), rates F (qacc, act_dot).
   std::vector<mjtNum> rk_x_[4];
   std::vector<mjtNum> rk_f_[4];

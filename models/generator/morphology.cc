@@ -1,0 +1,369 @@
+#include "models/generator/morphology.h"
+
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <sstream>
+#include <toml++/toml.h>
+
+namespace finwing::fish {
+namespace {
+
+constexpr const char* kLinks = "links";
+constexpr const char* kL0 = "l0";
+constexpr const char* kBetaB = "beta_b";
+constexpr const char* kBeta = "beta";
+constexpr const char* kBetaF = "beta_f";
+constexpr const char* kMassBody = "mass_body";
+constexpr const char* kMassPeduncle = "mass_peduncle";
+constexpr const char* kMassFin = "mass_fin";
+constexpr const char* kInertiaBody = "inertia_body";
+constexpr const char* kInertiaPeduncle = "inertia_peduncle";
+constexpr const char* kInertiaFin = "inertia_fin";
+constexpr const char* kCl = "cl";
+constexpr const char* kCd = "cd";
+constexpr const char* kCdLinear = "cd_linear";
+constexpr const char* kCGamma = "c_gamma";
+constexpr const char* kSpan = "span";
+constexpr const char* kVortexSpan = "vortex_span";
+constexpr const char* kBdBody = "bd_body";
+constexpr const char* kBdPeduncle = "bd_peduncle";
+constexpr const char* kBdFin = "bd_fin";
+constexpr const char* kDensity = "density";
+constexpr const char* kVelocity = "velocity";
+constexpr const char* kViscosity = "viscosity";
+constexpr const char* kAddedMass = "added_mass";
+constexpr const char* kDownwash = "downwash";
+constexpr const char* kDownwashForm = "downwash_form";
+constexpr const char* kAddedMassForm = "added_mass_form";
+
+std::string Num(double v) {
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  char buf[64];
+  auto r = std::to_chars(buf, buf + sizeof(buf), v);
+  return std::string(buf, r.ptr);
+}
+
+std::string List(const std::vector<double>& v) {
+  std::string s;
+  for (size_t i = 0; i < v.size(); ++i) s += (i ? "," : "") + Num(v[i]);
+  return s;
+}
+
+double Rod(double m, double l) { return m * l * l / 12.0; }
+
+}  // namespace
+
+double Morphology::peduncle_length(int i) const {
+  return l0 * beta[i] * (1.0 - beta_f[i]);
+}
+double Morphology::fin_length(int i) const { return l0 * beta[i] * beta_f[i]; }
+double Morphology::body_inertia() const {
+  return inertia_body ? *inertia_body : Rod(mass_body, body_length());
+}
+double Morphology::peduncle_inertia(int i) const {
+  return inertia_peduncle ? (*inertia_peduncle)[i]
+                          : Rod(mass_peduncle[i], peduncle_length(i));
+}
+double Morphology::fin_inertia(int i) const {
+  return inertia_fin ? (*inertia_fin)[i] : Rod(mass_fin[i], fin_length(i));
+}
+double Morphology::total_mass() const {
+  double m = mass_body;
+  for (int i = 0; i < links; ++i) m += mass_peduncle[i] + mass_fin[i];
+  return m;
+}
+
+std::vector<std::string> Morphology::Keys() {
+  return {kLinks,        kL0,          kBetaB,         kBeta,
+          kBetaF,        kMassBody,    kMassPeduncle,  kMassFin,
+          kInertiaBody,  kInertiaPeduncle, kInertiaFin, kCl,
+          kCd,           kCdLinear,    kCGamma,        kSpan,
+          kVortexSpan,   kBdBody,      kBdPeduncle,    kBdFin,
+          kDensity,      kVelocity,    kViscosity,     kAddedMass,
+          kDownwash,     kDownwashForm, kAddedMassForm};
+}
+
+Morphology Morphology::FromConfig(Config& c) {
+  Morphology m;
+  const double links = c.RequiredNumber(kLinks, Range::Closed(1, 32), "");
+  if (links != std::floor(links)) {
+    throw ConfigError(c.KeyMessage(kLinks, "expected an integer in [1, 32]"));
+  }
+  m.links = static_cast<int>(links);
+  const size_t L = m.links;
+  const Range unit_open(0.0, 1.0, true, true);
+  m.l0 = c.RequiredNumber(kL0, Range::Positive(), "m");
+  m.beta_b = c.RequiredNumber(kBetaB, unit_open, "");
+  m.beta = c.NumberList(kBeta, std::vector<double>(L, (1 - m.beta_b) / L), L,
+                        unit_open, "");
+  m.beta_f = c.NumberList(kBetaF, {}, L, unit_open, "");
+  if (m.beta_f.empty()) {
+    throw ConfigError(c.KeyMessage(kBetaF, "missing; expected L values in (0, 1)"));
+  }
+  double sum = m.beta_b;
+  for (double b : m.beta) sum += b;
+  if (std::fabs(sum - 1.0) > 1e-9) {
+    throw ConfigError(c.KeyMessage(
+        kBeta, "beta_b + sum(beta) must be 1 (3.66), got " + Num(sum)));
+  }
+  const Range pos = Range::Positive();
+  m.mass_body = c.RequiredNumber(kMassBody, pos, "kg");
+  m.mass_peduncle = c.NumberList(kMassPeduncle, {}, L, pos, "kg");
+  m.mass_fin = c.NumberList(kMassFin, {}, L, pos, "kg");
+  if (m.mass_peduncle.empty() || m.mass_fin.empty()) {
+    throw ConfigError(c.KeyMessage(m.mass_fin.empty() ? kMassFin : kMassPeduncle,
+                                   "missing; expected L masses in (0, inf) kg"));
+  }
+  if (c.Has(kInertiaBody)) {
+    m.inertia_body = c.Number(kInertiaBody, 0, pos, "kg m^2");
+  }
+  if (c.Has(kInertiaPeduncle)) {
+    m.inertia_peduncle = c.NumberList(kInertiaPeduncle, {}, L, pos, "kg m^2");
+  }
+  if (c.Has(kInertiaFin)) {
+    m.inertia_fin = c.NumberList(kInertiaFin, {}, L, pos, "kg m^2");
+  }
+  const size_t F = L + 1;
+  const Range coef = Range::Closed(0, 100);
+  const Range nonneg = Range::NonNegative();
+  m.cl = c.NumberList(kCl, {}, F, coef, "");
+  m.cd = c.NumberList(kCd, {}, F, coef, "");
+  if (m.cl.empty() || m.cd.empty()) {
+    throw ConfigError(c.KeyMessage(m.cl.empty() ? kCl : kCd,
+                                   "missing; expected L+1 values (body, fins)"));
+  }
+  m.cd_linear = c.NumberList(kCdLinear, std::vector<double>(F, 0.0), F, nonneg,
+                             "m/s");
+  m.c_gamma = c.NumberList(kCGamma, std::vector<double>(F, 1.0), F, nonneg, "");
+  m.span = c.NumberList(kSpan, std::vector<double>(F, 1.0), F, pos, "m");
+  m.vortex_span =
+      c.NumberList(kVortexSpan, std::vector<double>(F, Range::kInf), F, pos,
+                   "m", /*allow_inf=*/true);
+  m.bd_body = c.Number(kBdBody, 0.0, nonneg, "N m s/rad");
+  m.bd_peduncle = c.NumberList(kBdPeduncle, std::vector<double>(L, 0.0), L,
+                               nonneg, "N m s/rad");
+  m.bd_fin = c.NumberList(kBdFin, std::vector<double>(L, 0.0), L, nonneg,
+                          "N m s/rad");
+  m.density = c.RequiredNumber(kDensity, pos, "kg/m^3");
+  const auto v = c.NumberList(kVelocity, {0, 0, 0}, 3, Range::Any(), "m/s");
+  m.velocity = Eigen::Vector3d(v[0], v[1], v[2]);
+  if (v[2] != 0) {
+    throw ConfigError(c.KeyMessage(kVelocity, "the fish is planar: z must be 0"));
+  }
+  m.viscosity = c.Number(kViscosity, m.viscosity, pos, "m^2/s");
+  m.added_mass = c.Bool(kAddedMass, true);
+  m.downwash = c.Bool(kDownwash, true);
+  m.downwash_form = c.Choice(kDownwashForm, "kutta", {"kutta", "eq331"});
+  m.added_mass_form =
+      c.Choice(kAddedMassForm, "ellipse", {"ellipse", "flat_plate"});
+  c.Finish(Keys());
+  m.Check(c.where());
+  return m;
+}
+
+void Morphology::Check(const std::string& where) const {
+  for (int i = 0; i < links; ++i) {
+    if (!(peduncle_length(i) > 0) || !(fin_length(i) > 0)) {
+      throw ConfigError(where + ": link " + std::to_string(i + 1) +
+                        " has a non-positive length");
+    }
+  }
+}
+
+std::string Morphology::ToConfigString() const {
+  std::ostringstream os;
+  os << kLinks << "=" << links << " " << kL0 << "=" << Num(l0) << " "
+     << kBetaB << "=" << Num(beta_b) << " " << kBeta << "=" << List(beta)
+     << " " << kBetaF << "=" << List(beta_f) << " " << kMassBody << "="
+     << Num(mass_body) << " " << kMassPeduncle << "=" << List(mass_peduncle)
+     << " " << kMassFin << "=" << List(mass_fin);
+  if (inertia_body) os << " " << kInertiaBody << "=" << Num(*inertia_body);
+  if (inertia_peduncle) {
+    os << " " << kInertiaPeduncle << "=" << List(*inertia_peduncle);
+  }
+  if (inertia_fin) os << " " << kInertiaFin << "=" << List(*inertia_fin);
+  os << " " << kCl << "=" << List(cl) << " " << kCd << "=" << List(cd) << " "
+     << kCdLinear << "=" << List(cd_linear) << " " << kCGamma << "="
+     << List(c_gamma) << " " << kSpan << "=" << List(span) << " "
+     << kVortexSpan << "=" << List(vortex_span) << " " << kBdBody << "="
+     << Num(bd_body) << " " << kBdPeduncle << "=" << List(bd_peduncle) << " "
+     << kBdFin << "=" << List(bd_fin) << " " << kDensity << "="
+     << Num(density) << " " << kVelocity << "=" << Num(velocity[0]) << ","
+     << Num(velocity[1]) << "," << Num(velocity[2]);
+  if (!std::isnan(viscosity)) os << " " << kViscosity << "=" << Num(viscosity);
+  os << " " << kAddedMass << "=" << (added_mass ? "true" : "false") << " "
+     << kDownwash << "=" << (downwash ? "true" : "false") << " "
+     << kDownwashForm << "=" << downwash_form << " " << kAddedMassForm << "="
+     << added_mass_form;
+  return os.str();
+}
+
+Morphology Morphology::TextSet() {
+  Morphology m;
+  m.links = 1;
+  m.l0 = 1.0;
+  m.beta_b = 0.8;
+  m.beta = {0.2};
+  m.beta_f = {0.5};
+  m.mass_body = 5;
+  m.mass_peduncle = {0.75};
+  m.mass_fin = {1.0};
+  m.cl = {1, 6};
+  m.cd = {2, 2};
+  m.cd_linear = {2, 2};
+  m.c_gamma = {1, 1};
+  m.span = {1, 1};
+  m.vortex_span = {Range::kInf, Range::kInf};
+  m.bd_peduncle = {0};
+  m.bd_fin = {0};
+  m.density = 1000;
+  m.viscosity = 1.0e-6;
+  return m;
+}
+
+Morphology Morphology::AppendixSet() {
+  Morphology m = TextSet();
+  // l = 0.45, 0.15, 0.15 m; I = 844, 14, 14 kg cm^2; C_D = 3, 3;
+  // C_D,linear = 4, 1 (App. D.2).
+  m.l0 = 0.75;
+  m.beta_b = 0.6;
+  m.beta = {0.4};
+  m.beta_f = {0.5};
+  m.inertia_body = 844e-4;
+  m.inertia_peduncle = std::vector<double>{14e-4};
+  m.inertia_fin = std::vector<double>{14e-4};
+  m.cd = {3, 3};
+  m.cd_linear = {4, 1};
+  return m;
+}
+
+Morphology Morphology::Carangiform() {
+  // Two pairs over the rear 40 %: a stiff fore-body, a flexing mid-body
+  // pair with a small lifting keel, the caudal pair with the tuna's fin.
+  Morphology m = TextSet();
+  m.links = 2;
+  m.beta_b = 0.6;
+  m.beta = {0.2, 0.2};
+  m.beta_f = {0.5, 0.5};
+  m.mass_body = 4.5;
+  m.mass_peduncle = {0.75, 0.5};
+  m.mass_fin = {0.75, 0.75};
+  m.cl = {1, 2, 6};
+  m.cd = {2, 2, 2};
+  m.cd_linear = {2, 2, 2};
+  m.c_gamma = {1, 1, 1};
+  m.span = {1, 1, 1};
+  m.vortex_span = {Range::kInf, Range::kInf, Range::kInf};
+  m.bd_peduncle = {0, 0};
+  m.bd_fin = {0, 0};
+  return m;
+}
+
+Morphology Morphology::Anguilliform() {
+  // An eel: a short head and four equal pairs along 80 % of the length,
+  // mass spread nearly evenly, every segment a weak lifting surface.
+  Morphology m = TextSet();
+  m.links = 4;
+  m.beta_b = 0.2;
+  m.beta = {0.2, 0.2, 0.2, 0.2};
+  m.beta_f = {0.5, 0.5, 0.5, 0.5};
+  m.mass_body = 1.5;
+  m.mass_peduncle = {0.9, 0.8, 0.7, 0.6};
+  m.mass_fin = {0.9, 0.8, 0.7, 0.6};
+  m.cl = {1, 1, 1, 1, 2};
+  m.cd = {2, 2, 2, 2, 2};
+  m.cd_linear = {2, 2, 2, 2, 2};
+  m.c_gamma = {1, 1, 1, 1, 1};
+  m.span = {1, 1, 1, 1, 1};
+  m.vortex_span = std::vector<double>(5, Range::kInf);
+  m.bd_peduncle = {0, 0, 0, 0};
+  m.bd_fin = {0, 0, 0, 0};
+  return m;
+}
+
+std::optional<Morphology> Preset(const std::string& name) {
+  if (name == "text") return Morphology::TextSet();
+  if (name == "appendix") return Morphology::AppendixSet();
+  if (name == "carangiform") return Morphology::Carangiform();
+  if (name == "anguilliform") return Morphology::Anguilliform();
+  return std::nullopt;
+}
+
+namespace {
+
+std::map<std::string, std::string> ToMap(const std::string& config_string) {
+  std::map<std::string, std::string> out;
+  std::istringstream is(config_string);
+  std::string token;
+  while (is >> token) {
+    const auto eq = token.find('=');
+    out[token.substr(0, eq)] = token.substr(eq + 1);
+  }
+  return out;
+}
+
+std::string TomlScalar(const toml::node& node, const std::string& where,
+                       const std::string& key) {
+  if (auto v = node.as_floating_point()) return Num(v->get());
+  if (auto v = node.as_integer()) return std::to_string(v->get());
+  if (auto v = node.as_boolean()) return v->get() ? "true" : "false";
+  if (auto v = node.as_string()) return v->get();
+  throw ConfigError(where + ": key '" + key +
+                    "': expected a number, boolean, string or array of them");
+}
+
+}  // namespace
+
+Morphology WithOverrides(const Morphology& base,
+                         const std::map<std::string, std::string>& overrides,
+                         const std::string& where) {
+  auto values = ToMap(base.ToConfigString());
+  for (const auto& [k, v] : overrides) values[k] = v;
+  Config config(where, values);
+  return Morphology::FromConfig(config);
+}
+
+Morphology LoadMorphologyFile(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw ConfigError(path + ": cannot read the morphology file");
+  }
+  toml::table table;
+  try {
+    table = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream os;
+    os << path << ":" << e.source().begin.line << ":"
+       << e.source().begin.column << ": " << e.description();
+    throw ConfigError(os.str());
+  }
+  std::map<std::string, std::string> values;
+  Morphology base = Morphology::TextSet();
+  for (const auto& [key_view, node] : table) {
+    const std::string key(key_view.str());
+    if (key == "preset") {
+      const auto name = node.value<std::string>();
+      auto preset = name ? Preset(*name) : std::nullopt;
+      if (!preset) {
+        throw ConfigError(path + ": key 'preset': expected one of text, "
+                                 "appendix, carangiform, anguilliform");
+      }
+      base = *preset;
+      continue;
+    }
+    if (const auto* array = node.as_array()) {
+      std::string joined;
+      for (const auto& item : *array) {
+        joined += (joined.empty() ? "" : ",") + TomlScalar(item, path, key);
+      }
+      values[key] = joined;
+    } else {
+      values[key] = TomlScalar(node, path, key);
+    }
+  }
+  return WithOverrides(base, values, path);
+}
+
+}  // namespace finwing::fish

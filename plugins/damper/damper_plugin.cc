@@ -1,0 +1,33 @@
+#include "plugins/damper/damper_plugin.h"
+
+
+namespace finwing {
+
+void DamperPlugin::Init(const mjModel* m, Config& config,
+                        const PluginSet& /*plugins*/) {
+  body_name_ = config.RequiredString(kBody);
+  body_ = mj_name2id(m, mjOBJ_BODY, body_name_.c_str());
+  if (body_ <= 0) {
+    throw ConfigError(config.KeyMessage(
+        kBody, "no moving <body name=\"" + body_name_ + "\">"));
+  }
+  bd_ = config.RequiredNumber(kBd, Range::NonNegative(), "N m s/rad");
+  config.Finish({kBody, kBd});
+}
+
+void DamperPlugin::Compute(const mjModel* m, mjData* d, Capability) {
+  const mjtNum* r = d->xmat + 9 * body_;
+  const Eigen::Vector3d e3(r[2], r[5], r[8]);
+  const mjtNum* cvel = d->cvel + 6 * body_;
+  const Eigen::Vector3d omega(cvel[0], cvel[1], cvel[2]);
+  moment_ = -bd_ * omega.dot(e3) * e3;
+  const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
+  mj_applyFT(m, d, zero.data(), moment_.data(), d->xpos + 3 * body_, body_,
+             d->qfrc_passive);
+}
+
+void DamperPlugin::Describe(std::ostream& os) const {
+  os << "  body = " << body_name_ << "\n  bd   = " << bd_ << " N m s/rad\n";
+}
+
+}  // namespace finwing

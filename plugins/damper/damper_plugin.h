@@ -1,0 +1,32 @@
+// Rotational damping of a link that is not a foil (a peduncle's b_d,p of
+// (3.49)): moment -b_d omega about the body's z axis, omega the body's
+// absolute angular velocity. Class name "damper":
+//   <text name="finwing:damper:ped1" data="body=ped1 bd=0.01"/>
+#pragma once
+
+#include <Eigen/Dense>
+
+#include "plugins/host/plugin.h"
+
+namespace finwing {
+
+class DamperPlugin : public Plugin {
+ public:
+  static constexpr const char* kBody = "body";  // body name, required
+  static constexpr const char* kBd = "bd";  // b_d [N m s/rad], [0, inf), req.
+
+  void Init(const mjModel* m, Config& config, const PluginSet& plugins) override;
+  unsigned Capabilities() const override { return kPassive; }
+  void Compute(const mjModel* m, mjData* d, Capability capability) override;
+  void Describe(std::ostream& os) const override;
+
+  const Eigen::Vector3d& moment() const { return moment_; }
+
+ private:
+  int body_ = -1;
+  std::string body_name_;
+  double bd_ = 0;
+  Eigen::Vector3d moment_ = Eigen::Vector3d::Zero();
+};
+
+}  // namespace finwing

@@ -1,0 +1,90 @@
+// The gait servo (Sec. 3.2.5): prescribes chosen joints along periodic paths
+// by feedback inversion (3.55). At every evaluation it computes the joint
+// torques u that give the commanded accelerations of the prescribed
+// coordinates P with the current mass matrix (added mass included), bias,
+// passive and applied forces:
+//   qacc_P = [M^-1]_PP u + [M^-1 f]_P = a_cmd
+//   u = ([M^-1]_PP)^-1 (a_cmd - [M^-1 f]_P),  ([M^-1]_PP)^-1 the Schur
+//   complement (3.62),
+// with a_cmd = a_path + w^2 (q_path - q) + 2 w (v_path - v): a critically
+// damped correction at rate w that holds the shape on its path against
+// integration error. The torques go to motor actuators (ctrl), so MuJoCo's
+// actuator forces and sensors see them. Class name "gait_servo":
+//   <text name="finwing:gait_servo:gait"
+//         data="joints=ped1,fin1 mapping=body_relative omega_hz=15 ..."/>
+#pragma once
+
+#include <Eigen/Dense>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "plugins/gait/gait.h"
+#include "plugins/host/plugin.h"
+
+namespace finwing {
+
+class GaitServoPlugin : public Plugin {
+ public:
+  // Prescribed joints (hinge or slide), in order. Required. Each needs a
+  // motor actuator on it.
+  static constexpr const char* kJoints = "joints";
+  // body_relative: the paths are body-relative angles (3.2)/(3.7) of a chain
+  // of peduncle/fin pairs, joint k following phi_k - phi_(k-1); joint: the
+  // paths are the joint coordinates themselves. Default joint.
+  static constexpr const char* kMapping = "mapping";
+  // Correction rate w [1/s], (0, inf). Default 0.1 / timestep.
+  static constexpr const char* kCorrectionRate = "correction_rate";
+  // The gait keys of plugins/gait/gait.h follow in the same text.
+
+  void Init(const mjModel* m, Config& config, const PluginSet& plugins) override;
+  unsigned Capabilities() const override { return kControl; }
+  void Compute(const mjModel* m, mjData* d, Capability capability) override;
+  void Describe(std::ostream& os) const override;
+
+  // Replace the gait; `overrides` (key=value) are merged over the model's
+  // gait keys and parsed strictly, `where` naming their origin in messages
+  // (e.g. "--gait"). Throws ConfigError.
+  void SetGait(const std::map<std::string, std::string>& overrides,
+               const std::string& where);
+  const gait::Gait& gait() const { return gait_; }
+  const gait::GaitLayout& layout() const { return layout_; }
+  const std::map<std::string, std::string>& gait_keys() const {
+    return gait_keys_;
+  }
+
+  // Paths of the prescribed coordinates as configured (body-relative angles
+  // for mapping=body_relative), at time t.
+  std::vector<gait::PathSample> CoordinatePaths(double t) const;
+  // Paths of the joints (mapped to MuJoCo's relative hinges).
+  std::vector<gait::PathSample> JointPaths(double t) const;
+  // Puts the joints on their paths at time d->time (qpos, qvel).
+  void SetStateOnPath(const mjModel* m, mjData* d) const;
+
+  const std::vector<int>& joint_ids() const { return joints_; }
+  const std::vector<int>& dofs() const { return dofs_; }
+  const std::vector<int>& actuators() const { return actuators_; }
+  bool body_relative() const { return body_relative_; }
+  double correction_rate() const { return correction_rate_; }
+  // Torques of the last evaluation [N m or N], per prescribed joint.
+  const Eigen::VectorXd& torques() const { return torques_; }
+
+ private:
+  std::vector<std::string> joint_names_;
+  std::vector<int> joints_, dofs_, actuators_;
+  std::vector<double> gear_;
+  bool body_relative_ = false;
+  bool others_act_ = false;  // other actuators exist
+  double correction_rate_ = 0;
+  gait::GaitLayout layout_;
+  gait::Gait gait_;
+  std::map<std::string, std::string> gait_keys_;
+  std::vector<std::unique_ptr<gait::Waveform>> waveforms_;
+  std::string where_;
+  // Scratch.
+  std::vector<mjtNum> f_, x_, unit_, minv_col_;
+  Eigen::MatrixXd minv_pp_;
+  Eigen::VectorXd rhs_, torques_;
+};
+
+}  // namespace finwing

@@ -1,0 +1,99 @@
+// finwing model fish: write the MJCF model of a multi-link fish from a
+// morphology (preset, TOML file, key=value overrides).
+#include <iostream>
+#include <memory>
+
+#include "models/generator/fish_generator.h"
+#include "runner/cli_util.h"
+#include "runner/commands.h"
+#include "runner/io.h"
+
+namespace finwing::cli {
+namespace {
+
+struct FishOptions {
+  std::string preset = "text";
+  std::string morphology_file;
+  std::vector<std::string> set;
+  std::vector<std::string> gait;
+  bool no_added_mass = false;
+  bool no_downwash = false;
+  std::string name;
+  double timestep = 1e-3;
+  std::string integrator = "RK4";
+  std::string out;
+};
+
+void RunFish(const FishOptions& o) {
+  auto preset = fish::Preset(o.preset);
+  if (!preset) {
+    throw ConfigError("--preset: expected text, appendix, carangiform or "
+                      "anguilliform, got '" + o.preset + "'");
+  }
+  fish::Morphology m = o.morphology_file.empty()
+                           ? *preset
+                           : fish::LoadMorphologyFile(o.morphology_file);
+  auto overrides = ParsePairs(o.set, "--set");
+  if (o.no_added_mass) overrides["added_mass"] = "false";
+  if (o.no_downwash) overrides["downwash"] = "false";
+  if (!overrides.empty()) m = fish::WithOverrides(m, overrides, "--set");
+  fish::FishModelOptions options;
+  options.name = o.name.empty() ? o.preset : o.name;
+  options.timestep = o.timestep;
+  options.integrator = o.integrator == "euler" || o.integrator == "Euler"
+                           ? "Euler"
+                           : "RK4";
+  if (!o.gait.empty()) {
+    std::string gait;
+    for (const auto& [k, v] : ParsePairs(o.gait, "--gait")) {
+      gait += (gait.empty() ? "" : " ") + k + "=" + v;
+    }
+    options.gait = gait;
+  }
+  options.comment = "finwing model fish --preset " + o.preset +
+                    (o.morphology_file.empty() ? "" : " --morphology ...");
+  for (const auto& s : o.set) options.comment += " --set " + s;
+  if (o.no_added_mass) options.comment += " --no-added-mass";
+  if (o.no_downwash) options.comment += " --no-downwash";
+  const std::string xml = fish::FishMjcf(m, options);
+  // The model must load, plugins included, before it is written.
+  Simulation::FromXml(xml, o.out.empty() ? "<generated>" : o.out);
+  if (o.out.empty() || o.out == "-") {
+    std::cout << xml;
+  } else {
+    WriteFileAtomic(o.out, xml);
+    std::cerr << "wrote " << o.out << " (L = " << m.links << ", l0 = " << m.l0
+              << " m, added mass " << (m.added_mass ? "on" : "off")
+              << ", downwash " << (m.downwash ? "on" : "off") << ")\n";
+  }
+}
+
+}  // namespace
+
+void AddModelCommand(CLI::App& app) {
+  auto* model = app.add_subcommand("model", "Write MJCF models");
+  model->require_subcommand(1);
+  auto* fish = model->add_subcommand(
+      "fish", "A multi-link fish (Sec. 3.2) from a morphology (Fig. 3.14)");
+  auto o = std::make_shared<FishOptions>();
+  fish->add_option("--preset", o->preset,
+                   "text (Sec. 3.3, default) | appendix (App. D.2) | "
+                   "carangiform (L=2) | anguilliform (L=4)");
+  fish->add_option("--morphology", o->morphology_file,
+                   "TOML morphology file (keys of docs/models.md)");
+  fish->add_option("--set", o->set,
+                   "Morphology overrides key=value (e.g. beta_f=0.3,0.3)")
+      ->expected(1, -1);
+  fish->add_option("--gait", o->gait, "Default gait of the model, key=value")
+      ->expected(1, -1);
+  fish->add_flag("--no-added-mass", o->no_added_mass, "AM switch off (App. D.1)");
+  fish->add_flag("--no-downwash", o->no_downwash, "DW switch off (App. D.1)");
+  fish->add_option("--name", o->name, "Model name");
+  fish->add_option("--timestep", o->timestep, "Time step [s]")
+      ->check(CLI::PositiveNumber);
+  fish->add_option("--integrator", o->integrator, "RK4 (default) | Euler");
+  fish->add_option("--out", o->out, "Output file (default stdout)");
+  fish->callback([o] { RunFish(*o); });
+}
+
+}  // namespace finwing::cli
