@@ -4,8 +4,10 @@ include(GoogleTest)
 # One executable per area; each test file is small and self-contained.
 function(finwing_test name)
   add_executable(${name} ${name}.cc ${ARGN})
-  target_link_libraries(${name} PRIVATE finwing finwing_flags
+  target_link_libraries(${name} PRIVATE finwing finwing_runner finwing_flags
     GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    FINWING_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   set_target_properties(${name} PROPERTIES
     RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
@@ -18,6 +20,9 @@ finwing_test(laws_downwash_test)
 finwing_test(foil_model_test)
 finwing_test(host_bad_input_test)
 finwing_test(host_threads_test)
+finwing_test(added_mass_model_test)
+finwing_test(downwash_model_test)
+finwing_test(stepper_test)
 
 add_executable(host_callback_test host_callback_test.cc)
 target_link_libraries(host_callback_test PRIVATE finwing finwing_flags

@@ -93,6 +93,14 @@ Simulation::Simulation(mjModel* owned_model, const std::string& source)
     mj_deleteModel(m_);
     throw;
   }
+  if (plugins_->Has(kMassMatrix)) {
+    // MuJoCo treats the mass matrix of "simple" bodies (inertial frame at
+    // the joints, axis-aligned) as diagonal and skips their off-diagonal
+    // entries when factoring and solving. Added mass at an offset point
+    // couples those dofs, so no body may stay simple.
+    for (int b = 0; b < m_->nbody; ++b) m_->body_simple[b] = 0;
+    for (int i = 0; i < m_->nv; ++i) m_->dof_simplenum[i] = 0;
+  }
   d_ = mj_makeData(m_);
   attachment_ = std::make_unique<Attachment>(m_, d_, plugins_.get());
   switch (m_->opt.integrator) {
