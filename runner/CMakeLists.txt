@@ -16,6 +16,8 @@ add_library(finwing_runner STATIC
   cmd_bench.cc
   cmd_model.cc
   cmd_run.cc
+  cmd_phase_sweep.cc
+  plot.cc
   cli_util.cc
   gait_run.cc
   io.cc

@@ -23,6 +23,15 @@ finwing_test(host_threads_test)
 finwing_test(added_mass_model_test)
 finwing_test(downwash_model_test)
 finwing_test(stepper_test)
+finwing_test(fish_test)
+finwing_test(foil_heave_pitch_test)
+finwing_test(cli_test)
+target_compile_definitions(cli_test PRIVATE FINWING_BIN="$<TARGET_FILE:finwing_cli>")
+add_dependencies(cli_test finwing_cli)
+
+add_test(NAME BundledModelsAreGenerated
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bundled_models_test.sh
+          $<TARGET_FILE:finwing_cli> ${PROJECT_SOURCE_DIR})
 
 add_executable(host_callback_test host_callback_test.cc)
 target_link_libraries(host_callback_test PRIVATE finwing finwing_flags

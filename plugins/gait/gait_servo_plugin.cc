@@ -14,7 +14,7 @@ void GaitServoPlugin::Init(const mjModel* m, Config& config,
   const std::string mapping =
       config.Choice(kMapping, "joint", {"joint", "body_relative"});
   body_relative_ = mapping == "body_relative";
-  correction_rate_ = config.Number(kCorrectionRate, 0.1 / m->opt.timestep,
+  correction_rate_ = config.Number(kCorrectionRate, 0.02 / m->opt.timestep,
                                    Range::Positive(), "1/s");
   for (const auto& name : joint_names_) {
     const int j = mj_name2id(m, mjOBJ_JOINT, name.c_str());

@@ -7,9 +7,9 @@
 //   u = ([M^-1]_PP)^-1 (a_cmd - [M^-1 f]_P),  ([M^-1]_PP)^-1 the Schur
 //   complement (3.62),
 // with a_cmd = a_path + w^2 (q_path - q) + 2 w (v_path - v): a critically
-// damped correction at rate w that holds the shape on its path against
-// integration error. The torques go to motor actuators (ctrl), so MuJoCo's
-// actuator forces and sensors see them. Class name "gait_servo":
+// damped correction at rate w that holds the shape on its path. The torques
+// go to motor actuators (ctrl), so MuJoCo's actuator forces and sensors see
+// them. Class name "gait_servo":
 //   <text name="finwing:gait_servo:gait"
 //         data="joints=ped1,fin1 mapping=body_relative omega_hz=15 ..."/>
 #pragma once
@@ -33,7 +33,11 @@ class GaitServoPlugin : public Plugin {
   // of peduncle/fin pairs, joint k following phi_k - phi_(k-1); joint: the
   // paths are the joint coordinates themselves. Default joint.
   static constexpr const char* kMapping = "mapping";
-  // Correction rate w [1/s], (0, inf). Default 0.1 / timestep.
+  // Correction rate w [1/s], (0, inf). Default 0.02 / timestep. Weak on
+  // purpose: it only removes drift (round-off, initial offsets); RK4 already
+  // integrates the prescribed accelerations like Simpson's rule, whose error
+  // cancels over each period, while a stiff correction feeds the path into
+  // the truncation error (docs/physics.md, "Gait servo").
   static constexpr const char* kCorrectionRate = "correction_rate";
   // The gait keys of plugins/gait/gait.h follow in the same text.
 
