@@ -95,11 +95,11 @@ void AddBenchCommand(CLI::App& app) {
   cmd->callback([opt] {
     std::cout << std::left << std::setw(14) << "case" << std::right
               << std::setw(12) << "bare us" << std::setw(12) << "finwing us"
-              << std::setw(9) << "ratio" << "  what\n";
+              << std::setw(9) << "ratio"
+              << "  what\n";
     for (const auto& c : Cases()) {
-      if (!opt->cases.empty() &&
-          std::find(opt->cases.begin(), opt->cases.end(), c.name) ==
-              opt->cases.end()) {
+      if (!opt->cases.empty() && std::find(opt->cases.begin(), opt->cases.end(),
+                                           c.name) == opt->cases.end()) {
         continue;
       }
       const Result r = RunCase(c, opt->steps, opt->repeats);

@@ -27,8 +27,10 @@ struct FishOptions {
 void RunFish(const FishOptions& o) {
   auto preset = fish::Preset(o.preset);
   if (!preset) {
-    throw ConfigError("--preset: expected text, appendix, carangiform or "
-                      "anguilliform, got '" + o.preset + "'");
+    throw ConfigError(
+        "--preset: expected text, appendix, carangiform or "
+        "anguilliform, got '" +
+        o.preset + "'");
   }
   fish::Morphology m = o.morphology_file.empty()
                            ? *preset
@@ -40,9 +42,8 @@ void RunFish(const FishOptions& o) {
   fish::FishModelOptions options;
   options.name = o.name.empty() ? o.preset : o.name;
   options.timestep = o.timestep;
-  options.integrator = o.integrator == "euler" || o.integrator == "Euler"
-                           ? "Euler"
-                           : "RK4";
+  options.integrator =
+      o.integrator == "euler" || o.integrator == "Euler" ? "Euler" : "RK4";
   if (!o.gait.empty()) {
     std::string gait;
     for (const auto& [k, v] : ParsePairs(o.gait, "--gait")) {
@@ -86,7 +87,8 @@ void AddModelCommand(CLI::App& app) {
       ->expected(1, -1);
   fish->add_option("--gait", o->gait, "Default gait of the model, key=value")
       ->expected(1, -1);
-  fish->add_flag("--no-added-mass", o->no_added_mass, "AM switch off (App. D.1)");
+  fish->add_flag("--no-added-mass", o->no_added_mass,
+                 "AM switch off (App. D.1)");
   fish->add_flag("--no-downwash", o->no_downwash, "DW switch off (App. D.1)");
   fish->add_option("--name", o->name, "Model name");
   fish->add_option("--timestep", o->timestep, "Time step [s]")

@@ -34,11 +34,14 @@ std::vector<double> ParseValues(const std::string& text,
   std::vector<double> out;
   const auto parts = SplitList(text, ':');
   if (parts.size() == 3) {
-    const auto a = ParseNumber(parts[0], false), b = ParseNumber(parts[1], false);
+    const auto a = ParseNumber(parts[0], false),
+               b = ParseNumber(parts[1], false);
     const auto n = ParseNumber(parts[2], false);
     if (!a || !b || !n || *n < 1 || *n != std::floor(*n) || *n > 100000) {
-      throw ConfigError(option + ": expected start:stop:count with count >= 1, "
-                                 "got '" + text + "'");
+      throw ConfigError(option +
+                        ": expected start:stop:count with count >= 1, "
+                        "got '" +
+                        text + "'");
     }
     for (int i = 0; i < *n; ++i) {
       out.push_back(*n == 1 ? *a : *a + (*b - *a) * i / (*n - 1));
@@ -87,10 +90,12 @@ void Run(const Options& o) {
     // (3.22) writes a cos(t + phi); the servo's path is mean - A cos(W t +
     // psi), so psi = phi + 180 deg.
     std::vector<double> psi_deg;
-    for (double p : servo->gait().phase) psi_deg.push_back(p * 180 / std::numbers::pi);
+    for (double p : servo->gait().phase)
+      psi_deg.push_back(p * 180 / std::numbers::pi);
     psi_deg[it - ids.begin()] = phi + 180;
     std::string list;
-    for (double p : psi_deg) list += (list.empty() ? "" : ",") + std::to_string(p);
+    for (double p : psi_deg)
+      list += (list.empty() ? "" : ",") + std::to_string(p);
     RunSettings s;
     s.gait = overrides;
     s.gait["phase_deg"] = list;
@@ -117,8 +122,8 @@ void Run(const Options& o) {
       series << phi << "," << (k + 1) * T << "," << cumulative.x() << ","
              << cumulative.y() << "\n";
     }
-    std::cout << "phi = " << phi << " deg: net impulse per period x "
-              << sum.x() << ", y " << sum.y() << "\n";
+    std::cout << "phi = " << phi << " deg: net impulse per period x " << sum.x()
+              << ", y " << sum.y() << "\n";
   }
   WriteFileAtomic(o.out + "/phase_sweep.csv", csv.str());
   WriteFileAtomic(o.out + "/phase_sweep_impulses.csv", series.str());
@@ -132,9 +137,9 @@ void Run(const Options& o) {
   j["convention"] = "phi as in (3.22): q = a cos(W t + phi); psi = phi + 180";
   WriteFileAtomic(o.out + "/phase_sweep.json", j.dump(2) + "\n");
   if (!o.no_plot) {
-    RunPlot("phase_sweep.py", {o.out + "/phase_sweep.csv",
-                               o.out + "/phase_sweep_impulses.csv",
-                               o.out + "/phase_sweep.png"});
+    RunPlot("phase_sweep.py",
+            {o.out + "/phase_sweep.csv", o.out + "/phase_sweep_impulses.csv",
+             o.out + "/phase_sweep.png"});
   }
   std::cout << "wrote " << o.out << "/phase_sweep.csv"
             << (o.no_plot ? "" : ", phase_sweep.png") << "\n";

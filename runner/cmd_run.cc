@@ -35,25 +35,27 @@ void RunCommand(const RunOptions& o) {
   settings.sample_interval = o.sample_dt;
   settings.gait = ParsePairs(o.gait, "--gait");
   if (o.timestep > 0) settings.timestep = o.timestep;
-  if (!o.integrator.empty()) settings.integrator = ParseIntegrator(o.integrator);
+  if (!o.integrator.empty())
+    settings.integrator = ParseIntegrator(o.integrator);
   settings.record = !o.out.empty();
   GaitRun run(*sim, settings);
   if (!o.out.empty()) EnsureOutputDir(o.out);
   ProgressBar progress("run", o.duration, "sim s", !o.quiet);
   const RunSummary s = run.Run(&progress);
-  std::string gait = run.servo() ? run.servo()->gait().ToString(run.servo()->layout())
-                                 : "(no gait servo)";
+  std::string gait = run.servo()
+                         ? run.servo()->gait().ToString(run.servo()->layout())
+                         : "(no gait servo)";
   std::cout << o.model << ": " << gait << "\n  " << SummaryLine(s) << "\n";
   if (o.out.empty()) return;
   nlohmann::json j;
   j["provenance"] = Provenance();
   j["model"] = {{"file", o.model}, {"sha256", Sha256Hex(ReadFile(o.model))}};
   j["gait"] = gait;
-  j["settings"] = {{"duration", o.duration},
-                   {"average_from", o.average_from},
-                   {"timestep", sim->timestep()},
-                   {"integrator",
-                    sim->integrator() == Integrator::kRK4 ? "RK4" : "Euler"}};
+  j["settings"] = {
+      {"duration", o.duration},
+      {"average_from", o.average_from},
+      {"timestep", sim->timestep()},
+      {"integrator", sim->integrator() == Integrator::kRK4 ? "RK4" : "Euler"}};
   j["summary"] = SummaryJson(s);
   for (auto& [k, v] : j["summary"].items()) j[k] = v;
   WriteTimeSeriesCsv(run.series(), o.out + "/timeseries.csv");
@@ -68,9 +70,10 @@ void AddRunCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("run", "Run a model with its gait");
   auto o = std::make_shared<RunOptions>();
   cmd->add_option("model", o->model, "MJCF model")->required();
-  cmd->add_option("--gait", o->gait,
-                  "Gait keys key=value (repeatable, several at once): "
-                  "omega_hz, amp_deg, phase_deg, wave_deg, mean_deg, shape, ...")
+  cmd->add_option(
+         "--gait", o->gait,
+         "Gait keys key=value (repeatable, several at once): "
+         "omega_hz, amp_deg, phase_deg, wave_deg, mean_deg, shape, ...")
       ->expected(1, -1);
   cmd->add_option("--duration", o->duration, "Simulated time [s] (30)");
   cmd->add_option("--average-from", o->average_from,

@@ -147,8 +147,8 @@ void GaitRun::Sample() {
       }
     }
     for (const auto* f : foils) {
-      for (const char* s : {"_lift_x", "_lift_y", "_drag_x", "_drag_y",
-                            "_alpha"}) {
+      for (const char* s :
+           {"_lift_x", "_lift_y", "_drag_x", "_drag_y", "_alpha"}) {
         c.push_back(f->instance_name() + s);
       }
     }
@@ -178,8 +178,8 @@ void GaitRun::Sample() {
   }
   for (const auto* f : foils) {
     const auto& s = f->state();
-    v.insert(v.end(), {s.lift.x(), s.lift.y(), s.drag.x(), s.drag.y(),
-                       s.alpha});
+    v.insert(v.end(),
+             {s.lift.x(), s.lift.y(), s.drag.x(), s.drag.y(), s.alpha});
   }
 }
 
@@ -235,17 +235,17 @@ void GaitRun::Observe() {
   if (summary_.fish) {
     if (!window_started_) {
       window_started_ = true;
-      window_start_nose_ = Eigen::Vector2d(
-          d->qpos[m->jnt_qposadr[m->dof_jntid[x_dof_]]],
-          d->qpos[m->jnt_qposadr[m->dof_jntid[y_dof_]]]);
+      window_start_nose_ =
+          Eigen::Vector2d(d->qpos[m->jnt_qposadr[m->dof_jntid[x_dof_]]],
+                          d->qpos[m->jnt_qposadr[m->dof_jntid[y_dof_]]]);
     }
-    speed_integral_ +=
-        dt * std::hypot(d->qvel[x_dof_], d->qvel[y_dof_]);
+    speed_integral_ += dt * std::hypot(d->qvel[x_dof_], d->qvel[y_dof_]);
     turn_integral_ += dt * d->qvel[theta_dof_];
   }
   if (servo_) {
     double power = 0;
-    for (int dof : servo_->dofs()) power += d->qfrc_actuator[dof] * d->qvel[dof];
+    for (int dof : servo_->dofs())
+      power += d->qfrc_actuator[dof] * d->qvel[dof];
     power_integral_ += dt * power;
   }
   window_time_ += dt;
@@ -298,9 +298,9 @@ RunSummary GaitRun::Run(ProgressBar* progress) {
     s.strouhal = s.omega_hz * s.stroke_length / s.mean_speed;
     s.cost_of_transport = s.mean_power / (s.total_mass * s.mean_speed);
   }
-  s.wall_seconds = std::chrono::duration<double>(
-                       std::chrono::steady_clock::now() - wall0)
-                       .count();
+  s.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0)
+          .count();
   return s;
 }
 

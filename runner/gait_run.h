@@ -55,8 +55,8 @@ struct RunSummary {
   double body_length = kNaN;        // l0 [m]
   double total_mass = kNaN;         // [kg]
   double omega_hz = kNaN;
-  double period = kNaN;             // [s]
-  double max_tracking_error = 0;    // max |q - q_path| of servo joints
+  double period = kNaN;           // [s]
+  double max_tracking_error = 0;  // max |q - q_path| of servo joints
   std::vector<FoilImpulse> impulses;
   // Total force impulse of all foils over each full gait period.
   std::vector<Eigen::Vector3d> period_impulses;
@@ -68,7 +68,9 @@ struct RunSummary {
 struct TimeSeries {
   std::vector<std::string> columns;
   std::vector<double> values;  // row-major
-  size_t rows() const { return columns.empty() ? 0 : values.size() / columns.size(); }
+  size_t rows() const {
+    return columns.empty() ? 0 : values.size() / columns.size();
+  }
 };
 
 class GaitRun {

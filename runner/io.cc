@@ -14,8 +14,9 @@ AtomicFile::AtomicFile(const std::string& path)
     : path_(path), tmp_(path + ".tmp." + std::to_string(::getpid())) {
   out_.open(tmp_, std::ios::binary | std::ios::trunc);
   if (!out_) {
-    throw std::runtime_error(path + ": cannot write the file (check that the "
-                                    "folder exists and is writable)");
+    throw std::runtime_error(path +
+                             ": cannot write the file (check that the "
+                             "folder exists and is writable)");
   }
 }
 
@@ -34,8 +35,8 @@ void AtomicFile::Commit() {
   fs::rename(tmp_, path_, ec);
   if (ec) {
     std::remove(tmp_.c_str());
-    throw std::runtime_error(path_ + ": cannot rename into place: " +
-                             ec.message());
+    throw std::runtime_error(path_ +
+                             ": cannot rename into place: " + ec.message());
   }
   committed_ = true;
 }

@@ -12,10 +12,9 @@
 #include "runner/version.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{
-      "finwing: quasi-steady fins and wings on MuJoCo " +
-      std::string(finwing::kVersion) + " (MuJoCo " + mj_versionString() +
-      ")"};
+  CLI::App app{"finwing: quasi-steady fins and wings on MuJoCo " +
+               std::string(finwing::kVersion) + " (MuJoCo " +
+               mj_versionString() + ")"};
   app.set_version_flag("--version", std::string(finwing::kVersion) + " (" +
                                         finwing::kGitRevision + ")");
   app.require_subcommand(1);

@@ -10,9 +10,13 @@ namespace finwing::cli {
 
 ProgressBar::ProgressBar(std::string label, double total, std::string unit,
                          bool enabled)
-    : label_(std::move(label)), total_(total), unit_(std::move(unit)),
-      enabled_(enabled), tty_(::isatty(STDERR_FILENO)),
-      start_(std::chrono::steady_clock::now()), last_draw_(start_) {}
+    : label_(std::move(label)),
+      total_(total),
+      unit_(std::move(unit)),
+      enabled_(enabled),
+      tty_(::isatty(STDERR_FILENO)),
+      start_(std::chrono::steady_clock::now()),
+      last_draw_(start_) {}
 
 ProgressBar::~ProgressBar() { Finish(); }
 

@@ -63,7 +63,8 @@ void WriteTimeSeriesCsv(const TimeSeries& series, const std::string& path) {
   char buf[64];
   for (size_t r = 0; r < series.rows(); ++r) {
     for (size_t c = 0; c < n; ++c) {
-      auto res = std::to_chars(buf, buf + sizeof(buf), series.values[r * n + c]);
+      auto res =
+          std::to_chars(buf, buf + sizeof(buf), series.values[r * n + c]);
       if (c) out << ',';
       out.write(buf, res.ptr - buf);
     }
@@ -77,9 +78,9 @@ std::string SummaryLine(const RunSummary& s) {
   os.precision(4);
   if (s.fish) {
     os << "mean speed " << s.mean_speed << " m/s = " << s.mean_speed_bl
-       << " BL/s, turn rate " << s.turn_rate << " rad/s, J_E "
-       << s.cost_energy << ", stroke " << s.stroke_length << " m, St "
-       << s.strouhal << ", power " << s.mean_power << " W";
+       << " BL/s, turn rate " << s.turn_rate << " rad/s, J_E " << s.cost_energy
+       << ", stroke " << s.stroke_length << " m, St " << s.strouhal
+       << ", power " << s.mean_power << " W";
   } else {
     Eigen::Vector3d total = Eigen::Vector3d::Zero();
     for (const auto& f : s.impulses) total += f.impulse;

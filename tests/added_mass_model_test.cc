@@ -17,13 +17,13 @@ namespace finwing {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-const char* kAddedMass = R"(<text name="finwing:added_mass:am" data="foils=wing"/>)";
+const char* kAddedMass =
+    R"(<text name="finwing:added_mass:am" data="foils=wing"/>)";
 
 // A foil with no lift or drag: every passive force is the added mass's.
-std::unique_ptr<Simulation> PlainFoil(const std::string& joints, double chord,
-                                      double mass, double izz,
-                                      const std::string& medium =
-                                          "density=1000") {
+std::unique_ptr<Simulation> PlainFoil(
+    const std::string& joints, double chord, double mass, double izz,
+    const std::string& medium = "density=1000") {
   char foil[96];
   std::snprintf(foil, sizeof(foil), "site=wing_qc chord=%.17g cl=0 cd=0",
                 chord);
@@ -34,13 +34,13 @@ std::unique_ptr<Simulation> PlainFoil(const std::string& joints, double chord,
 
 TEST(AddedMassModel, TranslationAndRotationAccelerations) {
   const double m = 2.0, izz = 0.05, chord = 0.2, rho = 1000;
-  const double m2 = kPi * rho * chord * chord;             // (3.9), span 1
+  const double m2 = kPi * rho * chord * chord;  // (3.9), span 1
   const double m3 = kPi * rho * std::pow(chord, 4) / 8.0;
   auto sim = PlainFoil("xyz", chord, m, izz);
   mjData* d = sim->data();
   const double F = 30.0, tau = 0.7;
-  d->qfrc_applied[0] = F;    // along the chord (x)
-  d->qfrc_applied[1] = F;    // along the normal (y)
+  d->qfrc_applied[0] = F;  // along the chord (x)
+  d->qfrc_applied[1] = F;  // along the normal (y)
   sim->Forward();
   EXPECT_NEAR(d->qacc[0], F / m, 1e-12);
   // The midpoint is l/4 behind the hinge: normal force there couples to
@@ -217,8 +217,8 @@ double LagrangianTA(const Eigen::Vector3d& q, const Eigen::Vector3d& qd,
   const Eigen::Vector2d b2(-std::sin(th), std::cos(th));
   const Eigen::Vector2d b1(std::cos(th), std::sin(th));
   // Midpoint at -a b1 from the hinge: v_mid = v + theta_dot e3 x (-a b1).
-  const Eigen::Vector2d v_mid =
-      Eigen::Vector2d(qd[0], qd[1]) - a * qd[2] * Eigen::Vector2d(-b1.y(), b1.x());
+  const Eigen::Vector2d v_mid = Eigen::Vector2d(qd[0], qd[1]) -
+                                a * qd[2] * Eigen::Vector2d(-b1.y(), b1.x());
   const double vn = b2.dot(v_mid - U);
   return 0.5 * m2 * vn * vn + 0.5 * m3 * qd[2] * qd[2];
 }
@@ -228,8 +228,8 @@ TEST(AddedMassModel, KirchhoffFormEqualsLagrangianOfEq310) {
   const double m2 = kPi * rho * chord * chord;
   const double m3 = kPi * rho * std::pow(chord, 4) / 8;
   const Eigen::Vector2d U(-0.7, 0.4);
-  auto sim = PlainFoil("xyz", chord, 2.0, 0.05,
-                       "density=1000 velocity=-0.7,0.4,0");
+  auto sim =
+      PlainFoil("xyz", chord, 2.0, 0.05, "density=1000 velocity=-0.7,0.4,0");
   std::mt19937 rng(2);
   std::uniform_real_distribution<double> r(-1, 1);
   for (int trial = 0; trial < 20; ++trial) {
@@ -248,7 +248,8 @@ TEST(AddedMassModel, KirchhoffFormEqualsLagrangianOfEq310) {
         p[i] += h;
         mn[i] -= h;
         g[i] = (LagrangianTA(qq, p, m2, m3, a, U) -
-                LagrangianTA(qq, mn, m2, m3, a, U)) / (2 * h);
+                LagrangianTA(qq, mn, m2, m3, a, U)) /
+               (2 * h);
       }
       return g;
     };
@@ -259,7 +260,8 @@ TEST(AddedMassModel, KirchhoffFormEqualsLagrangianOfEq310) {
       qm[j] -= h;
       el += (dT_dqd(qp) - dT_dqd(qm)) / (2 * h) * qd[j];
       el[j] -= (LagrangianTA(qp, qd, m2, m3, a, U) -
-                LagrangianTA(qm, qd, m2, m3, a, U)) / (2 * h);
+                LagrangianTA(qm, qd, m2, m3, a, U)) /
+               (2 * h);
     }
     for (int i = 0; i < 3; ++i) {
       EXPECT_NEAR(d->qfrc_passive[i], -el[i], 1e-5 * (1 + el.norm()))
@@ -296,9 +298,9 @@ TEST(AddedMassModel, MassMatrixIsSpdAndMujocoPlusJtAJ) {
       const Eigen::Vector3d b1(R[0], R[3], R[6]), b2(R[1], R[4], R[7]),
           e3(R[2], R[5], R[8]);
       const double chord = am->foils()[k]->section().chord;
-      Eigen::Vector3d p = Eigen::Map<const Eigen::Vector3d>(
-                              bare_d->site_xpos + 3 * site) -
-                          0.25 * chord * b1;
+      Eigen::Vector3d p =
+          Eigen::Map<const Eigen::Vector3d>(bare_d->site_xpos + 3 * site) -
+          0.25 * chord * b1;
       Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor> jp(3, nv),
           jr(3, nv);
       mj_jac(bare_m, bare_d, jp.data(), jr.data(), p.data(), body);

@@ -2,12 +2,12 @@
 // exit; the bundled fish models are what the generator writes.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <string>
-#include <sys/wait.h>
 
 namespace {
 
@@ -17,8 +17,7 @@ struct Result {
 };
 
 Result Finwing(const std::string& args) {
-  const std::string command =
-      std::string(FINWING_BIN) + " " + args + " 2>&1";
+  const std::string command = std::string(FINWING_BIN) + " " + args + " 2>&1";
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"),
                                              pclose);
   std::string out;
@@ -39,7 +38,8 @@ void ExpectFails(const std::string& args,
   EXPECT_NE(r.status, 0) << args << "\n" << r.output;
   for (const auto& p : parts) {
     EXPECT_NE(r.output.find(p), std::string::npos)
-        << args << "\n" << r.output << "\nlacks: " << p;
+        << args << "\n"
+        << r.output << "\nlacks: " << p;
   }
   EXPECT_EQ(r.output.find("terminate called"), std::string::npos) << r.output;
 }
@@ -56,7 +56,8 @@ TEST(Cli, HelpOnEverySubcommand) {
 
 TEST(Cli, RunRejectsBadGaits) {
   ExpectFails("run " + kTuna + " --gait colour=red", {"'colour'", "unknown"});
-  ExpectFails("run " + kTuna + " --gait omega_hz=-3", {"'omega_hz'", "(0, 1000]"});
+  ExpectFails("run " + kTuna + " --gait omega_hz=-3",
+              {"'omega_hz'", "(0, 1000]"});
   ExpectFails("run " + kTuna + " --gait amp_deg=-5", {"'amp_deg'", "[0, 180]"});
   ExpectFails("run " + kTuna + " --gait amp_deg=10,20,30",
               {"'amp_deg'", "expected 1 or 2 values"});
@@ -80,8 +81,8 @@ TEST(Cli, ValidateAcceptsEveryBundledModel) {
 
 TEST(Cli, RunWritesSummaryAndTimeSeries) {
   const std::string dir = ::testing::TempDir() + "/finwing_run";
-  const Result r = Finwing("run " + kTuna +
-                           " --duration 3 --average-from 1 --quiet --out " + dir);
+  const Result r = Finwing(
+      "run " + kTuna + " --duration 3 --average-from 1 --quiet --out " + dir);
   ASSERT_EQ(r.status, 0) << r.output;
   for (const char* f : {"/timeseries.csv", "/summary.json"}) {
     EXPECT_TRUE(std::filesystem::exists(dir + f)) << f;

@@ -63,19 +63,21 @@ TEST(DownwashModel, DefaultFormIsHalfOfEquation331) {
       Replace(Tuna(), "form=kutta\"/>", "form=eq331\"/>"), "tuna331.xml");
   SetState(*kutta);
   SetState(*eq331);
-  const auto w_k = kutta->plugins().Find<FoilPlugin>("fin1")->state().downwash_qc;
-  const auto w_e = eq331->plugins().Find<FoilPlugin>("fin1")->state().downwash_qc;
+  const auto w_k =
+      kutta->plugins().Find<FoilPlugin>("fin1")->state().downwash_qc;
+  const auto w_e =
+      eq331->plugins().Find<FoilPlugin>("fin1")->state().downwash_qc;
   EXPECT_NEAR((2 * w_k - w_e).norm(), 0.0, 1e-12);
 }
 
 TEST(DownwashModel, ZeroCirculationCoefficientEqualsNoDownwash) {
   const std::string xml = Tuna();
-  auto off = Simulation::FromXml(Replace(xml, "c_gamma=1,1 vortex", "c_gamma=0,0 vortex"),
-                                 "off.xml");
+  auto off = Simulation::FromXml(
+      Replace(xml, "c_gamma=1,1 vortex", "c_gamma=0,0 vortex"), "off.xml");
   const auto start = xml.find("<text name=\"finwing:downwash:downwash\"");
   const auto end = xml.find("/>", start) + 2;
-  auto none = Simulation::FromXml(xml.substr(0, start) + xml.substr(end),
-                                  "none.xml");
+  auto none =
+      Simulation::FromXml(xml.substr(0, start) + xml.substr(end), "none.xml");
   auto on = Simulation::FromXml(xml, "on.xml");
   SetState(*off);
   SetState(*none);

@@ -178,8 +178,7 @@ TEST(Swimming, SpeedGrowsWithTailBeatRate) {
   std::vector<double> rate, speed;
   for (double hz = 5; hz <= 25; hz += 2.5) {
     rate.push_back(hz);
-    speed.push_back(
-        Swim(*sim, {{"omega_hz", std::to_string(hz)}}).mean_speed);
+    speed.push_back(Swim(*sim, {{"omega_hz", std::to_string(hz)}}).mean_speed);
   }
   for (size_t i = 1; i < speed.size(); ++i) EXPECT_GT(speed[i], speed[i - 1]);
   // Straight-line fit (Fig. 3.15b): report R^2.

@@ -14,8 +14,9 @@ namespace {
 
 TEST(FoilModel, GeneralizedForceIsJacobianTransposeTimesForce) {
   auto sim = Simulation::FromXml(
-      test::OneFoilModel("xyz", "site=wing_qc chord=0.2 span=0.5 cl=1.3 cd=0.8 "
-                                "cd_linear=0.4 bd=0.01",
+      test::OneFoilModel("xyz",
+                         "site=wing_qc chord=0.2 span=0.5 cl=1.3 cd=0.8 "
+                         "cd_linear=0.4 bd=0.01",
                          "density=1000 velocity=-2,0.5,0"),
       "one_foil.xml");
   mjData* d = sim->data();
@@ -40,8 +41,9 @@ TEST(FoilModel, GeneralizedForceIsJacobianTransposeTimesForce) {
   const double th = d->qpos[2];
   const Eigen::Vector3d b1(std::cos(th), std::sin(th), 0);
   const Eigen::Vector3d v_rel = Eigen::Vector3d(-2, 0.5, 0) - v_qc;
-  const Eigen::Vector3d f = 0.5 * laws::AllenLift(1000, 0.2, 1.3, v_rel, b1) +
-                            0.5 * laws::AllenDrag(1000, 0.2, 0.8, 0.4, v_rel, b1);
+  const Eigen::Vector3d f =
+      0.5 * laws::AllenLift(1000, 0.2, 1.3, v_rel, b1) +
+      0.5 * laws::AllenDrag(1000, 0.2, 0.8, 0.4, v_rel, b1);
   const Eigen::Vector3d tau(0, 0, -0.01 * omega.z());
   const Eigen::VectorXd expected = jp.transpose() * f + jr.transpose() * tau;
   for (int i = 0; i < m->nv; ++i) {
@@ -70,8 +72,7 @@ TEST(FoilModel, LinearDragDecaysExponentially) {
   const double t = sim->data()->time;
   EXPECT_NEAR(t, 3.0, 1e-9);
   EXPECT_NEAR(sim->data()->qvel[0], 1.5 * std::exp(-t / tau), 1e-10);
-  EXPECT_NEAR(sim->data()->qpos[0], 1.5 * tau * (1 - std::exp(-t / tau)),
-              1e-9);
+  EXPECT_NEAR(sim->data()->qpos[0], 1.5 * tau * (1 - std::exp(-t / tau)), 1e-9);
 }
 
 TEST(FoilModel, RotationalDampingDecaysSpin) {

@@ -84,8 +84,7 @@ TEST(BadInput, DuplicatedInstanceName) {
 
 TEST(BadInput, UnknownClassAndMissingMedium) {
   ExpectError("site=wing_qc chord=0.1 cl=1 cd=1", {"'rudder'", "known"},
-              "density=1000",
-              R"(<text name="finwing:rudder:r" data="x=1"/>)");
+              "density=1000", R"(<text name="finwing:rudder:r" data="x=1"/>)");
   const std::string no_medium = R"(<mujoco><custom>
     <text name="finwing:foil:wing" data="site=s chord=0.1 cl=1 cd=1"/>
     </custom><worldbody><body><joint type="slide"/><geom size="0.1"/>
@@ -100,11 +99,11 @@ TEST(BadInput, MujocoFluidModelAlsoOn) {
   ExpectError("site=wing_qc chord=0.1 cl=1 cd=1", {"allow_mujoco_fluid"},
               "density=1000", "", R"(viscosity="1e-5")");
   // Asked for explicitly: accepted.
-  EXPECT_EQ(LoadError(test::OneFoilModel("xyz",
-                                         "site=wing_qc chord=0.1 cl=1 cd=1",
-                                         "density=1000 allow_mujoco_fluid=true",
-                                         "", R"(density="1.2")")),
-            "");
+  EXPECT_EQ(
+      LoadError(test::OneFoilModel("xyz", "site=wing_qc chord=0.1 cl=1 cd=1",
+                                   "density=1000 allow_mujoco_fluid=true", "",
+                                   R"(density="1.2")")),
+      "");
 }
 
 TEST(BadInput, MalformedXmlAndMissingFile) {

@@ -20,8 +20,9 @@ void UserPassive(const mjModel* /*m*/, mjData* d) {
 
 TEST(Callback, UserCallbackStillRunsAlongsidePlugins) {
   auto sim = finwing::Simulation::FromXml(
-      finwing::test::OneFoilModel("x", "site=wing_qc chord=0.1 cl=0 cd=0 "
-                                       "cd_linear=2"),
+      finwing::test::OneFoilModel("x",
+                                  "site=wing_qc chord=0.1 cl=0 cd=0 "
+                                  "cd_linear=2"),
       "cb.xml");
   sim->data()->qvel[0] = 1.0;
   sim->Forward();

@@ -36,16 +36,16 @@ TEST(Downwash, Equation331HandComputed) {
   const FoilSection s = Upstream();
   const Vec3 gamma = Circulation(s, v, b1, kE3);
   const Vec3 r(0.5, 0, 0);
-  const double expected = -0.8 / (2 * kPi * 0.25) * (2 / std::sqrt(5.0)) *
-                          0.5 * std::sin(a);
-  const Vec3 w331 = InducedVelocity(r, gamma, 1.0, 2.0,
-                                    DownwashForm::kEquation331);
+  const double expected =
+      -0.8 / (2 * kPi * 0.25) * (2 / std::sqrt(5.0)) * 0.5 * std::sin(a);
+  const Vec3 w331 =
+      InducedVelocity(r, gamma, 1.0, 2.0, DownwashForm::kEquation331);
   EXPECT_NEAR(w331.y(), expected, 1e-14);
   EXPECT_NEAR(w331.x(), 0.0, 1e-15);
   EXPECT_NEAR(w331.z(), 0.0, 1e-15);
   // (3.19)+(3.20) is half as strong.
-  const Vec3 wk = InducedVelocity(r, gamma, 1.0, 2.0,
-                                  DownwashForm::kKuttaBiotSavart);
+  const Vec3 wk =
+      InducedVelocity(r, gamma, 1.0, 2.0, DownwashForm::kKuttaBiotSavart);
   EXPECT_NEAR(wk.y(), 0.5 * expected, 1e-14);
   // An oblique case: r = (0.3, 0.4, 0), |r| = 0.5, C_G = 0.7, b = inf.
   // r x (0,0,s) = (0.4 s, -0.3 s, 0); w = 0.7 * 0.8 / (2 pi 0.25) * that.
@@ -65,10 +65,10 @@ TEST(Downwash, InPlanePerpendicularAndOppositeToLiftBehind) {
     const Vec3 b1(-std::cos(a), std::sin(a), 0);
     const FoilForces f = ComputeFoilForces(s, v, b1, kE3);
     const Vec3 gamma = Circulation(s, v, b1, kE3);
-    for (const Vec3& r : {Vec3(0.4, 0, 0), Vec3(1.0, 0.1, 0),
-                          Vec3(0.7, -0.2, 0)}) {
-      const Vec3 w = InducedVelocity(r, gamma, 1, 1.0,
-                                     DownwashForm::kKuttaBiotSavart);
+    for (const Vec3& r :
+         {Vec3(0.4, 0, 0), Vec3(1.0, 0.1, 0), Vec3(0.7, -0.2, 0)}) {
+      const Vec3 w =
+          InducedVelocity(r, gamma, 1, 1.0, DownwashForm::kKuttaBiotSavart);
       EXPECT_NEAR(w.z(), 0.0, 1e-15);
       EXPECT_NEAR(w.dot(r), 0.0, 1e-14);
       if (r.y() == 0) {
@@ -88,19 +88,18 @@ TEST(Downwash, TwoDimensionalDecayAndSpanLimit) {
   EXPECT_NEAR(w1.norm() / w3.norm(), 3.0, 1e-12);  // 1/|r| in 2-D (3.21)
   double previous_gap = 1e9;
   for (double b : {1.0, 10.0, 100.0, 1e4, 1e6}) {
-    const Vec3 w = InducedVelocity(1.0 * dir, gamma, 1, b,
-                                   DownwashForm::kKuttaBiotSavart);
+    const Vec3 w =
+        InducedVelocity(1.0 * dir, gamma, 1, b, DownwashForm::kKuttaBiotSavart);
     const double gap = (w - w1).norm();
     EXPECT_LT(gap, previous_gap);
     previous_gap = gap;
   }
   EXPECT_LT(previous_gap, 1e-10);
   // Finite span only weakens it.
-  EXPECT_LT(InducedVelocity(dir, gamma, 1, 0.5, DownwashForm::kEquation331)
-                .norm(),
-            InducedVelocity(dir, gamma, 1, kInfiniteSpan,
-                            DownwashForm::kEquation331)
-                .norm());
+  EXPECT_LT(
+      InducedVelocity(dir, gamma, 1, 0.5, DownwashForm::kEquation331).norm(),
+      InducedVelocity(dir, gamma, 1, kInfiniteSpan, DownwashForm::kEquation331)
+          .norm());
 }
 
 TEST(Downwash, ZeroCoefficientAndCoreGiveNothing) {
@@ -109,10 +108,10 @@ TEST(Downwash, ZeroCoefficientAndCoreGiveNothing) {
                             DownwashForm::kEquation331)
                 .norm(),
             0.0);
-  EXPECT_EQ(InducedVelocity(Vec3::Zero(), gamma, 1.0, 1.0,
-                            DownwashForm::kEquation331)
-                .norm(),
-            0.0);
+  EXPECT_EQ(
+      InducedVelocity(Vec3::Zero(), gamma, 1.0, 1.0, DownwashForm::kEquation331)
+          .norm(),
+      0.0);
 }
 
 }  // namespace

@@ -16,8 +16,8 @@ std::vector<double> FinalState(Integrator integrator, double dt, double t_end) {
       test::OneFoilModel(
           "xyz", "site=wing_qc chord=0.2 cl=1.2 cd=0 cd_linear=0.3",
           "density=1000 velocity=-1,0.2,0",
-          R"(<text name="finwing:added_mass:am" data="foils=wing"/>)", "",
-          2.0, 0.05),
+          R"(<text name="finwing:added_mass:am" data="foils=wing"/>)", "", 2.0,
+          0.05),
       "order.xml");
   sim->set_integrator(integrator);
   sim->set_timestep(dt);
@@ -26,8 +26,8 @@ std::vector<double> FinalState(Integrator integrator, double dt, double t_end) {
   const long steps = std::lround(t_end / dt);
   for (long i = 0; i < steps; ++i) sim->Step();
   const mjData* d = sim->data();
-  return {d->qpos[0], d->qpos[1], d->qpos[2], d->qvel[0], d->qvel[1],
-          d->qvel[2]};
+  return {d->qpos[0], d->qpos[1], d->qpos[2],
+          d->qvel[0], d->qvel[1], d->qvel[2]};
 }
 
 double Error(const std::vector<double>& a, const std::vector<double>& b) {
@@ -61,10 +61,11 @@ TEST(Steppers, SemiImplicitEulerIsFirstOrder) {
 TEST(Steppers, DivergenceStopsWithTimeJointAndCause) {
   // A light foil with an absurd time step under Euler blows up.
   auto sim = Simulation::FromXml(
-      test::OneFoilModel("xyz", "site=wing_qc chord=0.5 cl=6 cd=2 cd_linear=50",
-                         "density=1000 velocity=-5,0,0",
-                         R"(<text name="finwing:added_mass:am" data="foils=wing"/>)",
-                         "", 0.01, 1e-4),
+      test::OneFoilModel(
+          "xyz", "site=wing_qc chord=0.5 cl=6 cd=2 cd_linear=50",
+          "density=1000 velocity=-5,0,0",
+          R"(<text name="finwing:added_mass:am" data="foils=wing"/>)", "", 0.01,
+          1e-4),
       "diverge.xml");
   sim->set_integrator(Integrator::kEuler);
   sim->set_timestep(0.5);

@@ -41,7 +41,8 @@ inline std::string OneFoilModel(const std::string& joints,
   </custom>
   <worldbody>
     <body name="wing">
-      )" + j +
+      )" +
+         j +
          R"(
       <inertial pos="0 0 0" mass=")" +
          std::to_string(mass) + R"(" diaginertia=")" + inertia + R"("/>

@@ -17,8 +17,8 @@ std::string Num(double v) {
 std::string Foil(const Morphology& m, int k, const std::string& site,
                  double chord) {
   std::ostringstream os;
-  os << "site=" << site << " chord=" << Num(chord) << " span="
-     << Num(m.span[k]) << " cl=" << Num(m.cl[k]) << " cd=" << Num(m.cd[k])
+  os << "site=" << site << " chord=" << Num(chord) << " span=" << Num(m.span[k])
+     << " cl=" << Num(m.cl[k]) << " cd=" << Num(m.cd[k])
      << " cd_linear=" << Num(m.cd_linear[k]);
   const double bd = k == 0 ? m.bd_body : m.bd_fin[k - 1];
   if (bd > 0) os << " bd=" << Num(bd);
@@ -140,7 +140,8 @@ std::string FishMjcf(const Morphology& m, const FishModelOptions& o) {
     os << indent << "<joint name=\"" << PeduncleName(i) << "\"/>\n";
     Link(os, indent, lp, m.mass_peduncle[i], m.peduncle_inertia(i));
     os << indent << "<geom type=\"capsule\" fromto=\"0 0 0 " << Num(-lp)
-       << " 0 0\" size=\"" << Num(0.02 * m.l0) << "\" rgba=\"0.4 0.5 0.65 "
+       << " 0 0\" size=\"" << Num(0.02 * m.l0)
+       << "\" rgba=\"0.4 0.5 0.65 "
           "1\"/>\n";
     os << indent << "<body name=\"" << FinName(i) << "\" pos=\"" << Num(-lp)
        << " 0 0\">\n";
@@ -148,8 +149,9 @@ std::string FishMjcf(const Morphology& m, const FishModelOptions& o) {
     os << indent << "<joint name=\"" << FinName(i) << "\"/>\n";
     Link(os, indent, lf, m.mass_fin[i], m.fin_inertia(i));
     if (!o.fin_mesh.empty() && i + 1 == m.links) {
-      os << indent << "<geom type=\"mesh\" mesh=\"fin_mesh\" rgba=\"0.85 0.55 "
-                      "0.2 1\"/>\n";
+      os << indent
+         << "<geom type=\"mesh\" mesh=\"fin_mesh\" rgba=\"0.85 0.55 "
+            "0.2 1\"/>\n";
     } else {
       os << indent << "<geom type=\"box\" pos=\"" << Num(-lf / 2)
          << " 0 0\" size=\"" << Num(lf / 2) << " " << Num(0.004 * m.l0) << " "

@@ -12,7 +12,7 @@ namespace finwing::fish {
 
 struct FishModelOptions {
   std::string name = "fish";
-  double timestep = 1e-3;        // [s]
+  double timestep = 1e-3;          // [s]
   std::string integrator = "RK4";  // RK4 | Euler
   // Gait keys of the servo (plugins/gait/gait.h), the model's default gait.
   std::string gait = "omega_hz=15 amp_deg=30 phase_deg=90 mean_deg=0";

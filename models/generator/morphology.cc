@@ -1,11 +1,11 @@
 #include "models/generator/morphology.h"
 
+#include <toml++/toml.h>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <map>
 #include <sstream>
-#include <toml++/toml.h>
 
 namespace finwing::fish {
 namespace {
@@ -76,13 +76,13 @@ double Morphology::total_mass() const {
 }
 
 std::vector<std::string> Morphology::Keys() {
-  return {kLinks,        kL0,          kBetaB,         kBeta,
-          kBetaF,        kMassBody,    kMassPeduncle,  kMassFin,
-          kInertiaBody,  kInertiaPeduncle, kInertiaFin, kCl,
-          kCd,           kCdLinear,    kCGamma,        kSpan,
-          kVortexSpan,   kBdBody,      kBdPeduncle,    kBdFin,
-          kDensity,      kVelocity,    kViscosity,     kAddedMass,
-          kDownwash,     kDownwashForm, kAddedMassForm};
+  return {
+      kLinks,        kL0,           kBetaB,     kBeta,        kBetaF,
+      kMassBody,     kMassPeduncle, kMassFin,   kInertiaBody, kInertiaPeduncle,
+      kInertiaFin,   kCl,           kCd,        kCdLinear,    kCGamma,
+      kSpan,         kVortexSpan,   kBdBody,    kBdPeduncle,  kBdFin,
+      kDensity,      kVelocity,     kViscosity, kAddedMass,   kDownwash,
+      kDownwashForm, kAddedMassForm};
 }
 
 Morphology Morphology::FromConfig(Config& c) {
@@ -100,7 +100,8 @@ Morphology Morphology::FromConfig(Config& c) {
                         unit_open, "");
   m.beta_f = c.NumberList(kBetaF, {}, L, unit_open, "");
   if (m.beta_f.empty()) {
-    throw ConfigError(c.KeyMessage(kBetaF, "missing; expected L values in (0, 1)"));
+    throw ConfigError(
+        c.KeyMessage(kBetaF, "missing; expected L values in (0, 1)"));
   }
   double sum = m.beta_b;
   for (double b : m.beta) sum += b;
@@ -113,8 +114,9 @@ Morphology Morphology::FromConfig(Config& c) {
   m.mass_peduncle = c.NumberList(kMassPeduncle, {}, L, pos, "kg");
   m.mass_fin = c.NumberList(kMassFin, {}, L, pos, "kg");
   if (m.mass_peduncle.empty() || m.mass_fin.empty()) {
-    throw ConfigError(c.KeyMessage(m.mass_fin.empty() ? kMassFin : kMassPeduncle,
-                                   "missing; expected L masses in (0, inf) kg"));
+    throw ConfigError(
+        c.KeyMessage(m.mass_fin.empty() ? kMassFin : kMassPeduncle,
+                     "missing; expected L masses in (0, inf) kg"));
   }
   if (c.Has(kInertiaBody)) {
     m.inertia_body = c.Number(kInertiaBody, 0, pos, "kg m^2");
@@ -131,26 +133,26 @@ Morphology Morphology::FromConfig(Config& c) {
   m.cl = c.NumberList(kCl, {}, F, coef, "");
   m.cd = c.NumberList(kCd, {}, F, coef, "");
   if (m.cl.empty() || m.cd.empty()) {
-    throw ConfigError(c.KeyMessage(m.cl.empty() ? kCl : kCd,
-                                   "missing; expected L+1 values (body, fins)"));
+    throw ConfigError(c.KeyMessage(
+        m.cl.empty() ? kCl : kCd, "missing; expected L+1 values (body, fins)"));
   }
-  m.cd_linear = c.NumberList(kCdLinear, std::vector<double>(F, 0.0), F, nonneg,
-                             "m/s");
+  m.cd_linear =
+      c.NumberList(kCdLinear, std::vector<double>(F, 0.0), F, nonneg, "m/s");
   m.c_gamma = c.NumberList(kCGamma, std::vector<double>(F, 1.0), F, nonneg, "");
   m.span = c.NumberList(kSpan, std::vector<double>(F, 1.0), F, pos, "m");
-  m.vortex_span =
-      c.NumberList(kVortexSpan, std::vector<double>(F, Range::kInf), F, pos,
-                   "m", /*allow_inf=*/true);
+  m.vortex_span = c.NumberList(kVortexSpan, std::vector<double>(F, Range::kInf),
+                               F, pos, "m", /*allow_inf=*/true);
   m.bd_body = c.Number(kBdBody, 0.0, nonneg, "N m s/rad");
   m.bd_peduncle = c.NumberList(kBdPeduncle, std::vector<double>(L, 0.0), L,
                                nonneg, "N m s/rad");
-  m.bd_fin = c.NumberList(kBdFin, std::vector<double>(L, 0.0), L, nonneg,
-                          "N m s/rad");
+  m.bd_fin =
+      c.NumberList(kBdFin, std::vector<double>(L, 0.0), L, nonneg, "N m s/rad");
   m.density = c.RequiredNumber(kDensity, pos, "kg/m^3");
   const auto v = c.NumberList(kVelocity, {0, 0, 0}, 3, Range::Any(), "m/s");
   m.velocity = Eigen::Vector3d(v[0], v[1], v[2]);
   if (v[2] != 0) {
-    throw ConfigError(c.KeyMessage(kVelocity, "the fish is planar: z must be 0"));
+    throw ConfigError(
+        c.KeyMessage(kVelocity, "the fish is planar: z must be 0"));
   }
   m.viscosity = c.Number(kViscosity, m.viscosity, pos, "m^2/s");
   m.added_mass = c.Bool(kAddedMass, true);
@@ -174,11 +176,11 @@ void Morphology::Check(const std::string& where) const {
 
 std::string Morphology::ToConfigString() const {
   std::ostringstream os;
-  os << kLinks << "=" << links << " " << kL0 << "=" << Num(l0) << " "
-     << kBetaB << "=" << Num(beta_b) << " " << kBeta << "=" << List(beta)
-     << " " << kBetaF << "=" << List(beta_f) << " " << kMassBody << "="
-     << Num(mass_body) << " " << kMassPeduncle << "=" << List(mass_peduncle)
-     << " " << kMassFin << "=" << List(mass_fin);
+  os << kLinks << "=" << links << " " << kL0 << "=" << Num(l0) << " " << kBetaB
+     << "=" << Num(beta_b) << " " << kBeta << "=" << List(beta) << " " << kBetaF
+     << "=" << List(beta_f) << " " << kMassBody << "=" << Num(mass_body) << " "
+     << kMassPeduncle << "=" << List(mass_peduncle) << " " << kMassFin << "="
+     << List(mass_fin);
   if (inertia_body) os << " " << kInertiaBody << "=" << Num(*inertia_body);
   if (inertia_peduncle) {
     os << " " << kInertiaPeduncle << "=" << List(*inertia_peduncle);
@@ -186,12 +188,12 @@ std::string Morphology::ToConfigString() const {
   if (inertia_fin) os << " " << kInertiaFin << "=" << List(*inertia_fin);
   os << " " << kCl << "=" << List(cl) << " " << kCd << "=" << List(cd) << " "
      << kCdLinear << "=" << List(cd_linear) << " " << kCGamma << "="
-     << List(c_gamma) << " " << kSpan << "=" << List(span) << " "
-     << kVortexSpan << "=" << List(vortex_span) << " " << kBdBody << "="
-     << Num(bd_body) << " " << kBdPeduncle << "=" << List(bd_peduncle) << " "
-     << kBdFin << "=" << List(bd_fin) << " " << kDensity << "="
-     << Num(density) << " " << kVelocity << "=" << Num(velocity[0]) << ","
-     << Num(velocity[1]) << "," << Num(velocity[2]);
+     << List(c_gamma) << " " << kSpan << "=" << List(span) << " " << kVortexSpan
+     << "=" << List(vortex_span) << " " << kBdBody << "=" << Num(bd_body) << " "
+     << kBdPeduncle << "=" << List(bd_peduncle) << " " << kBdFin << "="
+     << List(bd_fin) << " " << kDensity << "=" << Num(density) << " "
+     << kVelocity << "=" << Num(velocity[0]) << "," << Num(velocity[1]) << ","
+     << Num(velocity[2]);
   if (!std::isnan(viscosity)) os << " " << kViscosity << "=" << Num(viscosity);
   os << " " << kAddedMass << "=" << (added_mass ? "true" : "false") << " "
      << kDownwash << "=" << (downwash ? "true" : "false") << " "
@@ -335,8 +337,8 @@ Morphology LoadMorphologyFile(const std::string& path) {
     table = toml::parse_file(path);
   } catch (const toml::parse_error& e) {
     std::ostringstream os;
-    os << path << ":" << e.source().begin.line << ":"
-       << e.source().begin.column << ": " << e.description();
+    os << path << ":" << e.source().begin.line << ":" << e.source().begin.column
+       << ": " << e.description();
     throw ConfigError(os.str());
   }
   std::map<std::string, std::string> values;
@@ -347,8 +349,9 @@ Morphology LoadMorphologyFile(const std::string& path) {
       const auto name = node.value<std::string>();
       auto preset = name ? Preset(*name) : std::nullopt;
       if (!preset) {
-        throw ConfigError(path + ": key 'preset': expected one of text, "
-                                 "appendix, carangiform, anguilliform");
+        throw ConfigError(path +
+                          ": key 'preset': expected one of text, "
+                          "appendix, carangiform, anguilliform");
       }
       base = *preset;
       continue;

@@ -16,14 +16,14 @@ namespace finwing::fish {
 
 struct Morphology {
   // Keys (same names in the finwing:morphology text and in TOML files).
-  int links = 1;              // L >= 1
-  double l0 = 1.0;            // overall length [m]
-  double beta_b = 0.8;        // l_b / l0, (0, 1)
-  std::vector<double> beta;   // beta_i: (l_p,i + l_f,i) / l0; sum 1 - beta_b
+  int links = 1;               // L >= 1
+  double l0 = 1.0;             // overall length [m]
+  double beta_b = 0.8;         // l_b / l0, (0, 1)
+  std::vector<double> beta;    // beta_i: (l_p,i + l_f,i) / l0; sum 1 - beta_b
   std::vector<double> beta_f;  // beta_f,i: l_f,i / (l_p,i + l_f,i), (0, 1)
-  double mass_body = 5;                 // m_b [kg]
-  std::vector<double> mass_peduncle;    // m_p,i [kg]
-  std::vector<double> mass_fin;         // m_f,i [kg]
+  double mass_body = 5;        // m_b [kg]
+  std::vector<double> mass_peduncle;  // m_p,i [kg]
+  std::vector<double> mass_fin;       // m_f,i [kg]
   // Moments of inertia about each link's midpoint [kg m^2]; absent: uniform
   // slender rod m l^2 / 12 (Sec. 4.2.1).
   std::optional<double> inertia_body;
@@ -41,13 +41,13 @@ struct Morphology {
   std::vector<double> bd_peduncle;
   std::vector<double> bd_fin;
   // Fluid.
-  double density = 1000;                               // rho [kg/m^3]
-  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  // v_inf [m/s]
+  double density = 1000;                                        // rho [kg/m^3]
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();           // v_inf [m/s]
   double viscosity = std::numeric_limits<double>::quiet_NaN();  // [m^2/s]
   // Switches (App. D.1) and the choices of docs/physics.md.
   bool added_mass = true;
   bool downwash = true;
-  std::string downwash_form = "kutta";    // kutta | eq331
+  std::string downwash_form = "kutta";      // kutta | eq331
   std::string added_mass_form = "ellipse";  // ellipse | flat_plate
 
   // Derived.

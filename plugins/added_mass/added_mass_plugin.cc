@@ -27,8 +27,7 @@ void AddedMassPlugin::Link(PluginSet& plugins) {
     auto* foil = plugins.Find<FoilPlugin>(name);
     if (!foil) {
       throw ConfigError(where_ + ": key '" + kFoils + "': '" + name +
-                        "' is not a foil instance (finwing:foil:" + name +
-                        ")");
+                        "' is not a foil instance (finwing:foil:" + name + ")");
     }
     for (auto* f : foils_) {
       if (f == foil) {
@@ -100,7 +99,7 @@ void AddedMassPlugin::ApplyBiasForces(const mjModel* m, mjData* d) {
 void AddedMassPlugin::Describe(std::ostream& os) const {
   os << "  form = "
      << (form_ == laws::AddedMassForm::kFlatPlate ? "flat_plate"
-                                                   : "ellipse (3.9)")
+                                                  : "ellipse (3.9)")
      << "\n";
   for (size_t k = 0; k < foils_.size(); ++k) {
     os << "  " << names_[k] << ": m_A2 = " << added_[k].m2

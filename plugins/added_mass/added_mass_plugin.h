@@ -22,7 +22,8 @@ class AddedMassPlugin : public Plugin {
   // ellipse: (3.9) as printed (default); flat_plate: semi-chord l/2.
   static constexpr const char* kForm = "form";
 
-  void Init(const mjModel* m, Config& config, const PluginSet& plugins) override;
+  void Init(const mjModel* m, Config& config,
+            const PluginSet& plugins) override;
   void Link(PluginSet& plugins) override;
   unsigned Capabilities() const override { return kPassive | kMassMatrix; }
   int Stage() const override { return 2; }

@@ -1,6 +1,5 @@
 #include "plugins/damper/damper_plugin.h"
 
-
 namespace finwing {
 
 void DamperPlugin::Init(const mjModel* m, Config& config,

@@ -15,7 +15,8 @@ class DamperPlugin : public Plugin {
   static constexpr const char* kBody = "body";  // body name, required
   static constexpr const char* kBd = "bd";  // b_d [N m s/rad], [0, inf), req.
 
-  void Init(const mjModel* m, Config& config, const PluginSet& plugins) override;
+  void Init(const mjModel* m, Config& config,
+            const PluginSet& plugins) override;
   unsigned Capabilities() const override { return kPassive; }
   void Compute(const mjModel* m, mjData* d, Capability capability) override;
   void Describe(std::ostream& os) const override;

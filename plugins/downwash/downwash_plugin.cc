@@ -28,8 +28,7 @@ void DownwashPlugin::Link(PluginSet& plugins) {
     auto* foil = plugins.Find<FoilPlugin>(name);
     if (!foil) {
       throw ConfigError(where_ + ": key '" + kFoils + "': '" + name +
-                        "' is not a foil instance (finwing:foil:" + name +
-                        ")");
+                        "' is not a foil instance (finwing:foil:" + name + ")");
     }
     for (auto* f : foils_) {
       if (f == foil) {
@@ -67,7 +66,7 @@ void DownwashPlugin::Compute(const mjModel* m, mjData* d, Capability) {
 void DownwashPlugin::Describe(std::ostream& os) const {
   os << "  form        = "
      << (form_ == laws::DownwashForm::kEquation331 ? "eq331 (3.31)"
-                                                    : "kutta (3.19)+(3.20)")
+                                                   : "kutta (3.19)+(3.20)")
      << "\n";
   for (size_t i = 0; i < names_.size(); ++i) {
     os << "  foil " << i << " = " << names_[i] << ": c_gamma = " << c_gamma_[i]

@@ -29,7 +29,8 @@ class DownwashPlugin : public Plugin {
   // as strong). See docs/physics.md.
   static constexpr const char* kForm = "form";
 
-  void Init(const mjModel* m, Config& config, const PluginSet& plugins) override;
+  void Init(const mjModel* m, Config& config,
+            const PluginSet& plugins) override;
   void Link(PluginSet& plugins) override;
   unsigned Capabilities() const override { return kPassive; }
   int Stage() const override { return 0; }

@@ -59,8 +59,7 @@ void FoilPlugin::Init(const mjModel* m, Config& config,
   section_.cd_linear =
       config.Number(kCdLinear, 0.0, Range::NonNegative(), "m/s");
   bd_ = config.Number(kBd, 0.0, Range::NonNegative(), "N m s/rad");
-  config.Finish(
-      {kSite, kChord, kSpan, kLaw, kCl, kCd, kCd0, kCdLinear, kBd});
+  config.Finish({kSite, kChord, kSpan, kLaw, kCl, kCd, kCd0, kCdLinear, kBd});
 }
 
 void FoilPlugin::Reset(const mjModel* /*m*/, mjData* /*d*/) {
@@ -84,8 +83,7 @@ void FoilPlugin::UpdateKinematics(const mjModel* m, const mjData* d,
   kinematics_evaluation_ = evaluation;
   UpdateFrame(m, d);
   PointVelocity(m, d, body_, state_.p_qc, &state_.v_qc, &state_.omega);
-  state_.v_mid =
-      state_.v_qc + state_.omega.cross(state_.p_mid - state_.p_qc);
+  state_.v_mid = state_.v_qc + state_.omega.cross(state_.p_mid - state_.p_qc);
   // No downwash until the downwash plugin (stage 0) sets it.
   SetDownwash(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
 }
@@ -94,8 +92,8 @@ void FoilPlugin::SetDownwash(const Eigen::Vector3d& w_qc,
                              const Eigen::Vector3d& w_mid) {
   state_.downwash_qc = w_qc;
   state_.downwash_mid = w_mid;
-  state_.flow_qc = v_inf_ + w_qc;    // (3.27)
-  state_.flow_mid = v_inf_ + w_mid;  // (3.12)
+  state_.flow_qc = v_inf_ + w_qc;               // (3.27)
+  state_.flow_mid = v_inf_ + w_mid;             // (3.12)
   state_.v_rel = state_.flow_qc - state_.v_qc;  // (3.24), (3.28)
 }
 

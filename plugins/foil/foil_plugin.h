@@ -58,7 +58,8 @@ class FoilPlugin : public Plugin {
     Eigen::Vector3d damping_moment = Eigen::Vector3d::Zero();  // [N m]
   };
 
-  void Init(const mjModel* m, Config& config, const PluginSet& plugins) override;
+  void Init(const mjModel* m, Config& config,
+            const PluginSet& plugins) override;
   unsigned Capabilities() const override { return kPassive; }
   int Stage() const override { return 1; }
   void Reset(const mjModel* m, mjData* d) override;

@@ -25,9 +25,9 @@ std::vector<double> PerCoordinate(Config& config, const GaitLayout& layout,
                                   Range si_range) {
   const size_t n = layout.angular.size();
   if (config.Has(deg_key) && config.Has(si_key)) {
-    throw ConfigError(config.KeyMessage(
-        si_key, std::string("give either '") + deg_key + "' or '" + si_key +
-                    "', not both"));
+    throw ConfigError(config.KeyMessage(si_key, std::string("give either '") +
+                                                    deg_key + "' or '" +
+                                                    si_key + "', not both"));
   }
   if (config.Has(si_key)) {
     return config.NumberList(si_key, {}, n, si_range, "SI (m or rad)");
@@ -96,16 +96,17 @@ Gait ParseGait(Config& config, const GaitLayout& layout) {
         throw ConfigError(config.KeyMessage(
             kWaveDeg, "conflicts with a phase for every link in phase_deg"));
       }
-      for (size_t k = 0; k < n; ++k) g.phase[k] = phase[phase.size() == 1 ? 0 : k];
+      for (size_t k = 0; k < n; ++k)
+        g.phase[k] = phase[phase.size() == 1 ? 0 : k];
     } else {
       throw ConfigError(config.KeyMessage(
-          kPhaseDeg,
-          layout.pairs
-              ? "expected 1, " + std::to_string(pairs) + " (per fin) or " +
-                    std::to_string(n) + " (per link) values, got " +
-                    std::to_string(phase.size())
-              : "expected 1 or " + std::to_string(n) + " values, got " +
-                    std::to_string(phase.size())));
+          kPhaseDeg, layout.pairs
+                         ? "expected 1, " + std::to_string(pairs) +
+                               " (per fin) or " + std::to_string(n) +
+                               " (per link) values, got " +
+                               std::to_string(phase.size())
+                         : "expected 1 or " + std::to_string(n) +
+                               " values, got " + std::to_string(phase.size())));
     }
   } else if (layout.pairs) {
     for (size_t i = 0; i < pairs; ++i) {
@@ -132,9 +133,9 @@ Gait ParseGait(Config& config, const GaitLayout& layout) {
           kFourierCos, "the Fourier coefficients are all zero"));
     }
   } else if (config.Has(kFourierCos) || config.Has(kFourierSin)) {
-    throw ConfigError(config.KeyMessage(
-        config.Has(kFourierCos) ? kFourierCos : kFourierSin,
-        "applies only with shape=fourier"));
+    throw ConfigError(
+        config.KeyMessage(config.Has(kFourierCos) ? kFourierCos : kFourierSin,
+                          "applies only with shape=fourier"));
   }
   return g;
 }
@@ -169,8 +170,7 @@ std::vector<std::unique_ptr<Waveform>> Gait::Waveforms() const {
           a[h] = scale * (ca * std::cos(shift) + sb * std::sin(shift));
           b[h] = scale * (sb * std::cos(shift) - ca * std::sin(shift));
         }
-        out.push_back(
-            std::make_unique<FourierWaveform>(mean[k], omega, a, b));
+        out.push_back(std::make_unique<FourierWaveform>(mean[k], omega, a, b));
         break;
       }
     }

@@ -13,7 +13,7 @@
 namespace finwing::gait {
 
 // Gait keys. Angles in degrees and rates in hertz at this edge only.
-inline constexpr const char* kShape = "shape";  // sine | square | fourier
+inline constexpr const char* kShape = "shape";       // sine | square | fourier
 inline constexpr const char* kOmegaHz = "omega_hz";  // Omega / 2 pi [Hz]
 inline constexpr const char* kOmegaRad = "omega_rad_s";  // Omega [rad/s]
 // Stroke amplitude phi_0 / Omega per coordinate (half peak-to-peak), [0, 180]
@@ -47,10 +47,10 @@ struct GaitLayout {
 struct Gait {
   enum class Shape { kSine, kSquare, kFourier };
   Shape shape = Shape::kSine;
-  double omega = 0;                // [rad/s]
-  std::vector<double> amplitude;   // SI per coordinate
-  std::vector<double> phase;       // [rad] per coordinate
-  std::vector<double> mean;        // SI per coordinate
+  double omega = 0;                 // [rad/s]
+  std::vector<double> amplitude;    // SI per coordinate
+  std::vector<double> phase;        // [rad] per coordinate
+  std::vector<double> mean;         // SI per coordinate
   std::vector<double> fourier_cos;  // harmonic shape, before scaling
   std::vector<double> fourier_sin;
 

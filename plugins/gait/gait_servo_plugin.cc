@@ -32,16 +32,20 @@ void GaitServoPlugin::Init(const mjModel* m, Config& config,
     }
     int actuator = -1;
     for (int a = 0; a < m->nu; ++a) {
-      if (m->actuator_trntype[a] == mjTRN_JOINT && m->actuator_trnid[2 * a] == j &&
+      if (m->actuator_trntype[a] == mjTRN_JOINT &&
+          m->actuator_trnid[2 * a] == j &&
           m->actuator_gaintype[a] == mjGAIN_FIXED &&
-          m->actuator_biastype[a] == mjBIAS_NONE && m->actuator_dyntype[a] == mjDYN_NONE) {
+          m->actuator_biastype[a] == mjBIAS_NONE &&
+          m->actuator_dyntype[a] == mjDYN_NONE) {
         actuator = a;
       }
     }
     if (actuator < 0) {
-      throw ConfigError(config.KeyMessage(
-          kJoints, "joint '" + name + "' has no motor actuator; add <motor "
-                   "joint=\"" + name + "\"/> to <actuator>"));
+      throw ConfigError(
+          config.KeyMessage(kJoints, "joint '" + name +
+                                         "' has no motor actuator; add <motor "
+                                         "joint=\"" +
+                                         name + "\"/> to <actuator>"));
     }
     if (m->actuator_ctrllimited[actuator]) {
       throw ConfigError(config.KeyMessage(
@@ -59,9 +63,9 @@ void GaitServoPlugin::Init(const mjModel* m, Config& config,
   if (body_relative_) {
     for (size_t k = 0; k < joints_.size(); ++k) {
       if (!layout_.angular[k]) {
-        throw ConfigError(config.KeyMessage(
-            kMapping, "body_relative needs hinges; '" + joint_names_[k] +
-                          "' is a slide"));
+        throw ConfigError(
+            config.KeyMessage(kMapping, "body_relative needs hinges; '" +
+                                            joint_names_[k] + "' is a slide"));
       }
       if (k > 0) {
         const int body = m->jnt_bodyid[joints_[k]];
@@ -169,7 +173,8 @@ void GaitServoPlugin::Compute(const mjModel* m, mjData* d, Capability) {
     rhs_[k] = a_cmd - x_[dofs_[k]];
   }
   torques_ = minv_pp_.ldlt().solve(rhs_);
-  for (size_t k = 0; k < n; ++k) d->ctrl[actuators_[k]] = torques_[k] / gear_[k];
+  for (size_t k = 0; k < n; ++k)
+    d->ctrl[actuators_[k]] = torques_[k] / gear_[k];
 }
 
 void GaitServoPlugin::Describe(std::ostream& os) const {

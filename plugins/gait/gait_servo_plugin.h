@@ -41,7 +41,8 @@ class GaitServoPlugin : public Plugin {
   static constexpr const char* kCorrectionRate = "correction_rate";
   // The gait keys of plugins/gait/gait.h follow in the same text.
 
-  void Init(const mjModel* m, Config& config, const PluginSet& plugins) override;
+  void Init(const mjModel* m, Config& config,
+            const PluginSet& plugins) override;
   unsigned Capabilities() const override { return kControl; }
   void Compute(const mjModel* m, mjData* d, Capability capability) override;
   void Describe(std::ostream& os) const override;

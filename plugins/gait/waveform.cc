@@ -89,7 +89,9 @@ std::unique_ptr<Waveform> SquareWaveform::Clone() const {
 FourierWaveform::FourierWaveform(double mean, double omega,
                                  std::vector<double> cos_coef,
                                  std::vector<double> sin_coef)
-    : mean_(mean), omega_(omega), a_(std::move(cos_coef)),
+    : mean_(mean),
+      omega_(omega),
+      a_(std::move(cos_coef)),
       b_(std::move(sin_coef)) {
   const size_t l = std::max(a_.size(), b_.size());
   a_.resize(l, 0.0);

@@ -103,8 +103,8 @@ double Config::Number(const std::string& key, double fallback, Range range,
 double Config::RequiredNumber(const std::string& key, Range range,
                               const std::string& unit, bool allow_inf) {
   if (!Has(key)) {
-    throw ConfigError(KeyMessage(key, "missing; expected a number in " +
-                                          range.ToString() + " " + unit));
+    throw ConfigError(KeyMessage(
+        key, "missing; expected a number in " + range.ToString() + " " + unit));
   }
   return Number(key, 0.0, range, unit, allow_inf);
 }
@@ -130,9 +130,9 @@ std::vector<double> Config::NumberList(const std::string& key,
   if (out.empty()) throw ConfigError(KeyMessage(key, expect + ", got none"));
   if (count > 0 && out.size() == 1) out.assign(count, out[0]);
   if (count > 0 && out.size() != count) {
-    throw ConfigError(KeyMessage(
-        key, "expected 1 or " + std::to_string(count) + " values, got " +
-                 std::to_string(out.size())));
+    throw ConfigError(KeyMessage(key, "expected 1 or " + std::to_string(count) +
+                                          " values, got " +
+                                          std::to_string(out.size())));
   }
   return out;
 }
@@ -174,8 +174,8 @@ std::string Config::Choice(const std::string& key, const std::string& fallback,
 }
 
 bool Config::Bool(const std::string& key, bool fallback) {
-  const std::string v = Choice(key, fallback ? "true" : "false",
-                               {"true", "false", "1", "0"});
+  const std::string v =
+      Choice(key, fallback ? "true" : "false", {"true", "false", "1", "0"});
   return v == "true" || v == "1";
 }
 

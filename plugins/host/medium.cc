@@ -10,8 +10,8 @@ Medium Medium::FromConfig(Config& config) {
   const auto v =
       config.NumberList(kVelocity, {0.0, 0.0, 0.0}, 3, Range::Any(), "m/s");
   m.velocity = Eigen::Vector3d(v[0], v[1], v[2]);
-  m.viscosity = config.Number(kViscosity, m.viscosity, Range::Positive(),
-                              "m^2/s");
+  m.viscosity =
+      config.Number(kViscosity, m.viscosity, Range::Positive(), "m^2/s");
   m.allow_mujoco_fluid = config.Bool(kAllowMujocoFluid, false);
   config.Finish({kDensity, kVelocity, kViscosity, kAllowMujocoFluid});
   return m;

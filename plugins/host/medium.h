@@ -18,7 +18,7 @@ struct Medium {
   // (option density/viscosity > 0); both forces are then applied.
   static constexpr const char* kAllowMujocoFluid = "allow_mujoco_fluid";
 
-  double density = 0;                                 // required
+  double density = 0;                                  // required
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  // default still fluid
   // Kinematic viscosity, only used for Reynolds numbers; NaN when not given.
   double viscosity = std::numeric_limits<double>::quiet_NaN();

@@ -47,8 +47,7 @@ std::unique_ptr<PluginSet> PluginSet::FromModel(const mjModel* m,
     const std::string where = TextElement(source, name);
     const std::string rest = name.substr(prefix_len);
     const auto colon = rest.find(':');
-    if (colon == std::string::npos || colon == 0 ||
-        colon + 1 == rest.size()) {
+    if (colon == std::string::npos || colon == 0 || colon + 1 == rest.size()) {
       throw ConfigError(where +
                         ": expected the name finwing:CLASS:INSTANCE or "
                         "finwing:medium");
@@ -74,8 +73,9 @@ std::unique_ptr<PluginSet> PluginSet::FromModel(const mjModel* m,
     set->instances_.back()->Init(m, config, *set);
   }
   if (!set->instances_.empty() && !set->medium_) {
-    throw ConfigError(source + ": the model has finwing plugins but no <text "
-                               "name=\"finwing:medium\" data=\"density=...\"/>");
+    throw ConfigError(source +
+                      ": the model has finwing plugins but no <text "
+                      "name=\"finwing:medium\" data=\"density=...\"/>");
   }
   if (set->medium_ && !set->medium_->allow_mujoco_fluid &&
       (m->opt.density > 0 || m->opt.viscosity > 0)) {

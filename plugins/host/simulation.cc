@@ -51,8 +51,9 @@ std::string DofName(const mjModel* m, int dof) {
 std::unique_ptr<Simulation> Simulation::Load(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
-    throw ConfigError(path + ": cannot read the file (it does not exist or "
-                             "is not a regular file)");
+    throw ConfigError(path +
+                      ": cannot read the file (it does not exist or "
+                      "is not a regular file)");
   }
   return std::make_unique<Simulation>(LoadModel(path, nullptr, path), path);
 }
@@ -264,8 +265,8 @@ void Simulation::CheckFinite(const char* stage) const {
   }
   if (!what) return;
   std::ostringstream os;
-  os << source() << ": t = " << d_->time << " s (" << stage << "): the "
-     << what << " of ";
+  os << source() << ": t = " << d_->time << " s (" << stage << "): the " << what
+     << " of ";
   if (index >= 0) {
     os << "joint '" << DofName(m_, index) << "'";
   } else {

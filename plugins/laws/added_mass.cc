@@ -22,8 +22,8 @@ double FluidKineticEnergy(const AddedMass& am, const Vec3& b2, const Vec3& e3,
 }
 
 Wrench AddedMassBiasWrench(const AddedMass& am, const Vec3& b2, const Vec3& e3,
-                           const Vec3& u, const Vec3& omega,
-                           const Vec3& a_bias, const Vec3& alpha_bias) {
+                           const Vec3& u, const Vec3& omega, const Vec3& a_bias,
+                           const Vec3& alpha_bias) {
   const Vec3 b2_dot = omega.cross(b2);
   const Vec3 e3_dot = omega.cross(e3);
   const double un = b2.dot(u);

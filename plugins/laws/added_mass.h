@@ -44,8 +44,8 @@ struct Wrench {
 // acceleration-dependent part -A (a - a_bias) is the mass matrix term.
 // The moment is about the midpoint.
 Wrench AddedMassBiasWrench(const AddedMass& am, const Vec3& b2, const Vec3& e3,
-                           const Vec3& u, const Vec3& omega,
-                           const Vec3& a_bias, const Vec3& alpha_bias);
+                           const Vec3& u, const Vec3& omega, const Vec3& a_bias,
+                           const Vec3& alpha_bias);
 
 // Fossen's planar form in body axes (surge, sway, yaw) for cross-checks:
 // tau_A = -M_A nu_r_dot - C_A(nu_r) nu_r with M_A = diag(0, m2, m3).

@@ -88,8 +88,8 @@ FoilForces ComputeFoilForces(const FoilSection& section, const Vec3& v_rel,
   return out;
 }
 
-Vec3 Circulation(const FoilSection& section, const Vec3& v_rel,
-                 const Vec3& b1, const Vec3& e3) {
+Vec3 Circulation(const FoilSection& section, const Vec3& v_rel, const Vec3& b1,
+                 const Vec3& e3) {
   const Vec3 v = InPlane(v_rel, e3);
   const double speed = v.norm();
   if (speed == 0.0) return Vec3::Zero();

@@ -17,9 +17,9 @@ enum class ForceLaw {
 
 // Section parameters. Forces are per unit span times `span`.
 struct FoilSection {
-  double rho = 0;        // fluid density [kg/m^3]
-  double chord = 0;      // l [m]
-  double span = 1;       // b [m]; 1 m gives the per-unit-depth model
+  double rho = 0;    // fluid density [kg/m^3]
+  double chord = 0;  // l [m]
+  double span = 1;   // b [m]; 1 m gives the per-unit-depth model
   ForceLaw law = ForceLaw::kAllen;
   double cl = 0;         // C_L (Allen) or C_La (flat plate) [-]
   double cd = 0;         // C_D (Allen, flat plate sin^2 term) [-]
@@ -74,7 +74,7 @@ FoilForces ComputeFoilForces(const FoilSection& section, const Vec3& v_rel,
 // Bound circulation vector of the section (3.19) generalised to any law:
 // Gamma = (l / 2) c_l(alpha) |v_rel| e3, which for kAllen equals
 // (l / 2) C_L (v_rel x b1). Per (3.17) it is lift / (rho |v_rel|).
-Vec3 Circulation(const FoilSection& section, const Vec3& v_rel,
-                 const Vec3& b1, const Vec3& e3);
+Vec3 Circulation(const FoilSection& section, const Vec3& v_rel, const Vec3& b1,
+                 const Vec3& e3);
 
 }  // namespace finwing::laws
