@@ -1,15 +1,17 @@
 // finwing bench: step time with the plugins over the step time of the same
-// tree in stock MuJoCo (mj_step, no plugins), measured side by side.
+// tree in stock MuJoCo (mj_step, no plugins), measured side by side in one
+// run, interleaved, medians of several blocks.
 #include <algorithm>
 #include <chrono>
 #include <functional>
 #include <iomanip>
 #include <iostream>
-#include <map>
 #include <memory>
 
 #include "plugins/host/simulation.h"
 #include "runner/commands.h"
+#include "runner/gait_run.h"
+#include "runner/io.h"
 #include "runner/paths.h"
 
 namespace finwing::cli {
@@ -19,21 +21,31 @@ struct BenchCase {
   std::string name;
   std::string model;
   std::string what;
+  bool strip_servo = false;  // drop the gait servo (hydrodynamics only)
+  bool full_run = false;     // time `finwing run` (30 s) instead of steps
 };
 
 const std::vector<BenchCase>& Cases() {
   static const std::vector<BenchCase> cases = {
       {"three-foils", "bench_three_foils.xml",
-       "3-link flag of 3 foils in a stream, RK4 (issue target <= 1.5)"},
+       "3 foils on a 3-link flag, RK4 (issue 2 target <= 1.5)"},
+      {"tuna-hydro", "tuna.xml",
+       "tuna chain: foils, downwash, added mass, RK4 (issue 3 target <= 2.5)",
+       true},
+      {"tuna-servo", "tuna.xml",
+       "tuna chain with the gait servo as well, RK4"},
+      {"tuna-run", "tuna.xml",
+       "finwing run, default 30 s, against 30 s of bare mj_step", false,
+       true},
   };
   return cases;
 }
 
-double SecondsPerStep(const std::function<void()>& step, int steps) {
+double Seconds(const std::function<void()>& work) {
   const auto t0 = std::chrono::steady_clock::now();
-  for (int i = 0; i < steps; ++i) step();
-  const auto t1 = std::chrono::steady_clock::now();
-  return std::chrono::duration<double>(t1 - t0).count() / steps;
+  work();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
+      .count();
 }
 
 double Median(std::vector<double> v) {
@@ -41,36 +53,68 @@ double Median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
+std::string WithoutServo(std::string xml) {
+  const auto start = xml.find("<text name=\"finwing:gait_servo:");
+  if (start == std::string::npos) return xml;
+  const auto end = xml.find("/>", start) + 2;
+  return xml.erase(start, end - start);
+}
+
 struct Result {
-  double bare_us;
-  double plugin_us;
+  double bare;    // seconds per step (or per run)
+  double plugin;
   double ratio;
+  long steps;
 };
 
 Result RunCase(const BenchCase& c, int steps, int repeats) {
   const std::string path = BundledModel(c.model);
-  auto sim = Simulation::Load(path);
-  char error[1000];
-  mjModel* bare_m = mj_loadXML(path.c_str(), nullptr, error, sizeof(error));
-  if (!bare_m) throw ConfigError(path + ": " + error);
+  std::string xml = ReadFile(path);
+  if (c.strip_servo) xml = WithoutServo(xml);
+  auto sim = Simulation::FromXml(xml, path);
+  mjModel* bare_m = mj_copyModel(nullptr, sim->model());
   mjData* bare_d = mj_makeData(bare_m);
-  auto plugin_step = [&] { sim->Step(); };
-  auto bare_step = [&] { mj_step(bare_m, bare_d); };
-  SecondsPerStep(plugin_step, steps / 10 + 1);
-  SecondsPerStep(bare_step, steps / 10 + 1);
+  const double dt = bare_m->opt.timestep;
+  std::function<void()> plugin_work, bare_work;
+  long n = steps;
+  if (c.full_run) {
+    n = std::lround(30.0 / dt);
+    plugin_work = [&] {
+      RunSettings s;
+      s.record = false;
+      GaitRun run(*sim, s);
+      run.Run();
+    };
+    bare_work = [&] {
+      mj_resetData(bare_m, bare_d);
+      bare_d->qvel[0] = 0.3;
+      for (long i = 0; i < n; ++i) mj_step(bare_m, bare_d);
+    };
+  } else {
+    plugin_work = [&] {
+      sim->Reset();
+      sim->data()->qvel[0] = 0.3;
+      for (long i = 0; i < n; ++i) sim->Step();
+    };
+    bare_work = [&] {
+      mj_resetData(bare_m, bare_d);
+      bare_d->qvel[0] = 0.3;
+      for (long i = 0; i < n; ++i) mj_step(bare_m, bare_d);
+    };
+  }
+  Seconds(plugin_work);  // warm-up
+  Seconds(bare_work);
   std::vector<double> bare, plugin, ratio;
   for (int r = 0; r < repeats; ++r) {
-    sim->Reset();
-    mj_resetData(bare_m, bare_d);
-    const double b = SecondsPerStep(bare_step, steps);
-    const double p = SecondsPerStep(plugin_step, steps);
+    const double b = Seconds(bare_work);
+    const double p = Seconds(plugin_work);
     bare.push_back(b);
     plugin.push_back(p);
     ratio.push_back(p / b);
   }
   mj_deleteData(bare_d);
   mj_deleteModel(bare_m);
-  return {Median(bare) * 1e6, Median(plugin) * 1e6, Median(ratio)};
+  return {Median(bare), Median(plugin), Median(ratio), n};
 }
 
 }  // namespace
@@ -87,26 +131,51 @@ void AddBenchCommand(CLI::App& app) {
   auto opt = std::make_shared<Options>();
   std::string names;
   for (const auto& c : Cases()) names += (names.empty() ? "" : ", ") + c.name;
-  cmd->add_option("--case", opt->cases, "Cases to run (default all): " + names);
+  cmd->add_option("--case", opt->cases,
+                  "Cases to run (default all): " + names);
   cmd->add_option("--steps", opt->steps, "Steps per timed block")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--repeats", opt->repeats, "Timed blocks per case (median)")
       ->check(CLI::PositiveNumber);
   cmd->callback([opt] {
-    std::cout << std::left << std::setw(14) << "case" << std::right
-              << std::setw(12) << "bare us" << std::setw(12) << "finwing us"
-              << std::setw(9) << "ratio"
+    for (const auto& name : opt->cases) {
+      bool known = false;
+      for (const auto& c : Cases()) known = known || c.name == name;
+      if (!known) {
+        throw ConfigError("--case: unknown case '" + name + "' (known: " +
+                          [] {
+                            std::string s;
+                            for (const auto& c : Cases()) {
+                              s += (s.empty() ? "" : ", ") + c.name;
+                            }
+                            return s;
+                          }() +
+                          ")");
+      }
+    }
+    std::cout << std::left << std::setw(12) << "case" << std::right
+              << std::setw(13) << "bare" << std::setw(13) << "finwing"
+              << std::setw(8) << "ratio"
               << "  what\n";
     for (const auto& c : Cases()) {
-      if (!opt->cases.empty() && std::find(opt->cases.begin(), opt->cases.end(),
-                                           c.name) == opt->cases.end()) {
+      if (!opt->cases.empty() &&
+          std::find(opt->cases.begin(), opt->cases.end(), c.name) ==
+              opt->cases.end()) {
         continue;
       }
       const Result r = RunCase(c, opt->steps, opt->repeats);
-      std::cout << std::left << std::setw(14) << c.name << std::right
-                << std::fixed << std::setprecision(3) << std::setw(12)
-                << r.bare_us << std::setw(12) << r.plugin_us << std::setw(9)
-                << r.ratio << "  " << c.what << "\n";
+      std::cout << std::left << std::setw(12) << c.name << std::right
+                << std::fixed << std::setprecision(3);
+      if (c.full_run) {
+        std::cout << std::setw(11) << r.bare << " s" << std::setw(11)
+                  << r.plugin << " s" << std::setw(8) << r.ratio << "  "
+                  << c.what << "; " << std::setprecision(0) << r.steps / r.plugin
+                  << " steps/s vs " << r.steps / r.bare << " bare\n";
+      } else {
+        std::cout << std::setw(10) << r.bare / r.steps * 1e6 << " us"
+                  << std::setw(10) << r.plugin / r.steps * 1e6 << " us"
+                  << std::setw(8) << r.ratio << "  " << c.what << "\n";
+      }
     }
   });
 }
