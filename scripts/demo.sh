@@ -1,9 +1,26 @@
 #!/usr/bin/env bash
-# The main job on the bundled default model; outputs go to demo_out/.
+# The main job on the bundled default model (the tuna, text set): its
+# default gait, the Table 3.2 foil, and the benchmark. Outputs in demo_out/.
 set -euo pipefail
 BUILD=${1:-build}
 FINWING="$BUILD/bin/finwing"
 OUT=${FINWING_DEMO_OUT:-demo_out}
 mkdir -p "$OUT"
-"$FINWING" validate models/bench_three_foils.xml
+
+echo "== The tuna (models/tuna.xml) at 15 Hz, 30 deg, psi_f = 90 deg =="
+"$FINWING" run models/tuna.xml --gait omega_hz=15 amp_deg=30 phase_deg=90 \
+  --out "$OUT/tuna"
+/usr/bin/python3 - "$OUT/tuna/summary.json" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+print(f"  gait: {s['gait']}")
+print(f"  mean speed: {s['mean_speed_bl']:.3f} body lengths per second "
+      f"({s['mean_speed']:.3f} m/s), Strouhal {s['strouhal']:.3f}")
+PY
+
+echo "== The heaving and pitching foil of Table 3.2 (Fig. 3.10) =="
+"$FINWING" phase-sweep models/foil_heave_pitch.xml --phase-deg -180:180:13 \
+  --out "$OUT/foil_phase_sweep" | tail -n 3
+
+echo "== Plugin cost against bare MuJoCo (same tree, same run) =="
 "$FINWING" bench --repeats 3 --steps 5000
