@@ -40,3 +40,9 @@ target_include_directories(host_callback_test PRIVATE ${PROJECT_SOURCE_DIR})
 set_target_properties(host_callback_test PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 gtest_discover_tests(host_callback_test DISCOVERY_TIMEOUT 60)
+
+add_test(NAME InstallAndFindPackage
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR}
+          ${PROJECT_SOURCE_DIR})
+add_test(NAME BundledModelsLoadInStockMujoco
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stock_mujoco_test.sh ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# cmake --install into a temporary prefix, then build and run a program that
+# uses find_package(finwing).
+set -euo pipefail
+BUILD=$1
+SOURCE=$2
+TMP=$(mktemp -d)
+trap 'rm -rf "$TMP"' EXIT
+cmake --install "$BUILD" --prefix "$TMP/prefix" >/dev/null
+cmake -S "$SOURCE/tests/install_consumer" -B "$TMP/consumer" \
+  -DCMAKE_PREFIX_PATH="$TMP/prefix" -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build "$TMP/consumer" >/dev/null
+LD_LIBRARY_PATH="$TMP/prefix/lib:${LD_LIBRARY_PATH:-}" \
+  "$TMP/consumer/consumer" "$TMP/prefix/share/finwing/models/bench_three_foils.xml"
+test -x "$TMP/prefix/bin/finwing"
