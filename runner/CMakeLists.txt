@@ -32,6 +32,9 @@ target_link_libraries(finwing_runner
   PUBLIC finwing finwing_models CLI11::CLI11 nlohmann_json::nlohmann_json
   PRIVATE finwing_flags OpenSSL::Crypto)
 
+add_subdirectory(sweep)
+
 add_executable(finwing_cli main.cc)
 set_target_properties(finwing_cli PROPERTIES OUTPUT_NAME finwing)
-target_link_libraries(finwing_cli PRIVATE finwing_runner finwing_flags)
+target_link_libraries(finwing_cli PRIVATE finwing_runner finwing_sweep
+  finwing_flags)

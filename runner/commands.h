@@ -9,5 +9,7 @@ void AddValidateCommand(CLI::App& app);
 void AddBenchCommand(CLI::App& app);
 void AddModelCommand(CLI::App& app);
 void AddRunCommand(CLI::App& app);
+void AddSweepCommand(CLI::App& app);
+void AddMergeCommand(CLI::App& app);
 
 }  // namespace finwing::cli

@@ -227,11 +227,20 @@ void GaitRun::Observe() {
     next_sample_ += sample_interval_;
   }
   last_time_ = t;
+  const double dt = sim_.timestep();
+  if (settings_.steady_state && summary_.fish) {
+    // Rectangle rule over [t, t + dt) for the period holding t.
+    period_speed_ += dt * std::hypot(d->qvel[x_dof_], d->qvel[y_dof_]);
+    period_turn_ += dt * d->qvel[theta_dof_];
+    double power = 0;
+    for (int dof : servo_->dofs()) power += d->qfrc_actuator[dof] * d->qvel[dof];
+    period_power_ += dt * power;
+    period_time_ += dt;
+  }
   if (t + 1e-12 < settings_.average_from || t >= settings_.duration - 1e-12) {
     return;
   }
   // Rectangle rule over [t, t + dt) inside the window.
-  const double dt = sim_.timestep();
   if (summary_.fish) {
     if (!window_started_) {
       window_started_ = true;
@@ -251,6 +260,46 @@ void GaitRun::Observe() {
   window_time_ += dt;
 }
 
+int GaitRun::ClosePeriod() {
+  const mjModel* m = sim_.model();
+  const mjData* d = sim_.data();
+  PeriodMean p;
+  p.t_end = d->time;
+  p.speed = period_speed_ / period_time_;
+  p.turn_rate = period_turn_ / period_time_;
+  p.power = period_power_ / period_time_;
+  p.nose = Eigen::Vector2d(d->qpos[m->jnt_qposadr[m->dof_jntid[x_dof_]]],
+                           d->qpos[m->jnt_qposadr[m->dof_jntid[y_dof_]]]);
+  period_means_.push_back(p);
+  period_speed_ = period_turn_ = period_power_ = period_time_ = 0;
+  return settings_.steady_state(period_means_);
+}
+
+void GaitRun::AverageLastPeriods(int k) {
+  const mjModel* m = sim_.model();
+  const int n = static_cast<int>(period_means_.size());
+  k = std::clamp(k, 1, n);
+  double speed = 0, turn = 0, power = 0;
+  for (int i = n - k; i < n; ++i) {
+    speed += period_means_[i].speed;
+    turn += period_means_[i].turn_rate;
+    power += period_means_[i].power;
+  }
+  RunSummary& s = summary_;
+  s.steady_stop = true;
+  s.mean_speed = speed / k;
+  s.turn_rate = turn / k;
+  s.mean_power = power / k;
+  const PeriodMean& last = period_means_.back();
+  const Eigen::Vector2d start_nose =
+      n > k ? period_means_[n - k - 1].nose
+            : Eigen::Vector2d(m->qpos0[m->jnt_qposadr[m->dof_jntid[x_dof_]]],
+                              m->qpos0[m->jnt_qposadr[m->dof_jntid[y_dof_]]]);
+  s.average_start = n > k ? period_means_[n - k - 1].t_end : 0.0;
+  s.progress_speed =
+      (last.nose - start_nose).norm() / (last.t_end - s.average_start);
+}
+
 RunSummary GaitRun::Run(ProgressBar* progress) {
   const auto wall0 = std::chrono::steady_clock::now();
   mjData* d = sim_.data();
@@ -266,10 +315,21 @@ RunSummary GaitRun::Run(ProgressBar* progress) {
   last_force_.assign(foils.size(), Eigen::Vector3d::Zero());
   sim_.set_step_observer([this] { Observe(); });
   const double dt = sim_.timestep();
-  const long steps = std::lround(settings_.duration / dt);
-  for (long i = 0; i < steps; ++i) {
+  const long max_steps = std::lround(settings_.duration / dt);
+  const bool hooked = settings_.steady_state && summary_.fish;
+  const double period = servo_ ? servo_->gait().period() : settings_.duration;
+  period_means_.clear();
+  period_speed_ = period_turn_ = period_power_ = period_time_ = 0;
+  int stop_periods = 0;
+  long steps = 0;
+  while (steps < max_steps && stop_periods == 0) {
     sim_.Step();
-    if (progress && (i & 255) == 0) progress->Update(d->time);
+    ++steps;
+    if (progress && (steps & 255) == 0) progress->Update(d->time);
+    if (hooked &&
+        d->time >= (period_means_.size() + 1) * period - 1e-9 * dt) {
+      stop_periods = ClosePeriod();
+    }
   }
   sim_.set_step_observer(nullptr);
   sim_.Forward();
@@ -282,18 +342,23 @@ RunSummary GaitRun::Run(ProgressBar* progress) {
     s.omega_hz = servo_->gait().omega_hz();
     s.period = servo_->gait().period();
     s.cost_energy = CostEnergy(*servo_);
-    s.mean_power = power_integral_ / window_time_;
+    if (!s.steady_stop) s.mean_power = power_integral_ / window_time_;
   }
+  if (stop_periods > 0) AverageLastPeriods(stop_periods);
   if (s.fish) {
     const fish::Morphology& morph = *morphology_;
     s.body_length = morph.l0;
     s.total_mass = morph.total_mass();
-    s.mean_speed = speed_integral_ / window_time_;
+    if (!s.steady_stop) {
+      s.mean_speed = speed_integral_ / window_time_;
+      s.turn_rate = turn_integral_ / window_time_;
+      const Eigen::Vector2d nose(
+          d->qpos[m->jnt_qposadr[m->dof_jntid[x_dof_]]],
+          d->qpos[m->jnt_qposadr[m->dof_jntid[y_dof_]]]);
+      s.progress_speed = (nose - window_start_nose_).norm() / window_time_;
+      s.average_start = settings_.average_from;
+    }
     s.mean_speed_bl = s.mean_speed / morph.l0;
-    s.turn_rate = turn_integral_ / window_time_;
-    const Eigen::Vector2d nose(d->qpos[m->jnt_qposadr[m->dof_jntid[x_dof_]]],
-                               d->qpos[m->jnt_qposadr[m->dof_jntid[y_dof_]]]);
-    s.progress_speed = (nose - window_start_nose_).norm() / window_time_;
     s.stroke_length = StrokeLength(*servo_, morph);
     s.strouhal = s.omega_hz * s.stroke_length / s.mean_speed;
     s.cost_of_transport = s.mean_power / (s.total_mass * s.mean_speed);

@@ -22,6 +22,22 @@ class ProgressBar;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
+// The means over one full gait period [kT, (k+1)T], for the steady-state
+// hook (rectangle rule; exact period ends when the time step divides T).
+struct PeriodMean {
+  double t_end = 0;        // [s]
+  double speed = 0;        // mean nose speed [m/s]
+  double turn_rate = 0;    // mean d theta_b / dt [rad/s]
+  double power = 0;        // mean sum u_k qdot_k [W]
+  Eigen::Vector2d nose = Eigen::Vector2d::Zero();  // nose at t_end [m]
+};
+
+// Steady-state early stop: called after every full gait period of a fish
+// with the means of all periods so far. Returning k > 0 ends the run there
+// and the summary averages over the last k periods instead of [average_from,
+// duration]; 0 goes on (at most to `duration`).
+using SteadyStateHook = std::function<int(const std::vector<PeriodMean>&)>;
+
 struct RunSettings {
   double duration = 30;      // [s] (App. D.2)
   double average_from = 10;  // [s] averages over t >= this (App. D.2)
@@ -34,6 +50,7 @@ struct RunSettings {
   std::optional<double> timestep;
   std::optional<Integrator> integrator;
   bool record = true;
+  SteadyStateHook steady_state;  // empty: the fixed horizon
 };
 
 struct FoilImpulse {
@@ -60,6 +77,10 @@ struct RunSummary {
   std::vector<FoilImpulse> impulses;
   // Total force impulse of all foils over each full gait period.
   std::vector<Eigen::Vector3d> period_impulses;
+  // Set when the steady-state hook ended the run: the averages are over
+  // [average_start, sim_time] (else over [average_from, duration]).
+  bool steady_stop = false;
+  double average_start = kNaN;  // [s]
   long steps = 0;
   double sim_time = 0;
   double wall_seconds = 0;
@@ -86,6 +107,10 @@ class GaitRun {
  private:
   void Observe();
   void Sample();
+  // Closes a full period for the steady-state hook; returns its answer.
+  int ClosePeriod();
+  // The summary means over the last k periods (steady-state stop).
+  void AverageLastPeriods(int k);
 
   Simulation& sim_;
   RunSettings settings_;
@@ -106,6 +131,10 @@ class GaitRun {
   Eigen::Vector3d period_impulse_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d last_total_ = Eigen::Vector3d::Zero();
   int period_index_ = 0;
+  // Per-period integrals for the steady-state hook.
+  double period_speed_ = 0, period_turn_ = 0, period_power_ = 0;
+  double period_time_ = 0;
+  std::vector<PeriodMean> period_means_;
 };
 
 // J_E (4.5) of the servo's coordinate paths, by quadrature over a period.

@@ -24,6 +24,8 @@ int main(int argc, char** argv) {
   finwing::cli::AddRunCommand(app);
   finwing::cli::AddValidateCommand(app);
   finwing::cli::AddBenchCommand(app);
+  finwing::cli::AddSweepCommand(app);
+  finwing::cli::AddMergeCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,23 @@
+# Gait sweeps (the resumable parallel grid runner and the fish sweep) and
+# gait optimization on the grid (issue 6).
+find_package(NLopt REQUIRED)
+add_library(finwing_sweep STATIC
+  axis.cc
+  grid.cc
+  journal.cc
+  grid_runner.cc
+  mpi_context.cc
+  steady_state.cc
+  experiment.cc
+  fish_sweep.cc
+  cmd_sweep.cc
+  cmd_merge.cc
+)
+target_link_libraries(finwing_sweep
+  PUBLIC finwing_runner
+  PRIVATE finwing_flags Threads::Threads)
+if(FINWING_MPI)
+  find_package(MPI REQUIRED COMPONENTS C)
+  target_link_libraries(finwing_sweep PRIVATE MPI::MPI_C)
+  target_compile_definitions(finwing_sweep PRIVATE FINWING_HAVE_MPI=1)
+endif()

@@ -1,0 +1,313 @@
+#include "runner/sweep/fish_sweep.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <set>
+#include <sstream>
+
+#include "models/generator/fish_generator.h"
+#include "models/generator/morphology.h"
+#include "plugins/gait/gait.h"
+#include "plugins/gait/gait_servo_plugin.h"
+#include "plugins/host/config.h"
+#include "runner/gait_run.h"
+#include "runner/io.h"
+#include "runner/provenance.h"
+
+namespace finwing::sweep {
+namespace {
+
+std::string BaseKey(const std::string& key) {
+  return key.substr(0, key.find('['));
+}
+
+bool IsGaitKey(const std::string& key) {
+  const auto keys = gait::GaitKeys();
+  return std::find(keys.begin(), keys.end(), key) != keys.end();
+}
+
+bool IsMorphologyKey(const std::string& key) {
+  const auto keys = fish::Morphology::Keys();
+  return std::find(keys.begin(), keys.end(), BaseKey(key)) != keys.end();
+}
+
+// "cl[1]" = 6 over "cl=1,6": replaces one element of a vector key.
+void SetMorphologyValue(std::map<std::string, std::string>& values,
+                        const std::string& key, double value,
+                        const std::string& where) {
+  const auto open = key.find('[');
+  if (open == std::string::npos) {
+    values[key] = FormatDouble(value);
+    return;
+  }
+  const std::string base = key.substr(0, open);
+  size_t element = 0;
+  try {
+    element = std::stoul(key.substr(open + 1));
+  } catch (const std::exception&) {
+    throw ConfigError(where + ": expected key[i] with a whole number i");
+  }
+  if (key.back() != ']') {
+    throw ConfigError(where + ": expected key[i] with a whole number i");
+  }
+  std::vector<std::string> items;
+  std::string item;
+  std::stringstream ss(values[base]);
+  while (std::getline(ss, item, ',')) items.push_back(item);
+  if (element >= items.size()) {
+    throw ConfigError(where + ": '" + base + "' has " +
+                      std::to_string(items.size()) + " entries; index " +
+                      std::to_string(element) + " is out of range [0, " +
+                      std::to_string(items.size()) + ")");
+  }
+  items[element] = FormatDouble(value);
+  std::string joined;
+  for (const auto& s : items) joined += (joined.empty() ? "" : ",") + s;
+  values[base] = joined;
+}
+
+std::map<std::string, std::string> ConfigMap(const std::string& text) {
+  std::map<std::string, std::string> out;
+  std::stringstream ss(text);
+  std::string token;
+  while (ss >> token) {
+    const auto eq = token.find('=');
+    if (eq != std::string::npos) out[token.substr(0, eq)] = token.substr(eq + 1);
+  }
+  return out;
+}
+
+constexpr double kDeg = 180 / std::numbers::pi;
+
+}  // namespace
+
+const std::vector<std::string>& FishColumns() {
+  static const std::vector<std::string> columns = {
+      "omega_hz",       "amp_deg",        "phi0",
+      "mean_speed",     "mean_speed_bl",  "turn_rate",
+      "cost_energy",    "stroke_length",  "strouhal",
+      "mean_power",     "cost_of_transport", "progress_speed",
+      "sim_time",       "average_start",  "timestep",
+      "steps",          "max_tracking_error"};
+  return columns;
+}
+
+FishModels::FishModels(const Experiment& experiment)
+    : experiment_(experiment), grid_(experiment.axes) {
+  const Experiment& e = experiment_;
+  const std::string where = e.path;
+  // Which axes are gait keys and which morphology keys.
+  for (size_t a = 0; a < e.axes.size(); ++a) {
+    const std::string& key = e.axes[a].name;
+    const std::string at = where + ": axis '" + key + "'";
+    if (IsGaitKey(key)) {
+      gait_axes_.push_back(static_cast<int>(a));
+    } else if (IsMorphologyKey(key)) {
+      if (!e.model_file.empty()) {
+        throw ConfigError(at + ": a morphology key, but the model is the MJCF "
+                               "file " + e.model_file +
+                          "; sweep morphology with [model] preset or "
+                          "morphology");
+      }
+      morph_axes_.push_back(static_cast<int>(a));
+    } else {
+      std::string keys;
+      for (const auto& k : gait::GaitKeys()) keys += k + ", ";
+      for (const auto& k : fish::Morphology::Keys()) keys += k + ", ";
+      throw ConfigError(at + ": the model has no such key; a swept key is a "
+                             "gait key or a morphology key: " +
+                        keys.substr(0, keys.size() - 2));
+    }
+  }
+  const auto& all = FishColumns();
+  for (size_t c = 0; c < all.size(); ++c) {
+    if (grid_.AxisIndex(all[c]) >= 0) continue;
+    columns_.push_back(all[c]);
+    column_index_.push_back(c);
+  }
+  // One model per combination of morphology values.
+  size_t slots = 1;
+  for (int a : morph_axes_) slots *= e.axes[a].values.size();
+  std::optional<fish::Morphology> base;
+  if (e.model_file.empty()) {
+    auto preset = fish::Preset(e.preset.empty() ? "text" : e.preset);
+    if (!preset) {
+      throw ConfigError(where + ": key 'model.preset': expected text, "
+                                "appendix, carangiform or anguilliform, got '" +
+                        e.preset + "'");
+    }
+    base = e.morphology_file.empty() ? *preset
+                                     : fish::LoadMorphologyFile(e.morphology_file);
+    if (!e.morphology_set.empty()) {
+      base = fish::WithOverrides(*base, e.morphology_set,
+                                 where + ": [model.set]");
+    }
+  }
+  for (size_t slot = 0; slot < slots; ++slot) {
+    std::string label;
+    std::string xml;
+    if (base) {
+      auto values = ConfigMap(base->ToConfigString());
+      size_t rest = slot;
+      std::string suffix;
+      for (int k = static_cast<int>(morph_axes_.size()) - 1; k >= 0; --k) {
+        const Axis& axis = e.axes[morph_axes_[k]];
+        const double v = axis.values[rest % axis.values.size()];
+        rest /= axis.values.size();
+        SetMorphologyValue(values, axis.name, v,
+                           where + ": axis '" + axis.name + "'");
+        suffix = " " + axis.name + "=" + FormatDouble(v) + suffix;
+      }
+      label = where + ": model" + suffix;
+      const fish::Morphology morph = fish::WithOverrides(
+          fish::Morphology::TextSet(), values, label);
+      fish::FishModelOptions options;
+      options.name = e.name;
+      options.comment = "finwing sweep " + e.path + suffix;
+      xml = fish::FishMjcf(morph, options);
+    } else {
+      label = e.model_file;
+      xml = cli::ReadFile(e.model_file);
+    }
+    auto sim = base ? Simulation::FromXml(xml, label)
+                    : Simulation::Load(e.model_file);
+    if (sim->plugins().All<GaitServoPlugin>().size() != 1) {
+      throw ConfigError(label + ": the model needs exactly one gait_servo "
+                                "plugin to sweep gaits");
+    }
+    if (!cli::ModelMorphology(sim->model(), label)) {
+      throw ConfigError(label + ": the model is not a generated fish (no "
+                                "finwing:morphology text); sweeps need its "
+                                "morphology for J_SL and body lengths");
+    }
+    hashes_[label] = cli::Sha256Hex(xml);
+    models_.push_back(mj_copyModel(nullptr, sim->model()));
+    sources_.push_back(label);
+  }
+  // Every gait of the grid must parse (names the key and its range).
+  for (size_t slot = 0; slot < slots; ++slot) {
+    auto sim = Simulation::FromModel(models_[slot], sources_[slot]);
+    auto* servo = sim->plugins().All<GaitServoPlugin>()[0];
+    for (size_t i = 0; i < grid_.size(); ++i) {
+      if (ModelSlot(i) != slot) continue;
+      servo->SetGait(GaitFor(i), where + ": grid point " + std::to_string(i) +
+                                     " ([gait] and gait axes)");
+    }
+  }
+}
+
+FishModels::~FishModels() {
+  for (mjModel* m : models_) mj_deleteModel(m);
+}
+
+size_t FishModels::ModelSlot(size_t index) const {
+  const auto pos = grid_.Position(index);
+  size_t slot = 0;
+  for (int a : morph_axes_) slot = slot * experiment_.axes[a].values.size() + pos[a];
+  return slot;
+}
+
+const mjModel* FishModels::ModelFor(size_t index) const {
+  return models_[ModelSlot(index)];
+}
+
+const std::string& FishModels::SourceFor(size_t index) const {
+  return sources_[ModelSlot(index)];
+}
+
+std::map<std::string, std::string> FishModels::GaitFor(size_t index) const {
+  auto gait = experiment_.gait;
+  const auto point = grid_.Point(index);
+  for (int a : gait_axes_) {
+    gait[experiment_.axes[a].name] = FormatDouble(point[a]);
+  }
+  return gait;
+}
+
+std::vector<double> FishModels::SelectColumns(
+    const std::vector<double>& all) const {
+  std::vector<double> out;
+  for (size_t c : column_index_) out.push_back(all[c]);
+  return out;
+}
+
+std::string FishModels::Fingerprint() const {
+  std::string text = CanonicalPlan(experiment_);
+  for (const auto& [label, hash] : hashes_) text += "model " + hash + "\n";
+  for (const auto& c : columns_) text += c + ",";
+  return cli::Sha256Hex(text);
+}
+
+PointResult FishEvaluator::Evaluate(size_t index,
+                                    const std::vector<double>& /*point*/) {
+  const RunPlan& plan = models_.experiment().run;
+  auto sim = Simulation::FromModel(models_.ModelFor(index),
+                                   models_.SourceFor(index));
+  GaitServoPlugin* servo = sim->plugins().All<GaitServoPlugin>()[0];
+  servo->SetGait(models_.GaitFor(index),
+                 "grid point " + std::to_string(index));
+  const gait::Gait& gait = servo->gait();
+  const double period = gait.period();
+  cli::RunSettings settings;
+  settings.record = false;
+  settings.initial_speed = plan.initial_speed;
+  settings.integrator = plan.integrator;
+  settings.timestep = plan.timestep ? *plan.timestep
+                                    : ChooseTimestep(period, plan.timestep_rule);
+  const double dt = *settings.timestep;
+  SteadyStateTrace trace;
+  if (plan.fixed_horizon) {
+    settings.duration = plan.duration;
+    settings.average_from = plan.average_from;
+  } else {
+    settings.duration = plan.max_time;
+    settings.average_from = plan.average_from < plan.max_time
+                                ? plan.average_from
+                                : plan.max_time / 3;
+    settings.steady_state = MakeSteadyStateHook(plan.steady, period, &trace);
+  }
+  cli::GaitRun steady_run(*sim, settings);
+  PointResult r;
+  const cli::RunSummary s = steady_run.Run();
+  const double amp_deg =
+      gait.amplitude.empty() ? std::nan("") : gait.amplitude[0] * kDeg;
+  r.values = {s.omega_hz,
+              amp_deg,
+              gait.amplitude.empty() ? std::nan("") : gait.amplitude[0] * gait.omega,
+              s.mean_speed,
+              s.mean_speed_bl,
+              s.turn_rate,
+              s.cost_energy,
+              s.stroke_length,
+              s.strouhal,
+              s.mean_power,
+              s.cost_of_transport,
+              s.progress_speed,
+              s.sim_time,
+              s.average_start,
+              dt,
+              static_cast<double>(s.steps),
+              s.max_tracking_error};
+  r.values = models_.SelectColumns(r.values);
+  const mjData* d = sim->data();
+  for (int w = 0; w < mjNWARNING; ++w) {
+    if (d->warning[w].number > 0) {
+      r.status = "diverged";
+      r.reason = "MuJoCo warning " + std::to_string(w) + " at t = " +
+                 FormatDouble(d->time) + " s";
+      return r;
+    }
+  }
+  if (!plan.fixed_horizon && !trace.converged) {
+    r.status = "not_steady";
+    r.reason = "speed and turn rate not converged within max_time " +
+               FormatDouble(plan.max_time) + " s (last block changes " +
+               FormatDouble(trace.speed_change) + " m/s, " +
+               FormatDouble(trace.turn_change) + " rad/s); means over t >= " +
+               FormatDouble(settings.average_from) + " s";
+  }
+  return r;
+}
+
+}  // namespace finwing::sweep
