@@ -11,5 +11,6 @@ void AddModelCommand(CLI::App& app);
 void AddRunCommand(CLI::App& app);
 void AddSweepCommand(CLI::App& app);
 void AddMergeCommand(CLI::App& app);
+void AddOptimizeCommand(CLI::App& app);
 
 }  // namespace finwing::cli

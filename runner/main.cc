@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   finwing::cli::AddBenchCommand(app);
   finwing::cli::AddSweepCommand(app);
   finwing::cli::AddMergeCommand(app);
+  finwing::cli::AddOptimizeCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -12,10 +12,19 @@ add_library(finwing_sweep STATIC
   fish_sweep.cc
   cmd_sweep.cc
   cmd_merge.cc
+  ../optimize/surface.cc
+  ../optimize/contour_optimum.cc
+  ../optimize/linear_fit.cc
+  ../optimize/grid_table.cc
+  ../optimize/gait_optimization.cc
+  ../optimize/gait_oracle.cc
+  ../optimize/refine.cc
+  ../optimize/adaptive_search.cc
+  ../optimize/cmd_optimize.cc
 )
 target_link_libraries(finwing_sweep
   PUBLIC finwing_runner
-  PRIVATE finwing_flags Threads::Threads)
+  PRIVATE finwing_flags Threads::Threads NLopt::nlopt)
 if(FINWING_MPI)
   find_package(MPI REQUIRED COMPONENTS C)
   target_link_libraries(finwing_sweep PRIVATE MPI::MPI_C)

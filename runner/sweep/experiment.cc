@@ -267,7 +267,7 @@ void ReadRun(const toml::table& root, const std::string& path,
   }
   if (const toml::table* s = Section(root, "solver", path)) {
     CheckKeys(*s, {"integrator", "steps_per_period", "max_timestep",
-                   "timestep"},
+                   "max_stroke_step", "timestep_divisor", "timestep"},
               path, "solver.");
     const std::string integrator =
         String(*s, "integrator", "rk4", path, "solver.");
@@ -286,6 +286,12 @@ void ReadRun(const toml::table& root, const std::string& path,
     r.timestep_rule.max_timestep =
         Number(*s, "max_timestep", r.timestep_rule.max_timestep,
                Range::Positive(), path, "solver.");
+    r.timestep_rule.max_stroke_step =
+        Number(*s, "max_stroke_step", r.timestep_rule.max_stroke_step,
+               Range::Positive(), path, "solver.");
+    r.timestep_rule.divisor = Integer(*s, "timestep_divisor",
+                                      r.timestep_rule.divisor, 1, 1024, path,
+                                      "solver.");
     if (s->get("timestep")) {
       r.timestep = Number(*s, "timestep", 0, Range::Positive(), path,
                           "solver.");
@@ -360,7 +366,9 @@ std::string CanonicalPlan(const Experiment& e) {
     os << "\ntimestep=" << FormatDouble(*r.timestep);
   } else {
     os << "\nsteps_per_period=" << r.timestep_rule.steps_per_period
-       << "\nmax_timestep=" << FormatDouble(r.timestep_rule.max_timestep);
+       << "\nmax_timestep=" << FormatDouble(r.timestep_rule.max_timestep)
+       << "\nmax_stroke_step=" << FormatDouble(r.timestep_rule.max_stroke_step)
+       << "\ntimestep_divisor=" << r.timestep_rule.divisor;
   }
   os << "\n";
   return os.str();

@@ -239,22 +239,28 @@ std::string FishModels::Fingerprint() const {
   return cli::Sha256Hex(text);
 }
 
-PointResult FishEvaluator::Evaluate(size_t index,
-                                    const std::vector<double>& /*point*/) {
-  const RunPlan& plan = models_.experiment().run;
-  auto sim = Simulation::FromModel(models_.ModelFor(index),
-                                   models_.SourceFor(index));
+PointResult RunFishGait(const RunPlan& plan, const mjModel* model,
+                        const std::string& source,
+                        const std::map<std::string, std::string>& gait_keys,
+                        const std::string& origin) {
+  auto sim = Simulation::FromModel(model, source);
   GaitServoPlugin* servo = sim->plugins().All<GaitServoPlugin>()[0];
-  servo->SetGait(models_.GaitFor(index),
-                 "grid point " + std::to_string(index));
+  servo->SetGait(gait_keys, origin);
   const gait::Gait& gait = servo->gait();
   const double period = gait.period();
   cli::RunSettings settings;
   settings.record = false;
   settings.initial_speed = plan.initial_speed;
   settings.integrator = plan.integrator;
-  settings.timestep = plan.timestep ? *plan.timestep
-                                    : ChooseTimestep(period, plan.timestep_rule);
+  double amplitude = 0;
+  for (size_t k = 0; k < gait.amplitude.size(); ++k) {
+    if (servo->layout().angular[k]) {
+      amplitude = std::max(amplitude, std::fabs(gait.amplitude[k]));
+    }
+  }
+  settings.timestep =
+      plan.timestep ? *plan.timestep
+                    : ChooseTimestep(period, amplitude, plan.timestep_rule);
   const double dt = *settings.timestep;
   SteadyStateTrace trace;
   if (plan.fixed_horizon) {
@@ -270,11 +276,10 @@ PointResult FishEvaluator::Evaluate(size_t index,
   cli::GaitRun steady_run(*sim, settings);
   PointResult r;
   const cli::RunSummary s = steady_run.Run();
-  const double amp_deg =
-      gait.amplitude.empty() ? std::nan("") : gait.amplitude[0] * kDeg;
+  const double amp = gait.amplitude.empty() ? std::nan("") : gait.amplitude[0];
   r.values = {s.omega_hz,
-              amp_deg,
-              gait.amplitude.empty() ? std::nan("") : gait.amplitude[0] * gait.omega,
+              amp * kDeg,
+              amp * gait.omega,
               s.mean_speed,
               s.mean_speed_bl,
               s.turn_rate,
@@ -289,7 +294,6 @@ PointResult FishEvaluator::Evaluate(size_t index,
               dt,
               static_cast<double>(s.steps),
               s.max_tracking_error};
-  r.values = models_.SelectColumns(r.values);
   const mjData* d = sim->data();
   for (int w = 0; w < mjNWARNING; ++w) {
     if (d->warning[w].number > 0) {
@@ -307,6 +311,16 @@ PointResult FishEvaluator::Evaluate(size_t index,
                FormatDouble(trace.turn_change) + " rad/s); means over t >= " +
                FormatDouble(settings.average_from) + " s";
   }
+  return r;
+}
+
+PointResult FishEvaluator::Evaluate(size_t index,
+                                    const std::vector<double>& /*point*/) {
+  PointResult r = RunFishGait(models_.experiment().run,
+                              models_.ModelFor(index), models_.SourceFor(index),
+                              models_.GaitFor(index),
+                              "grid point " + std::to_string(index));
+  r.values = models_.SelectColumns(r.values);
   return r;
 }
 

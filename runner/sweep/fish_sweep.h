@@ -60,6 +60,14 @@ class FishModels {
   std::vector<size_t> column_index_;
 };
 
+// Runs one gait of a model as a grid point is run (steady state or fixed
+// horizon per `plan`); values are all FishColumns(). A SimulationError
+// propagates. Used by the sweep, --refine and the adaptive search.
+PointResult RunFishGait(const RunPlan& plan, const mjModel* model,
+                        const std::string& source,
+                        const std::map<std::string, std::string>& gait,
+                        const std::string& origin);
+
 // Evaluates fish grid points (one per worker thread).
 class FishEvaluator : public PointEvaluator {
  public:

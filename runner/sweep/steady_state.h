@@ -27,9 +27,9 @@ struct SteadyStateCriterion {
   double speed_atol = 1e-4;     // [m/s]
   double turn_atol = 1e-3;      // [rad/s]
   int min_block_periods = 2;    // B >= this
-  double min_block_time = 0.2;  // [s]: B T >= this
+  double min_block_time = 0.1;  // [s]: B T >= this
   int passes = 2;               // successive passing blocks
-  double min_time = 1.0;        // [s]
+  double min_time = 0.5;        // [s]
 };
 
 struct SteadyStateTrace {
@@ -50,13 +50,24 @@ cli::SteadyStateHook MakeSteadyStateHook(const SteadyStateCriterion& c,
 // means a, b, c (oldest first).
 double RemainingChange(double a, double b, double c);
 
-// Time step rule: the largest dt = T / n with n a whole number of steps per
-// period, n >= steps_per_period and dt <= max_timestep, so that every period
-// ends exactly on a step. RK4's error per period then scales with n^-4.
+// Time step rule: dt = T / (n d) with a whole number n of steps per period,
+// so that every period ends exactly on a step, and d the divisor (1; 2
+// halves every step for convergence checks). n is the least whole number with
+//   n >= steps_per_period,           RK4's error per period ~ n^-4;
+//   T / n <= max_timestep,           slow gaits still resolve the body's
+//                                    response to the fluid;
+//   2 pi a / n <= max_stroke_step,   the stroke angle a coordinate sweeps in
+//                                    one step (a its amplitude [rad], the
+//                                    largest rate a Omega times dt): large
+//                                    strokes with added mass need it.
+// Calibrated on App. D.2 (tests/sweep_steady_test.cc): halving dt moves the
+// mean speeds by less than 0.1 %.
 struct TimestepRule {
   int steps_per_period = 48;
-  double max_timestep = 2e-3;  // [s]
+  double max_timestep = 2e-3;      // [s]
+  double max_stroke_step = 0.03;   // [rad]
+  int divisor = 1;
 };
-double ChooseTimestep(double period, const TimestepRule& rule);
+double ChooseTimestep(double period, double amplitude, const TimestepRule& rule);
 
 }  // namespace finwing::sweep
