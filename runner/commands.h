@@ -12,5 +12,6 @@ void AddRunCommand(CLI::App& app);
 void AddSweepCommand(CLI::App& app);
 void AddMergeCommand(CLI::App& app);
 void AddOptimizeCommand(CLI::App& app);
+void AddPlotCommand(CLI::App& app);
 
 }  // namespace finwing::cli

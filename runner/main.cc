@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   finwing::cli::AddSweepCommand(app);
   finwing::cli::AddMergeCommand(app);
   finwing::cli::AddOptimizeCommand(app);
+  finwing::cli::AddPlotCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

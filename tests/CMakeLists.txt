@@ -26,3 +26,27 @@ target_include_directories(host_callback_test PRIVATE ${PROJECT_SOURCE_DIR})
 set_target_properties(host_callback_test PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 gtest_discover_tests(host_callback_test DISCOVERY_TIMEOUT 60)
+
+# Gait sweeps and optimization (issue 6).
+foreach(name sweep_axis_test sweep_engine_test sweep_optimize_test)
+  finwing_test(${name})
+  target_link_libraries(${name} PRIVATE finwing_sweep)
+endforeach()
+# One process each (not discovered): the CLI tests share one reference sweep;
+# the steady-state test runs the 10 x 10 App. D.2 subsample with the 30 s
+# fixed horizon (minutes).
+foreach(name sweep_cli_test sweep_steady_test)
+  add_executable(${name} ${name}.cc)
+  target_link_libraries(${name} PRIVATE finwing_sweep finwing_flags
+    GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    FINWING_BIN="$<TARGET_FILE:finwing_cli>"
+    FINWING_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  set_target_properties(${name} PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  add_test(NAME ${name} COMMAND ${name})
+endforeach()
+add_dependencies(sweep_cli_test finwing_cli)
+set_tests_properties(sweep_cli_test PROPERTIES TIMEOUT 1200)
+set_tests_properties(sweep_steady_test PROPERTIES TIMEOUT 3000 LABELS long)
