@@ -49,7 +49,7 @@ std::string Dir(const std::string& name) {
   return p.string();
 }
 
-GridRunReport Run(const std::string& dir, int threads, std::atomic<int>* calls,
+GridRunReport RunSweep(const std::string& dir, int threads, std::atomic<int>* calls,
                   const std::string& fingerprint = "fp1") {
   GridRunOptions o;
   o.out_dir = dir;
@@ -64,9 +64,9 @@ GridRunReport Run(const std::string& dir, int threads, std::atomic<int>* calls,
 TEST(GridRunner, ThreadCountsGiveIdenticalFiles) {
   std::atomic<int> calls{0};
   const auto d1 = Dir("t1"), d2 = Dir("t2"), d4 = Dir("t4");
-  Run(d1, 1, &calls);
-  Run(d2, 2, &calls);
-  Run(d4, 4, &calls);
+  RunSweep(d1, 1, &calls);
+  RunSweep(d2, 2, &calls);
+  RunSweep(d4, 4, &calls);
   const std::string csv = cli::ReadFile(d1 + "/grid.csv");
   EXPECT_EQ(csv, cli::ReadFile(d2 + "/grid.csv"));
   EXPECT_EQ(csv, cli::ReadFile(d4 + "/grid.csv"));
@@ -80,8 +80,8 @@ TEST(GridRunner, ThreadCountsGiveIdenticalFiles) {
 TEST(GridRunner, ResumesFromATornJournalWithoutLossOrRepeats) {
   std::atomic<int> calls{0};
   const auto whole = Dir("whole"), cut = Dir("cut");
-  Run(whole, 2, &calls);
-  Run(cut, 1, &calls);
+  RunSweep(whole, 2, &calls);
+  RunSweep(cut, 1, &calls);
   // Keep the header and 8 points, and half of the 9th line (as SIGKILL
   // during a write would), then a line with a bad checksum.
   const std::string journal = cli::ReadFile(cut + "/journal.tsv");
@@ -95,14 +95,14 @@ TEST(GridRunner, ResumesFromATornJournalWithoutLossOrRepeats) {
   cli::WriteFileAtomic(cut + "/journal.tsv", damaged);
   fs::remove(cut + "/grid.csv");
   calls = 0;
-  const auto report = Run(cut, 2, &calls);
+  const auto report = RunSweep(cut, 2, &calls);
   EXPECT_EQ(report.resumed, 8u);
   EXPECT_EQ(report.evaluated, 12u);
   EXPECT_EQ(calls.load(), 12);
   EXPECT_EQ(cli::ReadFile(cut + "/grid.csv"), cli::ReadFile(whole + "/grid.csv"));
   // A finished sweep run again evaluates nothing.
   calls = 0;
-  EXPECT_EQ(Run(cut, 2, &calls).evaluated, 0u);
+  EXPECT_EQ(RunSweep(cut, 2, &calls).evaluated, 0u);
   EXPECT_EQ(calls.load(), 0);
   fs::remove_all(whole);
   fs::remove_all(cut);
@@ -111,9 +111,9 @@ TEST(GridRunner, ResumesFromATornJournalWithoutLossOrRepeats) {
 TEST(GridRunner, RefusesTheJournalOfAnotherExperiment) {
   std::atomic<int> calls{0};
   const auto d = Dir("other");
-  Run(d, 1, &calls);
+  RunSweep(d, 1, &calls);
   const std::string before = cli::ReadFile(d + "/journal.tsv");
-  EXPECT_THROW(Run(d, 1, &calls, "fp2"), ConfigError);
+  EXPECT_THROW(RunSweep(d, 1, &calls, "fp2"), ConfigError);
   EXPECT_EQ(cli::ReadFile(d + "/journal.tsv"), before);
   fs::remove_all(d);
 }

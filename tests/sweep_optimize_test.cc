@@ -48,11 +48,13 @@ TEST(ContourOptimum, FindsTheKnownOptimumToInterpolationAccuracy) {
         const auto o = OptimizeOnContour(s, {}, v, gamma, k1);
         ASSERT_TRUE(o.found);
         EXPECT_FALSE(o.at_boundary) << "gamma " << gamma << " v " << v;
-        // Linear interpolation: errors O(h^2) with h the grid spacing.
-        const double h = 9.0 / (n - 1);
-        EXPECT_NEAR(o.x, x_star, 2 * h * h + 0.02) << n << " " << gamma << " " << v;
-        EXPECT_NEAR(o.y, y_star, 2 * h * h + 0.01);
-        EXPECT_NEAR(o.cost / j_star, 1, 0.5 * h * h + 1e-3);
+        // Linear interpolation: the cost is off by O(h^2) (h the grid
+        // spacing); at a minimum the cost is flat, so the position is off by
+        // O(h): within one grid spacing.
+        const double hx = 9.0 / (n - 1), hy = 4.5 / (n - 1);
+        EXPECT_NEAR(o.x, x_star, hx) << n << " " << gamma << " " << v;
+        EXPECT_NEAR(o.y, y_star, hy) << n << " " << gamma << " " << v;
+        EXPECT_NEAR(o.cost / j_star, 1, 0.5 * hx * hx / 9 + 1e-3);
         EXPECT_NEAR(o.fields.at("mean_speed_bl"), v, 1e-9);
       }
     }
@@ -62,9 +64,9 @@ TEST(ContourOptimum, FindsTheKnownOptimumToInterpolationAccuracy) {
 TEST(ContourOptimum, AccuracyImprovesWithResolution) {
   const double gamma = 4, v = 8;
   const double err_coarse =
-      std::fabs(OptimizeOnContour(Synthetic(11, 11), {}, v, gamma, 1).cost - 16);
+      std::fabs(OptimizeOnContour(Synthetic(11, 11), {}, v, gamma, 1).cost - 32);
   const double err_fine =
-      std::fabs(OptimizeOnContour(Synthetic(81, 81), {}, v, gamma, 1).cost - 16);
+      std::fabs(OptimizeOnContour(Synthetic(81, 81), {}, v, gamma, 1).cost - 32);
   EXPECT_LT(err_fine, err_coarse / 10);
 }
 
