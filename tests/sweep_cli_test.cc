@@ -191,6 +191,22 @@ TEST(OptimizeCli, OptimalGaitsFollowSection422) {
   fs::remove_all(out);
 }
 
+TEST(OptimizeCli, AdaptiveSearchFindsTheGridOptimumWithFewerRuns) {
+  const std::string out = Tmp("adaptive");
+  const auto r = Sh(kBin + " optimize " + Reference() +
+                    " --gamma 1,10 --speeds 10 --adaptive --out " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto rows = ReadCsv(out + "/adaptive.csv");
+  ASSERT_EQ(rows.size(), 2u);
+  for (const auto& row : rows) {
+    EXPECT_LT(std::stoi(row.at("simulations")), std::stoi(row.at("grid_points")) / 2);
+    // The same runs as the grid's, so the same contour and optimum.
+    EXPECT_EQ(row.at("adaptive_omega_hz"), row.at("grid_omega_hz"));
+    EXPECT_EQ(row.at("adaptive_amp_deg"), row.at("grid_amp_deg"));
+  }
+  fs::remove_all(out);
+}
+
 // Bad input: one message naming file and key, non-zero exit, and the files
 // of an earlier sweep in the --out folder untouched.
 void ExpectRefused(const std::string& toml, const std::string& fragment) {

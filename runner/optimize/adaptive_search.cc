@@ -40,6 +40,36 @@ class Search {
   bool Above(size_t n) { return Speed(n % nx(), n / nx()) >= level_; }
   bool Valid(size_t n) { return std::isfinite(Speed(n % nx(), n / nx())); }
 
+  // Seed edge on a staircase walk along the grid's diagonal from a corner:
+  // each step moves along one grid edge, so the first change of side marks
+  // a crossed edge; at most nx + ny runs.
+  std::optional<std::pair<size_t, size_t>> DiagonalSeed(bool high_corner) {
+    size_t i = high_corner ? nx() - 1 : 0, j = high_corner ? ny() - 1 : 0;
+    const double v0 = Speed(i, j);
+    if (!std::isfinite(v0)) return std::nullopt;
+    const bool side = v0 >= level_;
+    const double steps_i = static_cast<double>(nx() - 1);
+    const double steps_j = static_cast<double>(ny() - 1);
+    size_t di = 0, dj = 0;
+    while (di < nx() - 1 || dj < ny() - 1) {
+      // Step in the direction that keeps the walk closest to the diagonal.
+      const bool step_i = dj >= ny() - 1 ||
+                          (di < nx() - 1 && (di + 1) / steps_i <= (dj + 1) / steps_j);
+      const size_t pi = i, pj = j;
+      if (step_i) {
+        ++di;
+        i = high_corner ? i - 1 : i + 1;
+      } else {
+        ++dj;
+        j = high_corner ? j - 1 : j + 1;
+      }
+      const double v = Speed(i, j);
+      if (!std::isfinite(v)) return std::nullopt;
+      if ((v >= level_) != side) return std::make_pair(Node(i, j), Node(pi, pj));
+    }
+    return std::nullopt;
+  }
+
   // Seed edge by shells from a corner (ci, cj are 0 or the last index).
   std::optional<std::pair<size_t, size_t>> Seed(bool high_corner) {
     const size_t ci = high_corner ? nx() - 1 : 0;
@@ -143,7 +173,8 @@ AdaptiveResult AdaptiveContour(GaitOracle& oracle,
   const bool from_high = std::isfinite(low) && std::isfinite(high) && low > 0 &&
                          std::fabs(std::log(speed_bl / high)) <
                              std::fabs(std::log(speed_bl / low));
-  auto seed = search.Seed(from_high);
+  auto seed = search.DiagonalSeed(from_high);
+  if (!seed) seed = search.Seed(from_high);
   if (!seed) seed = search.Seed(!from_high);
   if (!seed) return search.Result(false);
   const auto [a, b] = *seed;

@@ -2,9 +2,11 @@
 // constant-speed contour of the grid with a fraction of its simulations.
 // 1. Seed: from the grid corner whose speed is nearer the target (the low
 //    corner for a low-speed contour, Fig. 4.15; the high corner for a
-//    high-speed one, Fig. 4.16), square shells of grid points are run
-//    outward until one point lies on the other side of the target speed; the
-//    grid edge between it and its inner neighbour is crossed by the contour.
+//    high-speed one, Fig. 4.16), grid points are run along a staircase walk
+//    on the grid's diagonal until one lies on the other side of the target
+//    speed: the grid edge of that step is crossed by the contour. (If the
+//    contour misses the diagonal, square shells of points around the corner
+//    are run outward instead, as in Fig. 4.15.)
 // 2. Trace: from the crossed edge, the contour is followed through the
 //    triangles of the grid (the same triangulation as the full grid's
 //    interpolant, surface.h), running only the third node of each triangle
