@@ -58,12 +58,10 @@ const std::vector<double> GridTable::Values(const std::string& name) const {
   return v;
 }
 
-GridTable ReadGridTable(const std::string& dir) {
-  GridTable t;
-  t.dir = dir;
+nlohmann::json ReadSweepMeta(const std::string& dir,
+                             const std::vector<std::string>& keys) {
   const std::string meta_path = dir + "/sweep.json";
-  const std::string csv_path = dir + "/grid.csv";
-  for (const auto& p : {meta_path, csv_path}) {
+  for (const auto& p : {meta_path, dir + "/grid.csv"}) {
     std::ifstream probe(p);
     if (!probe) {
       throw ConfigError(p + ": cannot read the file; is " + dir +
@@ -71,13 +69,26 @@ GridTable ReadGridTable(const std::string& dir) {
     }
   }
   try {
-    t.meta = nlohmann::json::parse(cli::ReadFile(meta_path));
+    nlohmann::json meta = nlohmann::json::parse(cli::ReadFile(meta_path));
+    for (const auto& k : keys) (void)meta.at(k);
+    return meta;
+  } catch (const std::exception& e) {
+    throw ConfigError(meta_path + ": not a sweep.json of finwing sweep (" +
+                      e.what() + ")");
+  }
+}
+
+GridTable ReadGridTable(const std::string& dir) {
+  GridTable t;
+  t.dir = dir;
+  const std::string csv_path = dir + "/grid.csv";
+  t.meta = ReadSweepMeta(dir, {"axes", "experiment"});
+  try {
     for (const auto& a : t.meta.at("axes")) {
       t.axes.push_back(a.at("key").get<std::string>());
     }
   } catch (const std::exception& e) {
-    throw ConfigError(meta_path + ": not a sweep.json of finwing sweep (" +
-                      e.what() + ")");
+    throw ConfigError(dir + "/sweep.json: bad axes (" + e.what() + ")");
   }
   std::ifstream in(csv_path);
   std::string line;

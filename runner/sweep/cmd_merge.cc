@@ -11,6 +11,7 @@
 #include "runner/commands.h"
 #include "runner/io.h"
 #include "runner/provenance.h"
+#include "runner/optimize/grid_table.h"
 #include "runner/sweep/grid.h"
 
 namespace finwing::cli {
@@ -29,24 +30,9 @@ struct ShardData {
 
 ShardData ReadShard(const std::string& dir) {
   ShardData s;
-  const std::string meta_path = dir + "/sweep.json";
   const std::string csv_path = dir + "/grid.csv";
-  for (const auto& p : {meta_path, csv_path}) {
-    std::ifstream probe(p);
-    if (!probe) {
-      throw ConfigError(p + ": cannot read the file; is " + dir +
-                        " a finished `finwing sweep --shard` folder?");
-    }
-  }
-  try {
-    s.meta = nlohmann::json::parse(ReadFile(meta_path));
-    (void)s.meta.at("fingerprint").get<std::string>();
-    (void)s.meta.at("shard").get<std::string>();
-    (void)s.meta.at("points_total").get<size_t>();
-  } catch (const std::exception& e) {
-    throw ConfigError(meta_path + ": not a sweep.json of finwing sweep (" +
-                      e.what() + ")");
-  }
+  s.meta = optimize::ReadSweepMeta(
+      dir, {"fingerprint", "shard", "points_total", "experiment", "models"});
   std::ifstream in(csv_path);
   std::getline(in, s.header);
   std::string line;
