@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # On-demand benchmark of the gait sweep (not a test: minutes).
-#  1. Parallel efficiency: a 20 x 20 subsample of App. D.2 with 1 and with 2
-#     threads; efficiency = T1 / (2 T2).
+#  1. Parallel efficiency: a 20 x 20 grid over the App. D.2 ranges with 1 and
+#     with 2 threads; efficiency = T1 / (2 T2) in wall time. On a machine
+#     that others load, wall time says little: the CPU time of each run is
+#     printed too (CPU1 / CPU2 is the work lost to running in parallel).
 #  2. The whole App. D.2 grid (10,000 gaits, AM and DW on, steady-state
-#     default) with 2 threads: wall time and gaits per second per core.
+#     default) with 2 threads: wall time, CPU time, gaits per second per core.
 # Usage: scripts/bench_sweep.sh [BUILD] [OUT]
 set -euo pipefail
 BUILD=${1:-build}
@@ -15,19 +17,30 @@ sed -e 's/values = "1:40:100"/values = "1:40:20"/' \
     -e 's/values = "5:55:100"/values = "5:55:20"/' \
     -e 's/name = "appendix_d2"/name = "appendix_d2_20x20"/' \
     experiments/appendix_d2.toml > "$OUT/appendix_d2_20x20.toml"
-wall() { python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['timings']['wall_seconds'])" "$1"; }
-"$FINWING" sweep "$OUT/appendix_d2_20x20.toml" --out "$OUT/sub1" --threads 1 --quiet
-"$FINWING" sweep "$OUT/appendix_d2_20x20.toml" --out "$OUT/sub2" --threads 2 --quiet
-cmp "$OUT/sub1/grid.csv" "$OUT/sub2/grid.csv"
-t1=$(wall "$OUT/sub1/sweep.json")
-t2=$(wall "$OUT/sub2/sweep.json")
-"$FINWING" sweep experiments/appendix_d2.toml --out "$OUT/full" --threads 2
-tf=$(wall "$OUT/full/sweep.json")
-python3 - "$t1" "$t2" "$tf" <<'PY'
-import sys
-t1, t2, tf = map(float, sys.argv[1:])
-print("20 x 20 subsample: 1 thread %.1f s, 2 threads %.1f s: parallel efficiency %.0f %%"
-      % (t1, t2, 100 * t1 / (2 * t2)))
-print("App. D.2 grid, 10,000 gaits, 2 threads: %.1f s wall = %.1f min, %.1f gaits/s, "
-      "%.1f gaits/s/core" % (tf, tf / 60, 10000 / tf, 10000 / tf / 2))
+python3 - "$FINWING" "$OUT" <<'PY'
+import json, resource, subprocess, sys, time
+finwing, out = sys.argv[1:]
+
+def run(args):
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    t0 = time.monotonic()
+    subprocess.run([finwing, "sweep"] + args, check=True)
+    wall = time.monotonic() - t0
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    return wall, cpu
+
+sub = out + "/appendix_d2_20x20.toml"
+w1, c1 = run([sub, "--out", out + "/sub1", "--threads", "1", "--quiet"])
+w2, c2 = run([sub, "--out", out + "/sub2", "--threads", "2", "--quiet"])
+if open(out + "/sub1/grid.csv").read() != open(out + "/sub2/grid.csv").read():
+    sys.exit("1 and 2 threads gave different grid.csv")
+print("20 x 20: 1 thread %.1f s wall (%.1f s CPU), 2 threads %.1f s wall (%.1f s CPU): "
+      "parallel efficiency %.0f %% (wall), CPU1/CPU2 %.0f %%"
+      % (w1, c1, w2, c2, 100 * w1 / (2 * w2), 100 * c1 / c2))
+wf, cf = run(["experiments/appendix_d2.toml", "--out", out + "/full", "--threads", "2"])
+n = json.load(open(out + "/full/sweep.json"))["points"]
+print("App. D.2 grid, %d gaits, 2 threads: %.1f s wall = %.1f min, %.1f s CPU; "
+      "%.1f gaits/s/core by wall, %.1f gaits per CPU second; %.1f ms CPU per gait"
+      % (n, wf, wf / 60, cf, n / wf / 2, n / cf, 1000 * cf / n))
 PY
