@@ -25,6 +25,8 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 add_subdirectory(plugins)
 add_subdirectory(models)
+add_subdirectory(assets)
+add_subdirectory(render)
 add_subdirectory(runner)
 
 if(FINWING_BUILD_TESTS)

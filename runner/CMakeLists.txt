@@ -14,6 +14,7 @@ configure_file(version.h.in ${CMAKE_BINARY_DIR}/generated/runner/version.h)
 add_library(finwing_runner STATIC
   cmd_validate.cc
   cmd_bench.cc
+  cmd_render.cc
   paths.cc
 )
 target_include_directories(finwing_runner PUBLIC
@@ -21,7 +22,7 @@ target_include_directories(finwing_runner PUBLIC
 target_compile_definitions(finwing_runner PRIVATE
   FINWING_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(finwing_runner
-  PUBLIC finwing CLI11::CLI11 nlohmann_json::nlohmann_json
+  PUBLIC finwing finwing_render CLI11::CLI11 nlohmann_json::nlohmann_json
   PRIVATE finwing_flags)
 
 add_executable(finwing_cli main.cc)

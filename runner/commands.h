@@ -7,5 +7,6 @@ namespace finwing::cli {
 
 void AddValidateCommand(CLI::App& app);
 void AddBenchCommand(CLI::App& app);
+void AddRenderCommand(CLI::App& app);
 
 }  // namespace finwing::cli

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   finwing::cli::AddValidateCommand(app);
   finwing::cli::AddBenchCommand(app);
+  finwing::cli::AddRenderCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

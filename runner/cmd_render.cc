@@ -1,0 +1,261 @@
+// finwing render MODEL: off-screen images of a model with its force
+// overlays: one still (--out), a montage over one period (--montage N), a
+// strobe image (--strobe N), an MP4 video (--video) and/or PNG frames
+// (--frames); --bench times a montage and a video.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "assets/output_file.h"
+#include "plugins/host/simulation.h"
+#include "render/error.h"
+#include "render/jobs.h"
+#include "render/png.h"
+#include "runner/commands.h"
+
+namespace finwing::cli {
+namespace {
+
+struct RenderOptions {
+  std::string model;
+  std::string out;
+  int montage = -1;
+  int strobe = -1;
+  std::string video;
+  std::string frames;
+  double period = 0;
+  double start = 0;
+  double duration = 0;
+  double fps = 30;
+  double slowdown = 1;
+  std::string size = "640x480";
+  int samples = -1;
+  int columns = 0;
+  std::string camera = "top";
+  double distance = 0, azimuth = NAN, elevation = NAN;
+  std::string strobe_frame;
+  bool no_forces = false, no_flow = false, downwash = false, no_trail = false;
+  double force_scale = 0, flow_scale = 0, trail_seconds = 0;
+  bool no_progress = false;
+  bool bench = false;
+};
+
+render::CommonJob Common(const RenderOptions& o) {
+  render::CommonJob job;
+  job.size = render::ParseSize(o.size, "--size");
+  job.samples = o.samples;
+  job.camera = render::ParseCameraSpec(o.camera);
+  if (o.distance > 0) job.camera.distance = o.distance;
+  if (std::isfinite(o.azimuth)) job.camera.azimuth_deg = o.azimuth;
+  if (std::isfinite(o.elevation)) job.camera.elevation_deg = o.elevation;
+  job.overlays.forces = !o.no_forces;
+  job.overlays.flow = !o.no_flow;
+  job.overlays.downwash = o.downwash;
+  job.overlays.trail = !o.no_trail;
+  job.overlays.force_scale = o.force_scale;
+  job.overlays.flow_scale = o.flow_scale;
+  job.overlays.trail_seconds = o.trail_seconds;
+  job.start = o.start;
+  job.progress = !o.no_progress;
+  return job;
+}
+
+void RequirePng(const std::string& out, const std::string& mode) {
+  if (out.empty()) throw render::RenderError(mode + " needs --out FILE.png");
+  if (out.size() < 4 || out.substr(out.size() - 4) != ".png") {
+    throw render::RenderError("--out " + out + ": expected a .png file name");
+  }
+}
+
+double Seconds(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
+      .count();
+}
+
+// Figures for the targets: an 8-panel montage (simulation included)
+// and video frames per second (encoding included), at --size.
+void Bench(const RenderOptions& o) {
+  if (!(o.period > 0)) {
+    throw render::RenderError("--bench needs --period S (one period)");
+  }
+  char dir_template[] = "/tmp/finwing-render-bench-XXXXXX";
+  if (!mkdtemp(dir_template)) {
+    throw render::RenderError("--bench: cannot make a temporary folder");
+  }
+  const std::string dir = dir_template;
+  render::MontageJob montage;
+  montage.common = Common(o);
+  montage.common.progress = false;
+  montage.count = 8;
+  montage.period = o.period;
+  auto t0 = std::chrono::steady_clock::now();
+  auto sim = Simulation::Load(o.model);
+  const render::Image image = render::RenderMontage(*sim, montage);
+  render::WritePng(image, dir + "/montage.png");
+  const double montage_s = Seconds(t0);
+
+  render::VideoJob video;
+  video.common = Common(o);
+  video.common.progress = false;
+  video.duration = o.duration > 0 ? o.duration : 3.0;
+  video.fps = o.fps;
+  video.video = dir + "/video.mp4";
+  sim = Simulation::Load(o.model);
+  t0 = std::chrono::steady_clock::now();
+  const render::VideoStats stats = render::RenderVideo(*sim, video);
+  const double video_s = Seconds(t0);
+  std::remove((dir + "/montage.png").c_str());
+  std::remove((dir + "/video.mp4").c_str());
+  std::remove(dir.c_str());
+  std::printf("render bench: %s at %s, %d samples requested (-1: model's)\n",
+              o.model.c_str(), o.size.c_str(), o.samples);
+  std::printf("  montage 8 panels: %.3f s (load, simulate %.3g s, render, "
+              "PNG; target <= 3 s)\n",
+              montage_s, o.start + o.period);
+  std::printf("  video %ld frames: %.3f s, %.1f fps (simulate %.3f s, render "
+              "and encode %.3f s; target >= 10 fps)\n",
+              stats.frames, video_s, stats.frames / video_s,
+              stats.simulate_seconds, stats.render_seconds);
+}
+
+void Run(const RenderOptions& o) {
+  if (o.bench) return Bench(o);
+  const int modes = (o.montage >= 0) + (o.strobe >= 0) +
+                    (!o.video.empty() || !o.frames.empty());
+  if (modes > 1) {
+    throw render::RenderError(
+        "choose one of --montage, --strobe and --video/--frames");
+  }
+  const render::CommonJob common = Common(o);
+  if (!o.video.empty() || !o.frames.empty()) {
+    if (!(o.duration > 0)) {
+      throw render::RenderError("--video/--frames need --duration S > 0");
+    }
+    render::VideoJob job;
+    job.common = common;
+    job.duration = o.duration;
+    job.fps = o.fps;
+    job.slowdown = o.slowdown;
+    job.video = o.video;
+    job.frames = o.frames;
+    auto sim = Simulation::Load(o.model);
+    const render::VideoStats stats = render::RenderVideo(*sim, job);
+    const double total = stats.simulate_seconds + stats.render_seconds;
+    std::printf("%s: %ld frames, %.1f fps rendered (%.2f s)\n",
+                (o.video.empty() ? o.frames : o.video).c_str(), stats.frames,
+                stats.frames / total, total);
+    return;
+  }
+  const std::string mode = o.montage >= 0   ? "--montage"
+                           : o.strobe >= 0 ? "--strobe"
+                                           : "finwing render";
+  RequirePng(o.out, mode);
+  if (o.montage == 0 || o.strobe == 0) {
+    throw render::RenderError(mode + " 0: the number of instants must be >= 1");
+  }
+  // The output file exists (as a temporary) before the simulation, so that
+  // an unwritable path fails at once.
+  assets::OutputFile out(o.out, "--out");
+  auto sim = Simulation::Load(o.model);
+  render::Image image;
+  if (o.montage > 0) {
+    render::MontageJob job;
+    job.common = common;
+    job.count = o.montage;
+    job.period = o.period;
+    job.columns = o.columns;
+    image = render::RenderMontage(*sim, job);
+  } else if (o.strobe > 0) {
+    render::StrobeJob job;
+    job.common = common;
+    job.count = o.strobe;
+    job.period = o.period;
+    if (o.strobe_frame == "body") job.frame = render::StrobeFrame::kBody;
+    if (o.strobe_frame == "world") job.frame = render::StrobeFrame::kWorld;
+    image = render::RenderStrobe(*sim, job);
+  } else {
+    image = render::RenderStill(*sim, common);
+  }
+  render::WritePng(image, out);
+  std::printf("%s: %dx%d\n", o.out.c_str(), image.width, image.height);
+}
+
+}  // namespace
+
+void AddRenderCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "render",
+      "Render a model off-screen with force overlays: an image, a montage "
+      "over one period, a strobe image, an MP4 video or PNG frames");
+  auto o = std::make_shared<RenderOptions>();
+  cmd->add_option("model", o->model, "MJCF file")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--out", o->out, "PNG file (still, montage, strobe)");
+  cmd->add_option("--montage", o->montage,
+                  "N panels equally spaced over one period, >= 1");
+  cmd->add_option("--strobe", o->strobe,
+                  "N instants of one period overlaid in one image, >= 1");
+  cmd->add_option("--video", o->video, "MP4 file (H.264)");
+  cmd->add_option("--frames", o->frames, "folder for PNG frames");
+  cmd->add_option("--period", o->period, "period of the motion [s], > 0")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--start", o->start,
+                  "simulated time before the first instant [s], >= 0")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--duration", o->duration,
+                  "simulated time of the video [s], > 0")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--fps", o->fps, "video frames per second, (0, 240]")
+      ->check(CLI::Range(1e-3, 240.0));
+  cmd->add_option("--slowdown", o->slowdown,
+                  "video seconds per simulated second, > 0 (1: real time)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--size", o->size,
+                  "image or panel size WIDTHxHEIGHT [px], at most the "
+                  "model's offwidth x offheight")
+      ->capture_default_str();
+  cmd->add_option("--samples", o->samples,
+                  "multisample anti-aliasing samples, >= 0 (default: the "
+                  "model's offsamples)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--columns", o->columns, "montage columns, >= 1")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--camera", o->camera,
+                  "top (fitted top view), track[:BODY] (top view following "
+                  "BODY, default the root body), free, or a model camera NAME")
+      ->capture_default_str();
+  cmd->add_option("--distance", o->distance, "camera distance [m], > 0")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--azimuth", o->azimuth, "camera azimuth [deg]");
+  cmd->add_option("--elevation", o->elevation,
+                  "camera elevation [deg], [-90, 90]")
+      ->check(CLI::Range(-90.0, 90.0));
+  cmd->add_option("--strobe-frame", o->strobe_frame,
+                  "world or body (default: body for a free swimmer)")
+      ->check(CLI::IsMember({"world", "body"}));
+  cmd->add_flag("--no-forces", o->no_forces, "hide lift and drag arrows");
+  cmd->add_flag("--no-flow", o->no_flow, "hide local flow arrows");
+  cmd->add_flag("--downwash", o->downwash, "show downwash arrows");
+  cmd->add_flag("--no-trail", o->no_trail, "hide the nose's path");
+  cmd->add_option("--force-scale", o->force_scale,
+                  "force arrows [N per m of arrow], > 0 (default: automatic)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--flow-scale", o->flow_scale,
+                  "flow arrows [(m/s) per m of arrow], > 0 (default: "
+                  "automatic)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--trail-seconds", o->trail_seconds,
+                  "length of the nose's path [s], > 0 (default: all)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("--no-progress", o->no_progress, "no progress bar");
+  cmd->add_flag("--bench", o->bench,
+                "time an 8-panel montage and a video (--duration, default "
+                "3 s) at --size and print the figures");
+  cmd->callback([o] { Run(*o); });
+}
+
+}  // namespace finwing::cli
