@@ -48,13 +48,47 @@ void Bounds::Add(const Eigen::Vector3d& p, double radius) {
 }
 
 void AddGeomBounds(const mjModel* m, const mjData* d, Bounds& bounds) {
+  using Matrix3r = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
   for (int g = 0; g < m->ngeom; ++g) {
-    // Planes are infinite; they would swallow the fit.
-    if (m->geom_type[g] == mjGEOM_PLANE || m->geom_rgba[4 * g + 3] == 0) {
+    const int type = m->geom_type[g];
+    // Planes are infinite (they would swallow the fit); height fields are
+    // terrain, not the swimmer.
+    if (type == mjGEOM_PLANE || type == mjGEOM_HFIELD ||
+        m->geom_rgba[4 * g + 3] == 0) {
       continue;
     }
-    bounds.Add(Eigen::Map<const Eigen::Vector3d>(d->geom_xpos + 3 * g),
-               m->geom_rbound[g]);
+    const Eigen::Map<const Eigen::Vector3d> p(d->geom_xpos + 3 * g);
+    const Eigen::Map<const Matrix3r> R(d->geom_xmat + 9 * g);
+    const mjtNum* size = m->geom_size + 3 * g;
+    Eigen::Vector3d half;
+    switch (type) {
+      case mjGEOM_SPHERE:
+        half.setConstant(size[0]);
+        break;
+      case mjGEOM_CAPSULE:
+      case mjGEOM_CYLINDER:
+        half = R.col(2).cwiseAbs() * size[1] +
+               Eigen::Vector3d::Constant(size[0]);
+        break;
+      case mjGEOM_BOX:
+      case mjGEOM_ELLIPSOID:
+        half = R.cwiseAbs() * Eigen::Vector3d(size[0], size[1], size[2]);
+        break;
+      case mjGEOM_MESH: {
+        const int mesh = m->geom_dataid[g];
+        const float* v = m->mesh_vert + 3 * m->mesh_vertadr[mesh];
+        for (int i = 0; i < m->mesh_vertnum[mesh]; ++i) {
+          bounds.Add(p + R * Eigen::Vector3f(v[3 * i], v[3 * i + 1],
+                                             v[3 * i + 2])
+                                 .cast<double>());
+        }
+        continue;
+      }
+      default:
+        half.setConstant(m->geom_rbound[g]);
+    }
+    bounds.Add(p - half);
+    bounds.Add(p + half);
   }
 }
 

@@ -64,8 +64,21 @@ struct Session {
         OverlayOffset(camera, bounds, instants, style.arrow_width);
   }
 
-  std::vector<Caption> LegendCaption() const {
-    const std::string legend = Legend(job.overlays, style.scales);
+  // The legend of what the instants show: the quantities the foils gave
+  // and the trail when the nose moved.
+  // `vectors` false: the image draws no arrows (a strobe image).
+  std::vector<Caption> LegendCaption(const std::vector<Instant>& instants,
+                                     bool vectors = true) {
+    std::vector<VectorSample> shown;
+    for (const Instant& in : instants) {
+      if (!vectors) break;
+      shown.insert(shown.end(), in.vectors.begin(), in.vectors.end());
+    }
+    const std::vector<Eigen::Vector3d> path =
+        instants.empty() ? std::vector<Eigen::Vector3d>{}
+                         : recorder.TrailAt(instants.back(), 0, 2);
+    const bool moved = path.size() == 2 && (path[1] - path[0]).norm() > 0;
+    const std::string legend = Legend(job.overlays, style.scales, shown, moved);
     if (legend.empty()) return {};
     return {Caption{mjGRID_BOTTOMLEFT, legend, "", false}};
   }
@@ -122,7 +135,7 @@ Image RenderStill(Simulation& sim, const CommonJob& job) {
   Session s(sim, job, 0);
   const std::vector<Instant> instants = s.recorder.Record({job.start});
   s.Prepare(instants);
-  std::vector<Caption> captions = s.LegendCaption();
+  std::vector<Caption> captions = s.LegendCaption(instants);
   captions.push_back({mjGRID_TOPLEFT, "t", Fixed(instants[0].time, 3) + " s"});
   return DrawInstant(*s.renderer, s.camera, s.recorder, instants[0], s.scratch,
                      s.style, captions);
@@ -138,8 +151,9 @@ Image RenderMontage(Simulation& sim, const MontageJob& job) {
       s.recorder.Record(PeriodTimes(job.common.start, job.period, job.count));
   s.Prepare(instants);
   std::vector<Image> panels;
+  const std::vector<Caption> legend = s.LegendCaption(instants);
   for (int k = 0; k < job.count; ++k) {
-    std::vector<Caption> captions = s.LegendCaption();
+    std::vector<Caption> captions = legend;
     captions.push_back(
         {mjGRID_TOPLEFT,
          "phase " + std::to_string(k) + "/" + std::to_string(job.count),
@@ -158,10 +172,7 @@ Image RenderStrobe(Simulation& sim, const StrobeJob& job) {
       s.recorder.Record(PeriodTimes(job.common.start, job.period, job.count));
   s.Prepare(instants);
   const StrobeFrame frame = job.frame.value_or(DefaultStrobeFrame(sim.model()));
-  std::vector<Caption> captions;
-  if (job.common.overlays.trail) {
-    captions.push_back({mjGRID_BOTTOMLEFT, "nose path (green)", ""});
-  }
+  std::vector<Caption> captions = s.LegendCaption(instants, false);
   captions.push_back(
       {mjGRID_TOPLEFT,
        std::to_string(job.count) + " instants over " + Fixed(job.period, 3) +
@@ -205,7 +216,7 @@ VideoStats RenderVideo(Simulation& sim, const VideoJob& job) {
   const auto t1 = std::chrono::steady_clock::now();
   stats.simulate_seconds = std::chrono::duration<double>(t1 - t0).count();
   Progress progress("render", n, "frames", job.common.progress);
-  const std::vector<Caption> legend = s.LegendCaption();
+  const std::vector<Caption> legend = s.LegendCaption(instants);
   for (long k = 0; k < n; ++k) {
     std::vector<Caption> captions = legend;
     captions.push_back(

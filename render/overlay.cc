@@ -110,6 +110,9 @@ bool AddArrows(Renderer& renderer, const std::vector<VectorSample>& samples,
     Style(g, ColourOf(s.kind));
     mjv_makeConnector(g, mjGEOM_ARROW, width, from.x(), from.y(), from.z(),
                       to.x(), to.y(), to.z());
+    // MuJoCo 2.2.2 draws an arrow of size[2] = L as a shaft to L/3 and a
+    // head to L/2 (render_gl3.c); double it so the tip lands at `to`.
+    g->size[2] *= 2;
   }
   return true;
 }
@@ -129,20 +132,26 @@ bool AddTrail(Renderer& renderer, const std::vector<Eigen::Vector3d>& points,
   return true;
 }
 
-std::string Legend(const OverlayOptions& options, const Scales& scales) {
-  std::string out;
-  if (options.forces) {
-    out += "lift (blue), drag (red): " + Number(scales.force) + " N/m";
+std::string Legend(const OverlayOptions& options, const Scales& scales,
+                   const std::vector<VectorSample>& shown, bool trail) {
+  bool has[4] = {false, false, false, false};
+  for (const VectorSample& s : shown) has[static_cast<int>(s.kind)] = true;
+  std::vector<std::string> lines;
+  if (options.forces && (has[0] || has[1])) {
+    lines.push_back("lift (blue), drag (red): " + Number(scales.force) +
+                    " N/m");
   }
   std::string flows;
-  if (options.flow) flows += "flow (grey)";
-  if (options.downwash) flows += flows.empty() ? "downwash (orange)"
-                                               : ", downwash (orange)";
-  if (!flows.empty()) {
-    out += (out.empty() ? "" : "\n") + flows + ": " + Number(scales.flow) +
-           " (m/s)/m";
+  if (options.flow && has[2]) flows = "flow (grey)";
+  if (options.downwash && has[3]) {
+    flows += (flows.empty() ? "" : ", ") + std::string("downwash (orange)");
   }
-  if (options.trail) out += (out.empty() ? "" : "\n") + std::string("nose path (green)");
+  if (!flows.empty()) {
+    lines.push_back(flows + ": " + Number(scales.flow) + " (m/s)/m");
+  }
+  if (options.trail && trail) lines.push_back("nose path (green)");
+  std::string out;
+  for (const std::string& line : lines) out += (out.empty() ? "" : "\n") + line;
   return out;
 }
 

@@ -57,9 +57,11 @@ bool AddArrows(Renderer& renderer, const std::vector<VectorSample>& samples,
 // Adds the polyline `points` + `offset` as capsules of radius `width` [m].
 bool AddTrail(Renderer& renderer, const std::vector<Eigen::Vector3d>& points,
               double width, const Eigen::Vector3d& offset);
-// "lift (blue), drag (red): 5 N/m", "flow (grey): 2 (m/s)/m", ... for what
-// is shown, one line each.
-std::string Legend(const OverlayOptions& options, const Scales& scales);
+// What the overlays show and at which scale, one line each ("lift (blue),
+// drag (red): 5 N/m", "flow (grey): 2 (m/s)/m", "nose path (green)"), for
+// the quantities `shown` has and a trail when `trail` is true.
+std::string Legend(const OverlayOptions& options, const Scales& scales,
+                   const std::vector<VectorSample>& shown, bool trail);
 // 1, 2 or 5 times a power of ten, >= x (x > 0).
 double NiceCeil(double x);
 

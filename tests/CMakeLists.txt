@@ -26,3 +26,21 @@ target_include_directories(host_callback_test PRIVATE ${PROJECT_SOURCE_DIR})
 set_target_properties(host_callback_test PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 gtest_discover_tests(host_callback_test DISCOVERY_TIMEOUT 60)
+
+# Off-screen rendering (OSMesa) and assets.
+foreach(name render_image_test render_montage_test render_video_test)
+  finwing_test(${name})
+  target_link_libraries(${name} PRIVATE finwing_render)
+  target_compile_definitions(${name} PRIVATE
+    FINWING_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+endforeach()
+
+add_executable(render_cli_test render_cli_test.cc)
+target_link_libraries(render_cli_test PRIVATE GTest::gtest GTest::gtest_main)
+target_compile_definitions(render_cli_test PRIVATE
+  FINWING_CLI="$<TARGET_FILE:finwing_cli>"
+  FINWING_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+add_dependencies(render_cli_test finwing_cli)
+set_target_properties(render_cli_test PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+gtest_discover_tests(render_cli_test DISCOVERY_TIMEOUT 60)
