@@ -7,6 +7,8 @@ namespace finwing::cli {
 
 void AddValidateCommand(CLI::App& app);
 void AddBenchCommand(CLI::App& app);
+void AddModelCommand(CLI::App& app);
+void AddRunCommand(CLI::App& app);
 void AddRenderCommand(CLI::App& app);
 
 }  // namespace finwing::cli
