@@ -19,7 +19,6 @@ add_library(finwing_render STATIC
   draw.cc
   compose.cc
   video.cc
-  progress.cc
   jobs.cc
 )
 target_include_directories(finwing_render PUBLIC ${PROJECT_SOURCE_DIR}

@@ -153,7 +153,9 @@ Image DrawStrobe(Renderer& renderer, const Camera& camera,
     for (int i = 0; i < 3; ++i) g->pos[i] = static_cast<float>(tips[k][i]);
     std::snprintf(g->label, sizeof(g->label), "%d", k + 1);
   }
-  if (style.overlays.trail) {
+  // The nose's path is a world-frame curve; in the body frame the bodies
+  // have been moved off it.
+  if (style.overlays.trail && frame == StrobeFrame::kWorld) {
     if (!AddTrail(renderer,
                   recorder.TrailAt(instants.back(),
                                    style.overlays.trail_seconds, kTrailPoints),

@@ -11,7 +11,6 @@
 
 #include "render/error.h"
 #include "render/png.h"
-#include "render/progress.h"
 #include "render/recorder.h"
 #include "render/video.h"
 
@@ -98,8 +97,8 @@ void CheckPeriod(double period, int count, const std::string& what) {
                       ": the number of instants must be >= 1");
   }
   if (!(period > 0) || !std::isfinite(period)) {
-    throw RenderError(what + ": the period must be > 0 s (give --period S " +
-                      "or a gait)");
+    throw RenderError(what + ": the period must be > 0 s; the model has no " +
+                      "gait servo, give --period S");
   }
 }
 
@@ -172,7 +171,8 @@ Image RenderStrobe(Simulation& sim, const StrobeJob& job) {
       s.recorder.Record(PeriodTimes(job.common.start, job.period, job.count));
   s.Prepare(instants);
   const StrobeFrame frame = job.frame.value_or(DefaultStrobeFrame(sim.model()));
-  std::vector<Caption> captions = s.LegendCaption(instants, false);
+  std::vector<Caption> captions;
+  if (frame == StrobeFrame::kWorld) captions = s.LegendCaption(instants, false);
   captions.push_back(
       {mjGRID_TOPLEFT,
        std::to_string(job.count) + " instants over " + Fixed(job.period, 3) +
@@ -215,7 +215,6 @@ VideoStats RenderVideo(Simulation& sim, const VideoJob& job) {
   s.Prepare(instants);
   const auto t1 = std::chrono::steady_clock::now();
   stats.simulate_seconds = std::chrono::duration<double>(t1 - t0).count();
-  Progress progress("render", n, "frames", job.common.progress);
   const std::vector<Caption> legend = s.LegendCaption(instants);
   for (long k = 0; k < n; ++k) {
     std::vector<Caption> captions = legend;
@@ -229,10 +228,9 @@ VideoStats RenderVideo(Simulation& sim, const VideoJob& job) {
       std::snprintf(name, sizeof(name), "/frame_%06ld.png", k);
       WritePng(frame, job.frames + name, "--frames");
     }
-    progress.Update(k + 1);
+    if (job.on_frame) job.on_frame(k + 1, n);
   }
   if (writer) writer->Close();
-  progress.Finish();
   stats.frames = n;
   stats.render_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t1)

@@ -4,6 +4,7 @@
 // renders them with one arrow scale and one camera fit.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,7 +25,6 @@ struct CommonJob {
   CameraSpec camera;          // default: top view fitted to the instants
   OverlayOptions overlays;
   double start = 0;           // [s] simulated before the first instant
-  bool progress = false;      // progress bar on stderr
 };
 
 // `count` instants equally spaced over one period from `start`:
@@ -60,6 +60,8 @@ struct VideoJob {
   std::string video;     // MP4 path, or empty
   std::string frames;    // PNG frames folder, or empty
   int crf = 20;
+  // Called with the number of frames written so far (a progress bar).
+  std::function<void(long done, long total)> on_frame;
 };
 struct VideoStats {
   long frames = 0;

@@ -49,14 +49,17 @@ Renderer::Renderer(const mjModel* m, RenderSize size, int samples,
   mjr_defaultContext(&con_);
   mjv_defaultFreeCamera(m, &cam_);
   mjv_makeScene(m, &scn_, max_geoms);
-  // mjr_makeContext reads the off-screen samples from the model: set the
-  // override for the call only and restore the model's own value.
-  mjVisual vis = m->vis;
-  if (samples >= 0) {
-    const_cast<mjModel*>(m)->vis.quality.offsamples = samples;
-  }
+  // mjr_makeContext sizes the off-screen buffer and its samples from the
+  // model. The buffer need only be as large as the image (MuJoCo clears and
+  // multisamples all of it every frame), and the samples may be overridden:
+  // set both for the call only, then restore the model's own values.
+  mjModel* mutable_m = const_cast<mjModel*>(m);
+  const mjVisual vis = m->vis;
+  mutable_m->vis.global.offwidth = size.width;
+  mutable_m->vis.global.offheight = size.height;
+  if (samples >= 0) mutable_m->vis.quality.offsamples = samples;
   mjr_makeContext(m, &con_, FontScale(size.height));
-  const_cast<mjModel*>(m)->vis = vis;
+  mutable_m->vis = vis;
   mjr_setBuffer(mjFB_OFFSCREEN, &con_);
   if (con_.currentBuffer != mjFB_OFFSCREEN) {
     throw RenderError("OSMesa: MuJoCo's off-screen buffer is not available");

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -14,13 +15,18 @@
 #include "render/error.h"
 #include "render/jobs.h"
 #include "render/png.h"
+#include "runner/cli_util.h"
 #include "runner/commands.h"
+#include "runner/gait_run.h"
+#include "runner/progress.h"
 
 namespace finwing::cli {
 namespace {
 
 struct RenderOptions {
   std::string model;
+  std::vector<std::string> gait;
+  double initial_speed = kNaN;
   std::string out;
   int montage = -1;
   int strobe = -1;
@@ -59,8 +65,32 @@ render::CommonJob Common(const RenderOptions& o) {
   job.overlays.flow_scale = o.flow_scale;
   job.overlays.trail_seconds = o.trail_seconds;
   job.start = o.start;
-  job.progress = !o.no_progress;
   return job;
+}
+
+// A loaded model at the initial state of `finwing run` (joints on the gait's
+// paths, a fish's initial speed) and the period of its gait: --period, else
+// the gait servo's, else 0.
+struct Prepared {
+  std::unique_ptr<Simulation> sim;
+  double period = 0;
+};
+
+Prepared Prepare(const RenderOptions& o, double simulated) {
+  Prepared p;
+  p.sim = Simulation::Load(o.model);
+  RunSettings settings;
+  settings.duration = std::max(simulated, 1e-9);
+  settings.average_from = 0;
+  settings.initial_speed = o.initial_speed;
+  settings.gait = ParsePairs(o.gait, "--gait");
+  settings.record = false;
+  GaitRun run(*p.sim, settings);
+  run.Start();
+  p.period = o.period > 0    ? o.period
+             : run.servo()   ? run.servo()->gait().period()
+                             : 0;
+  return p;
 }
 
 void RequirePng(const std::string& out, const std::string& mode) {
@@ -75,12 +105,15 @@ double Seconds(std::chrono::steady_clock::time_point t0) {
       .count();
 }
 
+// CPU seconds of the process so far, all threads (llvmpipe renders on
+// several): on a loaded machine the wall time says more about the load.
+double CpuSeconds() {
+  return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
+}
+
 // Figures for the targets: an 8-panel montage (simulation included)
 // and video frames per second (encoding included), at --size.
 void Bench(const RenderOptions& o) {
-  if (!(o.period > 0)) {
-    throw render::RenderError("--bench needs --period S (one period)");
-  }
   char dir_template[] = "/tmp/finwing-render-bench-XXXXXX";
   if (!mkdtemp(dir_template)) {
     throw render::RenderError("--bench: cannot make a temporary folder");
@@ -88,37 +121,41 @@ void Bench(const RenderOptions& o) {
   const std::string dir = dir_template;
   render::MontageJob montage;
   montage.common = Common(o);
-  montage.common.progress = false;
   montage.count = 8;
-  montage.period = o.period;
   auto t0 = std::chrono::steady_clock::now();
-  auto sim = Simulation::Load(o.model);
-  const render::Image image = render::RenderMontage(*sim, montage);
+  double c0 = CpuSeconds();
+  Prepared p = Prepare(o, o.start + o.period);
+  montage.period = p.period;
+  const render::Image image = render::RenderMontage(*p.sim, montage);
   render::WritePng(image, dir + "/montage.png");
   const double montage_s = Seconds(t0);
+  const double montage_cpu = CpuSeconds() - c0;
 
   render::VideoJob video;
   video.common = Common(o);
-  video.common.progress = false;
   video.duration = o.duration > 0 ? o.duration : 3.0;
   video.fps = o.fps;
   video.video = dir + "/video.mp4";
-  sim = Simulation::Load(o.model);
   t0 = std::chrono::steady_clock::now();
-  const render::VideoStats stats = render::RenderVideo(*sim, video);
+  c0 = CpuSeconds();
+  p = Prepare(o, o.start + video.duration);
+  const render::VideoStats stats = render::RenderVideo(*p.sim, video);
   const double video_s = Seconds(t0);
+  const double video_cpu = CpuSeconds() - c0;
   std::remove((dir + "/montage.png").c_str());
   std::remove((dir + "/video.mp4").c_str());
   std::remove(dir.c_str());
   std::printf("render bench: %s at %s, %d samples requested (-1: model's)\n",
               o.model.c_str(), o.size.c_str(), o.samples);
-  std::printf("  montage 8 panels: %.3f s (load, simulate %.3g s, render, "
-              "PNG; target <= 3 s)\n",
-              montage_s, o.start + o.period);
-  std::printf("  video %ld frames: %.3f s, %.1f fps (simulate %.3f s, render "
-              "and encode %.3f s; target >= 10 fps)\n",
+  std::printf("  montage 8 panels: %.3f s wall, %.3f s CPU (load, "
+              "simulate %.3g s, render, PNG; target <= 3 s)\n",
+              montage_s, montage_cpu, o.start + montage.period);
+  std::printf("  video %ld frames: %.3f s wall, %.1f fps wall, %.1f fps per "
+              "CPU second (simulate %.3f s, render and encode %.3f s; target "
+              ">= 10 fps)\n",
               stats.frames, video_s, stats.frames / video_s,
-              stats.simulate_seconds, stats.render_seconds);
+              stats.frames / video_cpu, stats.simulate_seconds,
+              stats.render_seconds);
 }
 
 void Run(const RenderOptions& o) {
@@ -141,8 +178,13 @@ void Run(const RenderOptions& o) {
     job.slowdown = o.slowdown;
     job.video = o.video;
     job.frames = o.frames;
-    auto sim = Simulation::Load(o.model);
-    const render::VideoStats stats = render::RenderVideo(*sim, job);
+    ProgressBar bar("render", 1, "frames", !o.no_progress);
+    job.on_frame = [&bar](long done, long total) {
+      bar.Update(static_cast<double>(done) / total);
+    };
+    Prepared p = Prepare(o, o.start + o.duration);
+    const render::VideoStats stats = render::RenderVideo(*p.sim, job);
+    bar.Finish();
     const double total = stats.simulate_seconds + stats.render_seconds;
     std::printf("%s: %ld frames, %.1f fps rendered (%.2f s)\n",
                 (o.video.empty() ? o.frames : o.video).c_str(), stats.frames,
@@ -159,25 +201,26 @@ void Run(const RenderOptions& o) {
   // The output file exists (as a temporary) before the simulation, so that
   // an unwritable path fails at once.
   assets::OutputFile out(o.out, "--out");
-  auto sim = Simulation::Load(o.model);
+  Prepared p = Prepare(o, o.start + std::max(o.period, 1e-9));
+  Simulation& sim = *p.sim;
   render::Image image;
   if (o.montage > 0) {
     render::MontageJob job;
     job.common = common;
     job.count = o.montage;
-    job.period = o.period;
+    job.period = p.period;
     job.columns = o.columns;
-    image = render::RenderMontage(*sim, job);
+    image = render::RenderMontage(sim, job);
   } else if (o.strobe > 0) {
     render::StrobeJob job;
     job.common = common;
     job.count = o.strobe;
-    job.period = o.period;
+    job.period = p.period;
     if (o.strobe_frame == "body") job.frame = render::StrobeFrame::kBody;
     if (o.strobe_frame == "world") job.frame = render::StrobeFrame::kWorld;
-    image = render::RenderStrobe(*sim, job);
+    image = render::RenderStrobe(sim, job);
   } else {
-    image = render::RenderStill(*sim, common);
+    image = render::RenderStill(sim, common);
   }
   render::WritePng(image, out);
   std::printf("%s: %dx%d\n", o.out.c_str(), image.width, image.height);
@@ -194,6 +237,12 @@ void AddRenderCommand(CLI::App& app) {
   cmd->add_option("model", o->model, "MJCF file")
       ->required()
       ->check(CLI::ExistingFile);
+  cmd->add_option("--gait", o->gait,
+                  "gait keys key=value over the model's gait servo (as for "
+                  "finwing run); its period sets the montage's")
+      ->expected(1, -1);
+  cmd->add_option("--initial-speed", o->initial_speed,
+                  "initial forward speed of a fish [m/s] (0.3, as finwing run)");
   cmd->add_option("--out", o->out, "PNG file (still, montage, strobe)");
   cmd->add_option("--montage", o->montage,
                   "N panels equally spaced over one period, >= 1");
@@ -201,7 +250,8 @@ void AddRenderCommand(CLI::App& app) {
                   "N instants of one period overlaid in one image, >= 1");
   cmd->add_option("--video", o->video, "MP4 file (H.264)");
   cmd->add_option("--frames", o->frames, "folder for PNG frames");
-  cmd->add_option("--period", o->period, "period of the motion [s], > 0")
+  cmd->add_option("--period", o->period,
+                  "period of the motion [s], > 0 (default: the gait's)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--start", o->start,
                   "simulated time before the first instant [s], >= 0")
@@ -253,8 +303,8 @@ void AddRenderCommand(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--no-progress", o->no_progress, "no progress bar");
   cmd->add_flag("--bench", o->bench,
-                "time an 8-panel montage and a video (--duration, default "
-                "3 s) at --size and print the figures");
+                "time an 8-panel montage (one period after --start) and a "
+                "video (--duration, default 3 s) at --size; print the figures");
   cmd->callback([o] { Run(*o); });
 }
 

@@ -251,15 +251,20 @@ void GaitRun::Observe() {
   window_time_ += dt;
 }
 
+void GaitRun::Start() {
+  mjData* d = sim_.data();
+  sim_.Reset();
+  if (servo_) servo_->SetStateOnPath(sim_.model(), d);
+  double v0 = settings_.initial_speed;
+  if (std::isnan(v0)) v0 = summary_.fish ? 0.3 : 0.0;
+  if (summary_.fish) d->qvel[x_dof_] = v0;
+}
+
 RunSummary GaitRun::Run(ProgressBar* progress) {
   const auto wall0 = std::chrono::steady_clock::now();
   mjData* d = sim_.data();
   const mjModel* m = sim_.model();
-  sim_.Reset();
-  if (servo_) servo_->SetStateOnPath(m, d);
-  double v0 = settings_.initial_speed;
-  if (std::isnan(v0)) v0 = summary_.fish ? 0.3 : 0.0;
-  if (summary_.fish) d->qvel[x_dof_] = v0;
+  Start();
   const auto foils = sim_.plugins().All<FoilPlugin>();
   summary_.impulses.clear();
   for (const auto* f : foils) summary_.impulses.push_back({f->instance_name()});

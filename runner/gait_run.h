@@ -77,6 +77,10 @@ class GaitRun {
   GaitRun(Simulation& sim, const RunSettings& settings);
 
   RunSummary Run(ProgressBar* progress = nullptr);
+  // The initial state of a run (reset, joints on their paths, a fish's
+  // initial speed), which Run() starts from; for callers that step the
+  // simulation themselves (finwing render).
+  void Start();
   const TimeSeries& series() const { return series_; }
   const std::optional<fish::Morphology>& morphology() const {
     return morphology_;
