@@ -5,6 +5,10 @@ find_package(assimp REQUIRED)
 
 add_library(finwing_assets STATIC
   output_file.cc
+  mesh.cc
+  mesh_io.cc
+  generate.cc
+  measure.cc
 )
 target_include_directories(finwing_assets PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(finwing_assets

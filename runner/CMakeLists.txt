@@ -17,6 +17,7 @@ add_library(finwing_runner STATIC
   cmd_model.cc
   cmd_run.cc
   cmd_render.cc
+  cmd_assets.cc
   cli_util.cc
   gait_run.cc
   io.cc
@@ -30,7 +31,7 @@ target_include_directories(finwing_runner PUBLIC
 target_compile_definitions(finwing_runner PRIVATE
   FINWING_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(finwing_runner
-  PUBLIC finwing finwing_models finwing_render CLI11::CLI11
+  PUBLIC finwing finwing_models finwing_render finwing_assets CLI11::CLI11
     nlohmann_json::nlohmann_json
   PRIVATE finwing_flags OpenSSL::Crypto)
 

@@ -10,5 +10,6 @@ void AddBenchCommand(CLI::App& app);
 void AddModelCommand(CLI::App& app);
 void AddRunCommand(CLI::App& app);
 void AddRenderCommand(CLI::App& app);
+void AddAssetsCommand(CLI::App& app);
 
 }  // namespace finwing::cli

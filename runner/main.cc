@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   finwing::cli::AddValidateCommand(app);
   finwing::cli::AddBenchCommand(app);
   finwing::cli::AddRenderCommand(app);
+  finwing::cli::AddAssetsCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

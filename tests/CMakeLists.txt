@@ -35,12 +35,17 @@ foreach(name render_image_test render_montage_test render_video_test)
     FINWING_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 endforeach()
 
-add_executable(render_cli_test render_cli_test.cc)
-target_link_libraries(render_cli_test PRIVATE GTest::gtest GTest::gtest_main)
-target_compile_definitions(render_cli_test PRIVATE
+finwing_test(assets_test)
+target_link_libraries(assets_test PRIVATE finwing_assets)
+
+add_executable(render_assets_cli_test render_assets_cli_test.cc)
+target_include_directories(render_assets_cli_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(render_assets_cli_test PRIVATE GTest::gtest GTest::gtest_main
+  nlohmann_json::nlohmann_json)
+target_compile_definitions(render_assets_cli_test PRIVATE
   FINWING_CLI="$<TARGET_FILE:finwing_cli>"
   FINWING_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
-add_dependencies(render_cli_test finwing_cli)
-set_target_properties(render_cli_test PROPERTIES
+add_dependencies(render_assets_cli_test finwing_cli)
+set_target_properties(render_assets_cli_test PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
-gtest_discover_tests(render_cli_test DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(render_assets_cli_test DISCOVERY_TIMEOUT 60)

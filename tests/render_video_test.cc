@@ -1,7 +1,6 @@
 // A video read back with libavformat/libavcodec has the expected frame
 // count, size and frame rate; PNG frames land in their folder.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -12,6 +11,7 @@
 #include "render/jobs.h"
 #include "render/png.h"
 #include "render/video.h"
+#include "tests/temp_dir.h"
 
 namespace finwing::render {
 namespace {
@@ -21,14 +21,10 @@ std::string ModelPath(const std::string& file) {
   return std::string(dir ? dir : "models") + "/" + file;
 }
 
-std::string TempDir() {
-  char name[] = "/tmp/finwing-video-test-XXXXXX";
-  EXPECT_NE(mkdtemp(name), nullptr);
-  return name;
-}
+class Video : public test::TempDirTest {};
 
-TEST(RenderVideo, Mp4HasTheFramesSizeAndRateAskedFor) {
-  const std::string dir = TempDir();
+TEST_F(Video, Mp4HasTheFramesSizeAndRateAskedFor) {
+  const std::string& dir = dir_;
   auto sim = Simulation::Load(ModelPath("bench_three_foils.xml"));
   VideoJob job;
   job.common.size = {320, 240};
@@ -54,17 +50,11 @@ TEST(RenderVideo, Mp4HasTheFramesSizeAndRateAskedFor) {
   }
   EXPECT_EQ(pngs, 24);
   // Nothing but the outputs: no temporary left beside them.
-  int files = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-    (void)entry;
-    ++files;
-  }
-  EXPECT_EQ(files, 2);
-  std::filesystem::remove_all(dir);
+  EXPECT_EQ(Files(), 25);
 }
 
-TEST(RenderVideo, OddSizeIsAClearErrorAndLeavesNoFile) {
-  const std::string dir = TempDir();
+TEST_F(Video, OddSizeIsAClearErrorAndLeavesNoFile) {
+  const std::string& dir = dir_;
   auto sim = Simulation::Load(ModelPath("bench_three_foils.xml"));
   VideoJob job;
   job.common.size = {321, 240};
@@ -78,7 +68,6 @@ TEST(RenderVideo, OddSizeIsAClearErrorAndLeavesNoFile) {
         << e.what();
   }
   EXPECT_TRUE(std::filesystem::is_empty(dir));
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
