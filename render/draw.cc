@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "plugins/foil/foil_plugin.h"
 #include "render/error.h"
 
 namespace finwing::render {
@@ -50,7 +51,13 @@ void MoveGeoms(mjvScene& scn, int first, const Matrix3r& R,
 
 }  // namespace
 
-double ArrowLength(const mjModel* m) { return 0.35 * m->stat.extent; }
+double ArrowLength(const mjModel* m, const PluginSet& plugins) {
+  double chord = 0;
+  for (const FoilPlugin* foil : plugins.All<FoilPlugin>()) {
+    chord = std::max(chord, foil->section().chord);
+  }
+  return 0.5 * std::max(m->stat.extent, chord);
+}
 
 Style DefaultStyle(const mjModel* m, const OverlayOptions& overlays) {
   Style style;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "plugins/host/plugin_set.h"
 #include "render/camera.h"
 #include "render/image.h"
 #include "render/overlay.h"
@@ -34,8 +35,10 @@ struct Style {
 
 // Arrow and trail widths and the longest arrow for a model, from its extent.
 Style DefaultStyle(const mjModel* m, const OverlayOptions& overlays);
-// The longest arrow [m] the automatic scales aim for.
-double ArrowLength(const mjModel* m);
+// The longest arrow [m] the automatic scales aim for: half the larger of
+// the model's extent and its longest foil chord, so that arrows read at the
+// size of the foils they act on.
+double ArrowLength(const mjModel* m, const PluginSet& plugins);
 
 // The offset that puts overlays just above `bounds` when `camera` looks
 // down (elevation below -60 deg), zero otherwise. `instants` give the

@@ -2,6 +2,7 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -43,8 +44,13 @@ struct Session {
     const mjModel* m = sim.model();
     style = DefaultStyle(m, job.overlays);
     std::vector<const std::vector<VectorSample>*> all;
-    for (const Instant& in : instants) all.push_back(&in.vectors);
-    style.scales = ChooseScales(all, ArrowLength(m), job.overlays);
+    double speed = 0;
+    for (const Instant& in : instants) {
+      all.push_back(&in.vectors);
+      speed = std::max(speed, in.relative_speed);
+    }
+    style.scales = ChooseScales(all, speed, ArrowLength(m, sim.plugins()),
+                                job.overlays);
     Bounds bounds = InstantsBounds(m, recorder, instants, scratch);
     // The arrows belong in the picture too.
     for (const Instant& in : instants) {

@@ -74,9 +74,18 @@ double NiceCeil(double x) {
   return 10 * p;
 }
 
+double RelativeSpeed(const PluginSet& plugins) {
+  double speed = 0;
+  for (const FoilPlugin* foil : plugins.All<FoilPlugin>()) {
+    speed = std::max(speed, foil->state().v_rel.norm());
+  }
+  return speed;
+}
+
 Scales ChooseScales(const std::vector<const std::vector<VectorSample>*>& all,
-                    double length, const OverlayOptions& options) {
-  double max_force = 0, max_flow = 0;
+                    double relative_speed, double length,
+                    const OverlayOptions& options) {
+  double max_force = 0, max_flow = relative_speed;
   for (const auto* samples : all) {
     for (const VectorSample& s : *samples) {
       double& max = IsForce(s.kind) ? max_force : max_flow;

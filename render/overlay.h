@@ -43,11 +43,17 @@ const float* ColourOf(Quantity kind);
 // The quantities `options` asks for, from every foil of `plugins`.
 std::vector<VectorSample> SampleFoils(const PluginSet& plugins,
                                       const OverlayOptions& options);
-// Scales that make the longest arrow over `samples` at most `length` metres,
-// rounded up to 1, 2 or 5 times a power of ten; explicit scales in
-// `options` win.
+// The largest relative flow speed |v_rel| any foil of `plugins` sees [m/s]:
+// the reference for the flow arrows' scale.
+double RelativeSpeed(const PluginSet& plugins);
+// Scales that make the longest arrow over `all` at most `length` metres,
+// rounded up to 1, 2 or 5 times a power of ten. The flow arrows are scaled
+// by the largest of the local flows and `relative_speed` [m/s], so that the
+// small downwash of a fish in still water stays small next to its speed.
+// Explicit scales in `options` win.
 Scales ChooseScales(const std::vector<const std::vector<VectorSample>*>& all,
-                    double length, const OverlayOptions& options);
+                    double relative_speed, double length,
+                    const OverlayOptions& options);
 // Adds one arrow per sample (lift and drag from the quarter-chord point, flow
 // arriving at it), moved by `offset` [m]; `width` is the shaft radius [m].
 // Returns false when the scene ran out of geoms.

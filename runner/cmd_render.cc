@@ -8,6 +8,7 @@
 #include <ctime>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "assets/output_file.h"
@@ -178,13 +179,15 @@ void Run(const RenderOptions& o) {
     job.slowdown = o.slowdown;
     job.video = o.video;
     job.frames = o.frames;
-    ProgressBar bar("render", 1, "frames", !o.no_progress);
-    job.on_frame = [&bar](long done, long total) {
-      bar.Update(static_cast<double>(done) / total);
+    // The frame count is RenderVideo's to decide; the bar starts with it.
+    std::optional<ProgressBar> bar;
+    job.on_frame = [&bar, &o](long done, long total) {
+      if (!bar) bar.emplace("render", total, "frames", !o.no_progress);
+      bar->Update(static_cast<double>(done));
     };
     Prepared p = Prepare(o, o.start + o.duration);
     const render::VideoStats stats = render::RenderVideo(*p.sim, job);
-    bar.Finish();
+    if (bar) bar->Finish();
     const double total = stats.simulate_seconds + stats.render_seconds;
     std::printf("%s: %ld frames, %.1f fps rendered (%.2f s)\n",
                 (o.video.empty() ? o.frames : o.video).c_str(), stats.frames,
