@@ -36,7 +36,8 @@ struct Session {
     // The renderer first: a size beyond the off-screen buffer fails before
     // any simulation.
     renderer = std::make_unique<Renderer>(sim.model(), job.size, job.samples,
-                                          SceneGeoms(sim.model(), copies));
+                                          SceneGeoms(sim.model(), copies),
+                                          job.shadows);
   }
   ~Session() { mj_deleteData(scratch); }
 

@@ -22,6 +22,9 @@ namespace finwing::render {
 struct CommonJob {
   RenderSize size;            // one image or panel [px]
   int samples = -1;           // multisampling; < 0: the model's offsamples
+  // The lights' shadows. Off by default: they double llvmpipe's render time
+  // and the top views of floorless swimmers show next to none of them.
+  bool shadows = false;
   CameraSpec camera;          // default: top view fitted to the instants
   OverlayOptions overlays;
   double start = 0;           // [s] simulated before the first instant

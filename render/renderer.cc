@@ -30,7 +30,7 @@ RenderSize ParseSize(const std::string& text, const std::string& what) {
 }
 
 Renderer::Renderer(const mjModel* m, RenderSize size, int samples,
-                   int max_geoms)
+                   int max_geoms, bool shadows)
     : m_(m), size_(size) {
   const int offw = m->vis.global.offwidth, offh = m->vis.global.offheight;
   if (size.width < 1 || size.height < 1 || size.width > offw ||
@@ -49,6 +49,7 @@ Renderer::Renderer(const mjModel* m, RenderSize size, int samples,
   mjr_defaultContext(&con_);
   mjv_defaultFreeCamera(m, &cam_);
   mjv_makeScene(m, &scn_, max_geoms);
+  scn_.flags[mjRND_SHADOW] = shadows;
   // mjr_makeContext sizes the off-screen buffer and its samples from the
   // model. The buffer need only be as large as the image (MuJoCo clears and
   // multisamples all of it every frame), and the samples may be overridden:

@@ -26,10 +26,12 @@ class Renderer {
   // Images of `size` pixels, which must fit the model's off-screen buffer
   // (<visual><global offwidth offheight>). `samples` overrides the model's
   // multisampling (<visual><quality offsamples>) when >= 0. `max_geoms`
-  // bounds the scene (model geoms, overlays and strobe copies).
+  // bounds the scene (model geoms, overlays and strobe copies). `shadows`
+  // draws the shadows of the model's shadow-casting lights, which costs a
+  // second pass of the scene per light.
   // Throws RenderError.
   Renderer(const mjModel* m, RenderSize size, int samples = -1,
-           int max_geoms = 4000);
+           int max_geoms = 4000, bool shadows = true);
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;

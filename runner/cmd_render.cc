@@ -47,6 +47,7 @@ struct RenderOptions {
   bool no_forces = false, no_flow = false, downwash = false, no_trail = false;
   double force_scale = 0, flow_scale = 0, trail_seconds = 0;
   bool no_progress = false;
+  bool shadows = false;
   bool bench = false;
 };
 
@@ -54,6 +55,7 @@ render::CommonJob Common(const RenderOptions& o) {
   render::CommonJob job;
   job.size = render::ParseSize(o.size, "--size");
   job.samples = o.samples;
+  job.shadows = o.shadows;
   job.camera = render::ParseCameraSpec(o.camera);
   if (o.distance > 0) job.camera.distance = o.distance;
   if (std::isfinite(o.azimuth)) job.camera.azimuth_deg = o.azimuth;
@@ -132,8 +134,12 @@ void Bench(const RenderOptions& o) {
   const double montage_s = Seconds(t0);
   const double montage_cpu = CpuSeconds() - c0;
 
+  // The video follows the body, so that it fills the frame as in a real
+  // video (a fixed top view over 3 s would shrink it to a few pixels).
   render::VideoJob video;
   video.common = Common(o);
+  video.common.camera.kind = render::CameraSpec::Kind::kTrack;
+  video.common.camera.name.clear();
   video.duration = o.duration > 0 ? o.duration : 3.0;
   video.fps = o.fps;
   video.video = dir + "/video.mp4";
@@ -179,11 +185,12 @@ void Run(const RenderOptions& o) {
     job.slowdown = o.slowdown;
     job.video = o.video;
     job.frames = o.frames;
-    // The frame count is RenderVideo's to decide; the bar starts with it.
+    // The frame count is RenderVideo's to decide; the bar starts with it
+    // and Finish() draws its last line.
     std::optional<ProgressBar> bar;
     job.on_frame = [&bar, &o](long done, long total) {
       if (!bar) bar.emplace("render", total, "frames", !o.no_progress);
-      bar->Update(static_cast<double>(done));
+      if (done < total) bar->Update(static_cast<double>(done));
     };
     Prepared p = Prepare(o, o.start + o.duration);
     const render::VideoStats stats = render::RenderVideo(*p.sim, job);
@@ -304,10 +311,13 @@ void AddRenderCommand(CLI::App& app) {
   cmd->add_option("--trail-seconds", o->trail_seconds,
                   "length of the nose's path [s], > 0 (default: all)")
       ->check(CLI::PositiveNumber);
+  cmd->add_flag("--shadows", o->shadows,
+                "draw the lights' shadows (off: they double the render time)");
   cmd->add_flag("--no-progress", o->no_progress, "no progress bar");
   cmd->add_flag("--bench", o->bench,
                 "time an 8-panel montage (one period after --start) and a "
-                "video (--duration, default 3 s) at --size; print the figures");
+                "video following the root body (--duration, default 3 s) at "
+                "--size; print the figures");
   cmd->callback([o] { Run(*o); });
 }
 
