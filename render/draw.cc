@@ -49,6 +49,20 @@ void MoveGeoms(mjvScene& scn, int first, const Matrix3r& R,
   }
 }
 
+// Removes the geoms of `body` from scene geoms [first, end).
+void DropBodyGeoms(const mjModel* m, mjvScene& scn, int first, int body) {
+  int kept = first;
+  for (int i = first; i < scn.ngeom; ++i) {
+    const mjvGeom& g = scn.geoms[i];
+    if (g.objtype == mjOBJ_GEOM && g.objid >= 0 &&
+        m->geom_bodyid[g.objid] == body) {
+      continue;
+    }
+    scn.geoms[kept++] = g;
+  }
+  scn.ngeom = kept;
+}
+
 }  // namespace
 
 double ArrowLength(const mjModel* m, const PluginSet& plugins) {
@@ -129,7 +143,11 @@ Image DrawStrobe(Renderer& renderer, const Camera& camera,
   const Eigen::Vector3d p_last = Eigen::Map<Eigen::Vector3d>(scratch->xpos + 3);
   renderer.BeginScene(scratch, camera.For(scratch), camera.zoom());
   mjvScene& scn = renderer.scene();
+  // Numbers sit beyond each tip, farther for later instants, so that two
+  // instants with the tail at one angle (on the up and the down stroke)
+  // keep their numbers apart.
   std::vector<Eigen::Vector3d> tips(n);
+  const double spacing = 0.01 * m->stat.extent;
   for (int k = 0; k < n; ++k) {
     int first = 0;
     if (k == n - 1) {
@@ -139,19 +157,27 @@ Image DrawStrobe(Renderer& renderer, const Camera& camera,
       recorder.Restore(instants[k], scratch);
       first = renderer.AddGeomsOf(scratch);
     }
-    tips[k] = instants[k].tip;
+    tips[k] = instants[k].tip + (1 + k) * spacing * instants[k].beyond_tip;
     if (frame == StrobeFrame::kBody && m->nbody > 1) {
       const Matrix3r R_k = Eigen::Map<const Matrix3r>(scratch->xmat + 9);
       const Eigen::Vector3d p_k = Eigen::Map<Eigen::Vector3d>(scratch->xpos + 3);
       const Matrix3r R = R_last * R_k.transpose();
       const Eigen::Vector3d t = p_last - R * p_k;
-      if (k < n - 1) MoveGeoms(scn, first, R, t);
+      if (k < n - 1) {
+        MoveGeoms(scn, first, R, t);
+        // The root body of every instant now lies on the newest one's:
+        // older copies would only dim it.
+        DropBodyGeoms(m, scn, first, 1);
+      }
       tips[k] = R * tips[k] + t;
     }
-    // Older instants fade: alpha rises linearly to 1 for the newest.
-    const float alpha = 0.2f + 0.8f * static_cast<float>(k + 1) / n;
+    // Older instants fade, darker and more transparent, rising linearly to
+    // the newest one's full colour.
+    const float fade = 0.2f + 0.8f * static_cast<float>(k + 1) / n;
     const int end = k == n - 1 ? first : scn.ngeom;
-    for (int i = first; i < end; ++i) scn.geoms[i].rgba[3] *= alpha;
+    for (int i = first; i < end; ++i) {
+      for (int c = 0; c < 4; ++c) scn.geoms[i].rgba[c] *= fade;
+    }
   }
   for (int k = 0; k < n; ++k) {
     mjvGeom* g = renderer.AddDecor();

@@ -47,6 +47,7 @@ Instant Recorder::Capture() {
     // The quarter-chord point is a quarter chord behind the leading edge, so
     // the trailing edge is three quarters behind it along -b1.
     in.tip = s.p_qc - 0.75 * foils.back()->section().chord * s.b1;
+    in.beyond_tip = -s.b1.normalized();
   } else {
     in.tip = Eigen::Map<Eigen::Vector3d>(d->xpos + 3 * (m->nbody - 1));
   }

@@ -24,6 +24,9 @@ struct Instant {
   // Where a strobe number goes: the last foil's trailing edge, or the last
   // body's origin when the model has no foils.
   Eigen::Vector3d tip = Eigen::Vector3d::Zero();
+  // Unit direction pointing on beyond the tip: the last foil's -b1 (from
+  // the leading to the trailing edge), or zero without foils.
+  Eigen::Vector3d beyond_tip = Eigen::Vector3d::Zero();
 };
 
 struct TrailPoint {

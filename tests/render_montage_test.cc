@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "plugins/host/simulation.h"
@@ -95,6 +96,54 @@ TEST(RenderMontage, LayoutFollowsCountAndColumns) {
   EXPECT_EQ(image.height, 3 * 90 + 2 * 4);
   const GridLayout layout = MontageLayout(3, 120, 90, 4, 1);
   EXPECT_LT(RedColumn(image, layout, 0), RedColumn(image, layout, 2));
+}
+
+// Strobe: the ball's four instants in one image (world frame: the slider's
+// root body moves, so the default would be the body frame), older ones
+// darker.
+TEST(RenderStrobe, InstantsOverlaidAndFadingWithAge) {
+  // A lit ball, not a glowing one: glow saturates and would hide the fade.
+  std::string xml = kSlider;
+  const std::string glow = R"(material="glow")";
+  xml.replace(xml.find(glow), glow.size(), R"(rgba="1 0 0 1")");
+  auto sim = Simulation::FromXml(xml, "slider.xml");
+  sim->data()->qvel[0] = 1.0;
+  StrobeJob job;
+  job.common.size = {400, 200};
+  job.common.overlays.trail = false;
+  job.count = 4;
+  job.period = 1.0;
+  job.frame = StrobeFrame::kWorld;
+  const Image image = RenderStrobe(*sim, job);
+  // Columns holding reddish pixels, grouped into blobs left to right, with
+  // their redness r - g (older balls are darker and let the grey box show
+  // through).
+  std::vector<std::pair<int, double>> blobs;  // (pixel count, sum of r - g)
+  bool in_blob = false;
+  for (int x = 0; x < image.width; ++x) {
+    int n = 0;
+    double red = 0;
+    for (int y = 0; y < image.height; ++y) {
+      const Rgb c = image.at(x, y);
+      if (c.r > c.g + 12 && c.r > c.b + 12) {
+        ++n;
+        red += c.r - c.g;
+      }
+    }
+    if (n > 0 && !in_blob) blobs.push_back({0, 0});
+    in_blob = n > 0;
+    if (n > 0) {
+      blobs.back().first += n;
+      blobs.back().second += red;
+    }
+  }
+  ASSERT_EQ(blobs.size(), 4u);
+  for (size_t i = 1; i < blobs.size(); ++i) {
+    const double older = blobs[i - 1].second / blobs[i - 1].first;
+    const double newer = blobs[i].second / blobs[i].first;
+    EXPECT_GT(newer, older + 10) << "instant " << i;
+  }
+  EXPECT_EQ(DefaultStrobeFrame(sim->model()), StrobeFrame::kBody);
 }
 
 TEST(RenderMontage, ZeroPanelsIsAClearError) {
