@@ -152,8 +152,7 @@ Mesh FoilMesh(double chord, double span, const FoilOptions& o) {
     const double c = chords[end];
     Fan(mesh,
         Eigen::Vector3d(leading[end] - section.inside.x() * c,
-                        section.inside.y() * c,
-                        mesh.vertices[end * ring].z()),
+                        section.inside.y() * c, mesh.vertices[end * ring].z()),
         end * ring, ring, end != 0);
   }
   Orient(mesh);

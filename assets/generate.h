@@ -28,8 +28,8 @@ double NacaHalfThickness(double t, double x);
 
 struct FoilOptions {
   std::string naca = "0012";
-  double taper = 1;      // tip chord / root chord, (0, 1]
-  double sweep_deg = 0;  // quarter-chord sweep back [deg], [0, 80)
+  double taper = 1;       // tip chord / root chord, (0, 1]
+  double sweep_deg = 0;   // quarter-chord sweep back [deg], [0, 80)
   bool elliptic = false;  // elliptic planform (taper ignored)
   int chord_points = 41;  // section points per surface, >= 5
   // Sections along the span; 0: 2 (3 tapered or swept, 33 elliptic).

@@ -22,7 +22,8 @@ FoilGeometry MeasureFoil(const Mesh& mesh, const MeasureOptions& o,
   CheckManifold(mesh, where);
   const int c = o.chord_axis, s = o.span_axis, n = 3 - c - s;
   if (c < 0 || c > 2 || s < 0 || s > 2 || c == s) {
-    throw MeshError(where + ": the chord and span axes must be two distinct "
+    throw MeshError(where +
+                    ": the chord and span axes must be two distinct "
                     "axes of x, y, z");
   }
   if (o.stations < 2) throw MeshError(where + ": stations must be >= 2");
@@ -38,12 +39,14 @@ FoilGeometry MeasureFoil(const Mesh& mesh, const MeasureOptions& o,
   double projected = 0;
   for (const Eigen::Vector3i& f : mesh.faces) {
     const Eigen::Vector3d& a = mesh.vertices[f[0]];
-    projected += 0.5 * std::abs((mesh.vertices[f[1]] - a)
-                                    .cross(mesh.vertices[f[2]] - a)[n]);
+    projected +=
+        0.5 *
+        std::abs((mesh.vertices[f[1]] - a).cross(mesh.vertices[f[2]] - a)[n]);
   }
   g.area = g.closed ? 0.5 * projected : projected;
   if (!(g.area > 0) || !(g.span > 0)) {
-    throw MeshError(where + ": the mesh has no area in the chord-span plane "
+    throw MeshError(where +
+                    ": the mesh has no area in the chord-span plane "
                     "(check --chord-axis and --span-axis)");
   }
   g.mean_chord = g.area / g.span;

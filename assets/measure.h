@@ -18,12 +18,12 @@ struct MeasureOptions {
 };
 
 struct FoilGeometry {
-  double area = 0;        // planform area S, projected on chord-span [m^2]
-  double span = 0;        // b, extent along the span axis [m]
-  double mean_chord = 0;  // S / b [m]
-  double mac = 0;         // mean aerodynamic chord (1/S) int c^2 dz [m]
-  double max_chord = 0;   // [m]
-  double thickness = 0;   // largest extent along the normal [m]
+  double area = 0;             // planform area S, projected on chord-span [m^2]
+  double span = 0;             // b, extent along the span axis [m]
+  double mean_chord = 0;       // S / b [m]
+  double mac = 0;              // mean aerodynamic chord (1/S) int c^2 dz [m]
+  double max_chord = 0;        // [m]
+  double thickness = 0;        // largest extent along the normal [m]
   double thickness_ratio = 0;  // thickness / max chord
   double aspect_ratio = 0;     // b^2 / S
   bool closed = false;         // no boundary edges (a solid, not a sheet)

@@ -36,7 +36,8 @@ double SurfaceArea(const Mesh& mesh) {
   double area = 0;
   for (const Eigen::Vector3i& f : mesh.faces) {
     const Eigen::Vector3d& a = mesh.vertices[f[0]];
-    area += 0.5 * (mesh.vertices[f[1]] - a).cross(mesh.vertices[f[2]] - a).norm();
+    area +=
+        0.5 * (mesh.vertices[f[1]] - a).cross(mesh.vertices[f[2]] - a).norm();
   }
   return area;
 }
@@ -59,7 +60,8 @@ int BoundaryEdges(const Mesh& mesh) {
 
 void CheckManifold(const Mesh& mesh, const std::string& where) {
   if (mesh.faces.empty()) {
-    throw MeshError(where + ": the mesh has no triangles (empty file, or "
+    throw MeshError(where +
+                    ": the mesh has no triangles (empty file, or "
                     "points and lines only)");
   }
   const int n = static_cast<int>(mesh.vertices.size());
@@ -74,13 +76,13 @@ void CheckManifold(const Mesh& mesh, const std::string& where) {
     if (count > 2) {
       const Eigen::Vector3d& a = mesh.vertices[edge.first];
       const Eigen::Vector3d& b = mesh.vertices[edge.second];
-      throw MeshError(
-          where + ": not a manifold mesh: the edge from (" +
-          std::to_string(a.x()) + ", " + std::to_string(a.y()) + ", " +
-          std::to_string(a.z()) + ") to (" + std::to_string(b.x()) + ", " +
-          std::to_string(b.y()) + ", " + std::to_string(b.z()) +
-          ") is shared by " + std::to_string(count) +
-          " triangles (at most 2 expected)");
+      throw MeshError(where + ": not a manifold mesh: the edge from (" +
+                      std::to_string(a.x()) + ", " + std::to_string(a.y()) +
+                      ", " + std::to_string(a.z()) + ") to (" +
+                      std::to_string(b.x()) + ", " + std::to_string(b.y()) +
+                      ", " + std::to_string(b.z()) + ") is shared by " +
+                      std::to_string(count) +
+                      " triangles (at most 2 expected)");
     }
   }
 }

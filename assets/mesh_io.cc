@@ -1,9 +1,9 @@
 #include "assets/mesh_io.h"
 
-#include <assimp/Exporter.hpp>
-#include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <assimp/Exporter.hpp>
+#include <assimp/Importer.hpp>
 
 #include <algorithm>
 #include <cctype>
@@ -35,8 +35,7 @@ std::string Lower(std::string s) {
 std::string Extension(const std::string& path) {
   const size_t dot = path.find_last_of('.');
   const size_t slash = path.find_last_of('/');
-  if (dot == std::string::npos ||
-      (slash != std::string::npos && dot < slash)) {
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) {
     return "";
   }
   return Lower(path.substr(dot));
@@ -116,9 +115,9 @@ void WriteMesh(const Mesh& mesh, const std::string& path) {
   scene->mRootNode->mNumMeshes = 1;
   scene->mRootNode->mMeshes = new unsigned[1]{0};
   scene->mNumMaterials = 1;
-  scene->mMaterials = new aiMaterial*[1]{new aiMaterial()};
+  scene->mMaterials = new aiMaterial* [1] { new aiMaterial() };
   scene->mNumMeshes = 1;
-  scene->mMeshes = new aiMesh*[1]{new aiMesh()};
+  scene->mMeshes = new aiMesh* [1] { new aiMesh() };
   aiMesh* out = scene->mMeshes[0];
   out->mMaterialIndex = 0;
   out->mPrimitiveTypes = aiPrimitiveType_TRIANGLE;
@@ -126,9 +125,9 @@ void WriteMesh(const Mesh& mesh, const std::string& path) {
   out->mVertices = new aiVector3D[out->mNumVertices];
   for (unsigned i = 0; i < out->mNumVertices; ++i) {
     const Eigen::Vector3d& v = mesh.vertices[i];
-    out->mVertices[i] = aiVector3D(static_cast<ai_real>(v.x()),
-                                   static_cast<ai_real>(v.y()),
-                                   static_cast<ai_real>(v.z()));
+    out->mVertices[i] =
+        aiVector3D(static_cast<ai_real>(v.x()), static_cast<ai_real>(v.y()),
+                   static_cast<ai_real>(v.z()));
   }
   out->mNumFaces = static_cast<unsigned>(mesh.faces.size());
   out->mFaces = new aiFace[out->mNumFaces];

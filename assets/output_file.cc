@@ -45,8 +45,8 @@ OutputFile::~OutputFile() {
 void OutputFile::Commit() {
   if (std::rename(temp_path_.c_str(), path_.c_str()) != 0) {
     throw std::runtime_error(what_ + " " + path_ + ": cannot rename " +
-                             temp_path_ + " onto it (" +
-                             std::strerror(errno) + ")");
+                             temp_path_ + " onto it (" + std::strerror(errno) +
+                             ")");
   }
   committed_ = true;
 }

@@ -67,8 +67,8 @@ void AddGeomBounds(const mjModel* m, const mjData* d, Bounds& bounds) {
         break;
       case mjGEOM_CAPSULE:
       case mjGEOM_CYLINDER:
-        half = R.col(2).cwiseAbs() * size[1] +
-               Eigen::Vector3d::Constant(size[0]);
+        half =
+            R.col(2).cwiseAbs() * size[1] + Eigen::Vector3d::Constant(size[0]);
         break;
       case mjGEOM_BOX:
       case mjGEOM_ELLIPSOID:
@@ -78,9 +78,9 @@ void AddGeomBounds(const mjModel* m, const mjData* d, Bounds& bounds) {
         const int mesh = m->geom_dataid[g];
         const float* v = m->mesh_vert + 3 * m->mesh_vertadr[mesh];
         for (int i = 0; i < m->mesh_vertnum[mesh]; ++i) {
-          bounds.Add(p + R * Eigen::Vector3f(v[3 * i], v[3 * i + 1],
-                                             v[3 * i + 2])
-                                 .cast<double>());
+          bounds.Add(p +
+                     R * Eigen::Vector3f(v[3 * i], v[3 * i + 1], v[3 * i + 2])
+                             .cast<double>());
         }
         continue;
       }

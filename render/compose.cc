@@ -4,8 +4,8 @@
 
 namespace finwing::render {
 
-GridLayout MontageLayout(int count, int panel_width, int panel_height,
-                         int gap, int columns) {
+GridLayout MontageLayout(int count, int panel_width, int panel_height, int gap,
+                         int columns) {
   if (count < 1) throw RenderError("--montage: the panel count must be >= 1");
   GridLayout layout;
   if (columns > 0) {

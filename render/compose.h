@@ -23,8 +23,8 @@ struct GridLayout {
 
 // Rows of at most four panels, as even as possible (8 -> 2 x 4, 6 -> 2 x 3,
 // 12 -> 3 x 4); `columns` > 0 forces the column count.
-GridLayout MontageLayout(int count, int panel_width, int panel_height,
-                         int gap, int columns = 0);
+GridLayout MontageLayout(int count, int panel_width, int panel_height, int gap,
+                         int columns = 0);
 // The panels on a white background.
 Image ComposeGrid(const std::vector<Image>& panels, const GridLayout& layout);
 

@@ -160,7 +160,8 @@ Image DrawStrobe(Renderer& renderer, const Camera& camera,
     tips[k] = instants[k].tip + (1 + k) * spacing * instants[k].beyond_tip;
     if (frame == StrobeFrame::kBody && m->nbody > 1) {
       const Matrix3r R_k = Eigen::Map<const Matrix3r>(scratch->xmat + 9);
-      const Eigen::Vector3d p_k = Eigen::Map<Eigen::Vector3d>(scratch->xpos + 3);
+      const Eigen::Vector3d p_k =
+          Eigen::Map<Eigen::Vector3d>(scratch->xpos + 3);
       const Matrix3r R = R_last * R_k.transpose();
       const Eigen::Vector3d t = p_last - R * p_k;
       if (k < n - 1) {

@@ -68,8 +68,7 @@ double MeanAbsoluteDifference(const Image& a, const Image& b) {
   if (a.width != b.width || a.height != b.height) {
     throw RenderError("image sizes differ: " + std::to_string(a.width) + "x" +
                       std::to_string(a.height) + " and " +
-                      std::to_string(b.width) + "x" +
-                      std::to_string(b.height));
+                      std::to_string(b.width) + "x" + std::to_string(b.height));
   }
   if (a.rgb.empty()) return 0;
   long total = 0;
@@ -81,8 +80,8 @@ double MeanAbsoluteDifference(const Image& a, const Image& b) {
 
 int DistinctColours(const Image& image, int limit) {
   std::unordered_set<uint32_t> seen;
-  for (size_t i = 0; i < image.rgb.size() && static_cast<int>(seen.size()) < limit;
-       i += 3) {
+  for (size_t i = 0;
+       i < image.rgb.size() && static_cast<int>(seen.size()) < limit; i += 3) {
     seen.insert(image.rgb[i] << 16 | image.rgb[i + 1] << 8 | image.rgb[i + 2]);
   }
   return static_cast<int>(seen.size());

@@ -50,8 +50,8 @@ struct Session {
       all.push_back(&in.vectors);
       speed = std::max(speed, in.relative_speed);
     }
-    style.scales = ChooseScales(all, speed, ArrowLength(m, sim.plugins()),
-                                job.overlays);
+    style.scales =
+        ChooseScales(all, speed, ArrowLength(m, sim.plugins()), job.overlays);
     Bounds bounds = InstantsBounds(m, recorder, instants, scratch);
     // The arrows belong in the picture too.
     for (const Instant& in : instants) {
@@ -61,8 +61,9 @@ struct Session {
         const Eigen::Vector3d arrow =
             v.value / (force ? style.scales.force : style.scales.flow);
         bounds.Add(v.origin);
-        bounds.Add(v.kind == Quantity::kFlow ? Eigen::Vector3d(v.origin - arrow)
-                                             : Eigen::Vector3d(v.origin + arrow));
+        bounds.Add(v.kind == Quantity::kFlow
+                       ? Eigen::Vector3d(v.origin - arrow)
+                       : Eigen::Vector3d(v.origin + arrow));
       }
     }
     camera.Fit(bounds, static_cast<double>(job.size.width) / job.size.height);
@@ -163,10 +164,10 @@ Image RenderMontage(Simulation& sim, const MontageJob& job) {
     captions.push_back(
         {mjGRID_TOPLEFT,
          "phase " + std::to_string(k) + "/" + std::to_string(job.count),
-         Fixed(360.0 * k / job.count, 1) + " deg   t = " +
-             Fixed(instants[k].time, 3) + " s"});
-    panels.push_back(DrawInstant(*s.renderer, s.camera, s.recorder,
-                                 instants[k], s.scratch, s.style, captions));
+         Fixed(360.0 * k / job.count, 1) +
+             " deg   t = " + Fixed(instants[k].time, 3) + " s"});
+    panels.push_back(DrawInstant(*s.renderer, s.camera, s.recorder, instants[k],
+                                 s.scratch, s.style, captions));
   }
   return ComposeGrid(panels, layout);
 }

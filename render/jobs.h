@@ -20,14 +20,14 @@
 namespace finwing::render {
 
 struct CommonJob {
-  RenderSize size;            // one image or panel [px]
-  int samples = -1;           // multisampling; < 0: the model's offsamples
+  RenderSize size;   // one image or panel [px]
+  int samples = -1;  // multisampling; < 0: the model's offsamples
   // The lights' shadows. Off by default: they double llvmpipe's render time
   // and the top views of floorless swimmers show next to none of them.
   bool shadows = false;
-  CameraSpec camera;          // default: top view fitted to the instants
+  CameraSpec camera;  // default: top view fitted to the instants
   OverlayOptions overlays;
-  double start = 0;           // [s] simulated before the first instant
+  double start = 0;  // [s] simulated before the first instant
 };
 
 // `count` instants equally spaced over one period from `start`:
@@ -39,29 +39,29 @@ Image RenderStill(Simulation& sim, const CommonJob& job);
 
 struct MontageJob {
   CommonJob common;
-  int count = 8;        // panels, >= 1
-  double period = 0;    // [s], > 0
-  int columns = 0;      // 0: rows of at most four
-  int gap = 4;          // [px] between panels
+  int count = 8;      // panels, >= 1
+  double period = 0;  // [s], > 0
+  int columns = 0;    // 0: rows of at most four
+  int gap = 4;        // [px] between panels
 };
 // Panels in MontageLayout order, each captioned with its phase k/N.
 Image RenderMontage(Simulation& sim, const MontageJob& job);
 
 struct StrobeJob {
   CommonJob common;
-  int count = 8;        // instants, >= 1
-  double period = 0;    // [s], > 0
+  int count = 8;                     // instants, >= 1
+  double period = 0;                 // [s], > 0
   std::optional<StrobeFrame> frame;  // default DefaultStrobeFrame(model)
 };
 Image RenderStrobe(Simulation& sim, const StrobeJob& job);
 
 struct VideoJob {
   CommonJob common;
-  double duration = 0;   // simulated [s], > 0
-  double fps = 30;       // video frame rate
-  double slowdown = 1;   // video seconds per simulated second, > 0
-  std::string video;     // MP4 path, or empty
-  std::string frames;    // PNG frames folder, or empty
+  double duration = 0;  // simulated [s], > 0
+  double fps = 30;      // video frame rate
+  double slowdown = 1;  // video seconds per simulated second, > 0
+  std::string video;    // MP4 path, or empty
+  std::string frames;   // PNG frames folder, or empty
   int crf = 20;
   // Called with the number of frames written so far (a progress bar).
   std::function<void(long done, long total)> on_frame;

@@ -24,12 +24,12 @@ struct VectorSample {
 };
 
 struct OverlayOptions {
-  bool forces = true;     // lift and drag
-  bool flow = true;       // local flow (free stream + downwash)
-  bool downwash = false;  // the downwash alone
-  bool trail = true;      // the root body's (the nose's) path
-  double force_scale = 0;  // [N/m], > 0; 0: chosen from the instants shown
-  double flow_scale = 0;   // [(m/s)/m], > 0; 0: chosen likewise
+  bool forces = true;        // lift and drag
+  bool flow = true;          // local flow (free stream + downwash)
+  bool downwash = false;     // the downwash alone
+  bool trail = true;         // the root body's (the nose's) path
+  double force_scale = 0;    // [N/m], > 0; 0: chosen from the instants shown
+  double flow_scale = 0;     // [(m/s)/m], > 0; 0: chosen likewise
   double trail_seconds = 0;  // [s] of path behind each instant; 0: all
 };
 

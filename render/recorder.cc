@@ -36,8 +36,7 @@ Instant Recorder::Capture() {
   in.mocap_quat.assign(d->mocap_quat, d->mocap_quat + 4 * m->nmocap);
   in.vectors = SampleFoils(sim_.plugins(), options_);
   in.relative_speed = RelativeSpeed(sim_.plugins());
-  if (m->nbody > 1 &&
-      (trail_.empty() || trail_.back().time < d->time)) {
+  if (m->nbody > 1 && (trail_.empty() || trail_.back().time < d->time)) {
     trail_.push_back({d->time, Eigen::Map<Eigen::Vector3d>(d->xpos + 3)});
   }
   in.trail_end = trail_.size();

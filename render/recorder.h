@@ -20,7 +20,7 @@ struct Instant {
   std::vector<mjtNum> qpos, mocap_pos, mocap_quat;
   std::vector<VectorSample> vectors;
   double relative_speed = 0;  // largest |v_rel| of the foils [m/s]
-  size_t trail_end = 0;  // trail points recorded up to this instant
+  size_t trail_end = 0;       // trail points recorded up to this instant
   // Where a strobe number goes: the last foil's trailing edge, or the last
   // body's origin when the model has no foils.
   Eigen::Vector3d tip = Eigen::Vector3d::Zero();

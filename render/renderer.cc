@@ -65,8 +65,8 @@ Renderer::Renderer(const mjModel* m, RenderSize size, int samples,
   if (con_.currentBuffer != mjFB_OFFSCREEN) {
     throw RenderError("OSMesa: MuJoCo's off-screen buffer is not available");
   }
-  pixels_.reset(new unsigned char[3 * static_cast<size_t>(size.width) *
-                                  size.height]);
+  pixels_.reset(
+      new unsigned char[3 * static_cast<size_t>(size.width) * size.height]);
 }
 
 Renderer::~Renderer() {
@@ -83,7 +83,8 @@ void Renderer::BeginScene(mjData* d, mjvCamera cam, double zoom) {
   // loses its resolution: move it to half the distance and narrow the
   // frustum by `zoom`.
   for (mjvGLCamera& c : scn_.camera) {
-    const float near = std::max(c.frustum_near, 0.5f * static_cast<float>(cam.distance));
+    const float near =
+        std::max(c.frustum_near, 0.5f * static_cast<float>(cam.distance));
     const float k = near / c.frustum_near / static_cast<float>(zoom);
     c.frustum_near = near;
     c.frustum_top *= k;

@@ -67,8 +67,7 @@ struct VideoWriter::Impl {
   }
 };
 
-VideoWriter::VideoWriter(const std::string& path,
-                         const VideoSettings& settings)
+VideoWriter::VideoWriter(const std::string& path, const VideoSettings& settings)
     : impl_(std::make_unique<Impl>()) {
   Impl& v = *impl_;
   v.path = path;
@@ -123,9 +122,9 @@ VideoWriter::VideoWriter(const std::string& path,
           "setting the stream parameters");
   v.stream->time_base = v.codec->time_base;
   v.stream->avg_frame_rate = rate;
-  v.Check(avio_open(&v.format->pb, v.file->temp_path().c_str(),
-                    AVIO_FLAG_WRITE),
-          "opening the file");
+  v.Check(
+      avio_open(&v.format->pb, v.file->temp_path().c_str(), AVIO_FLAG_WRITE),
+      "opening the file");
   v.Check(avformat_write_header(v.format, nullptr), "writing the MP4 header");
   v.header_written = true;
   v.frame->format = v.codec->pix_fmt;
@@ -169,7 +168,8 @@ void VideoWriter::Close() {
 VideoInfo ReadVideoInfo(const std::string& path) {
   AVFormatContext* format = nullptr;
   int r = avformat_open_input(&format, path.c_str(), nullptr, nullptr);
-  if (r < 0) throw RenderError(path + ": cannot open video (" + AvError(r) + ")");
+  if (r < 0)
+    throw RenderError(path + ": cannot open video (" + AvError(r) + ")");
   struct Closer {
     AVFormatContext** f;
     AVCodecContext* c = nullptr;
@@ -199,7 +199,8 @@ VideoInfo ReadVideoInfo(const std::string& path) {
   closer.fr = av_frame_alloc();
   avcodec_parameters_to_context(closer.c, stream->codecpar);
   r = avcodec_open2(closer.c, decoder, nullptr);
-  if (r < 0) throw RenderError(path + ": cannot open decoder (" + AvError(r) + ")");
+  if (r < 0)
+    throw RenderError(path + ": cannot open decoder (" + AvError(r) + ")");
   auto drain = [&] {
     while (avcodec_receive_frame(closer.c, closer.fr) >= 0) ++info.frames;
   };

@@ -45,7 +45,8 @@ void Measure(const std::string& file, const assets::MeasureOptions& options,
     j["triangles"] = g.triangles;
     j["quarter_chord"] = Vector(g.quarter_chord);
     nlohmann::json line = nlohmann::json::array();
-    for (const Eigen::Vector3d& p : g.quarter_chord_line) line.push_back(Vector(p));
+    for (const Eigen::Vector3d& p : g.quarter_chord_line)
+      line.push_back(Vector(p));
     j["quarter_chord_line"] = line;
     std::cout << j.dump(2) << "\n";
     return;
@@ -73,24 +74,27 @@ void Measure(const std::string& file, const assets::MeasureOptions& options,
 }
 
 void Wrote(const std::string& path, const assets::Mesh& mesh) {
-  std::printf("%s: %zu vertices, %zu triangles, area %.6g m^2, volume %.6g "
-              "m^3\n",
-              path.c_str(), mesh.vertices.size(), mesh.faces.size(),
-              assets::SurfaceArea(mesh), assets::SignedVolume(mesh));
+  std::printf(
+      "%s: %zu vertices, %zu triangles, area %.6g m^2, volume %.6g "
+      "m^3\n",
+      path.c_str(), mesh.vertices.size(), mesh.faces.size(),
+      assets::SurfaceArea(mesh), assets::SignedVolume(mesh));
 }
 
 }  // namespace
 
 void AddAssetsCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
-      "assets", "Meshes: measure foil geometry, convert, generate fins, "
-                "wings and fish bodies");
+      "assets",
+      "Meshes: measure foil geometry, convert, generate fins, "
+      "wings and fish bodies");
   cmd->require_subcommand(1);
   const std::string formats = assets::WritableExtensions();
 
   auto* measure = cmd->add_subcommand(
-      "measure", "Planform area, span, chords and quarter-chord line of a "
-                 "fin or wing mesh (x chord, leading edge at +x; z span)");
+      "measure",
+      "Planform area, span, chords and quarter-chord line of a "
+      "fin or wing mesh (x chord, leading edge at +x; z span)");
   struct MeasureArgs {
     std::string file, chord_axis = "x", span_axis = "z";
     double scale = 1;
@@ -107,8 +111,9 @@ void AddAssetsCommand(CLI::App& app) {
   measure->add_option("--span-axis", m->span_axis, "x, y or z")
       ->check(CLI::IsMember({"x", "y", "z"}))
       ->capture_default_str();
-  measure->add_option("--scale", m->scale,
-                      "metres per file unit, > 0 (0.001 for millimetres)")
+  measure
+      ->add_option("--scale", m->scale,
+                   "metres per file unit, > 0 (0.001 for millimetres)")
       ->check(CLI::PositiveNumber);
   measure->callback([m] {
     assets::MeasureOptions options;
@@ -129,8 +134,9 @@ void AddAssetsCommand(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingFile);
   convert->add_option("out", c->out, "output mesh: " + formats)->required();
-  convert->add_option("--scale", c->scale,
-                      "metres per input unit, > 0 (0.001 for millimetres)")
+  convert
+      ->add_option("--scale", c->scale,
+                   "metres per input unit, > 0 (0.001 for millimetres)")
       ->check(CLI::PositiveNumber);
   convert->callback([c] {
     const assets::Mesh mesh = assets::ReadMesh(c->in, c->scale);
@@ -139,8 +145,9 @@ void AddAssetsCommand(CLI::App& app) {
   });
 
   auto* foil = cmd->add_subcommand(
-      "foil", "A fin or wing: NACA four-digit section, leading edge at x = 0, "
-              "trailing edge at x = -chord, span along z centred on 0");
+      "foil",
+      "A fin or wing: NACA four-digit section, leading edge at x = 0, "
+      "trailing edge at x = -chord, span along z centred on 0");
   struct FoilArgs {
     double chord = 0, span = 0;
     assets::FoilOptions options;
@@ -173,8 +180,9 @@ void AddAssetsCommand(CLI::App& app) {
   });
 
   auto* fish = cmd->add_subcommand(
-      "fish", "A streamlined fish body: nose at the origin, tail at "
-              "x = -length, width along y, depth along z");
+      "fish",
+      "A streamlined fish body: nose at the origin, tail at "
+      "x = -length, width along y, depth along z");
   struct FishArgs {
     double length = 0, thickness = 0;
     assets::FishBodyOptions options;
@@ -184,8 +192,7 @@ void AddAssetsCommand(CLI::App& app) {
   fish->add_option("--length", b->length, "body length [m], > 0")
       ->required()
       ->check(CLI::PositiveNumber);
-  fish->add_option("--thickness", b->thickness,
-                   "max width / length, (0, 1]")
+  fish->add_option("--thickness", b->thickness, "max width / length, (0, 1]")
       ->required();
   fish->add_option("--depth-ratio", b->options.depth_ratio,
                    "max depth / max width, (0, 10]")

@@ -90,9 +90,9 @@ Prepared Prepare(const RenderOptions& o, double simulated) {
   settings.record = false;
   GaitRun run(*p.sim, settings);
   run.Start();
-  p.period = o.period > 0    ? o.period
-             : run.servo()   ? run.servo()->gait().period()
-                             : 0;
+  p.period = o.period > 0  ? o.period
+             : run.servo() ? run.servo()->gait().period()
+                           : 0;
   return p;
 }
 
@@ -154,15 +154,16 @@ void Bench(const RenderOptions& o) {
   std::remove(dir.c_str());
   std::printf("render bench: %s at %s, %d samples requested (-1: model's)\n",
               o.model.c_str(), o.size.c_str(), o.samples);
-  std::printf("  montage 8 panels: %.3f s wall, %.3f s CPU (load, "
-              "simulate %.3g s, render, PNG; target <= 3 s)\n",
-              montage_s, montage_cpu, o.start + montage.period);
-  std::printf("  video %ld frames: %.3f s wall, %.1f fps wall, %.1f fps per "
-              "CPU second (simulate %.3f s, render and encode %.3f s; target "
-              ">= 10 fps)\n",
-              stats.frames, video_s, stats.frames / video_s,
-              stats.frames / video_cpu, stats.simulate_seconds,
-              stats.render_seconds);
+  std::printf(
+      "  montage 8 panels: %.3f s wall, %.3f s CPU (load, "
+      "simulate %.3g s, render, PNG; target <= 3 s)\n",
+      montage_s, montage_cpu, o.start + montage.period);
+  std::printf(
+      "  video %ld frames: %.3f s wall, %.1f fps wall, %.1f fps per "
+      "CPU second (simulate %.3f s, render and encode %.3f s; target "
+      ">= 10 fps)\n",
+      stats.frames, video_s, stats.frames / video_s, stats.frames / video_cpu,
+      stats.simulate_seconds, stats.render_seconds);
 }
 
 void Run(const RenderOptions& o) {
@@ -201,7 +202,7 @@ void Run(const RenderOptions& o) {
                 stats.frames / total, total);
     return;
   }
-  const std::string mode = o.montage >= 0   ? "--montage"
+  const std::string mode = o.montage >= 0  ? "--montage"
                            : o.strobe >= 0 ? "--strobe"
                                            : "finwing render";
   RequirePng(o.out, mode);
@@ -251,8 +252,9 @@ void AddRenderCommand(CLI::App& app) {
                   "gait keys key=value over the model's gait servo (as for "
                   "finwing run); its period sets the montage's")
       ->expected(1, -1);
-  cmd->add_option("--initial-speed", o->initial_speed,
-                  "initial forward speed of a fish [m/s] (0.3, as finwing run)");
+  cmd->add_option(
+      "--initial-speed", o->initial_speed,
+      "initial forward speed of a fish [m/s] (0.3, as finwing run)");
   cmd->add_option("--out", o->out, "PNG file (still, montage, strobe)");
   cmd->add_option("--montage", o->montage,
                   "N panels equally spaced over one period, >= 1");

@@ -8,8 +8,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 
 #include "tests/temp_dir.h"
@@ -25,7 +25,6 @@ struct Result {
 
 class Cli : public finwing::test::TempDirTest {
  protected:
-
   // `finwing ARGS`, stdout and stderr kept.
   Result Finwing(const std::string& args) const {
     const std::string out = dir_ + "/stdout.txt";
@@ -73,9 +72,9 @@ class Cli : public finwing::test::TempDirTest {
 TEST_F(Cli, RenderSizeBeyondTheOffscreenBuffer) {
   ExpectFailure("--size 5000x4000 --out " + dir_ + "/big.png",
                 "off-screen buffer");
-  ExpectFailure("--size 5000x4000 --montage 2 --period 0.1 --out " + dir_ +
-                    "/big.png",
-                "offwidth");
+  ExpectFailure(
+      "--size 5000x4000 --montage 2 --period 0.1 --out " + dir_ + "/big.png",
+      "offwidth");
 }
 
 TEST_F(Cli, RenderUnknownCamera) {
@@ -137,23 +136,22 @@ TEST_F(Cli, AssetsGenerateConvertAndMeasure) {
 
 TEST_F(Cli, AssetsBadInput) {
   std::ofstream(dir_ + "/empty.stl").close();
-  ExpectFinwingFailure("assets measure " + dir_ + "/empty.stl", "empty.stl",
-                       1);
+  ExpectFinwingFailure("assets measure " + dir_ + "/empty.stl", "empty.stl", 1);
   std::ofstream(dir_ + "/book.obj")
       << "v 0 0 0\nv 0 0 1\nv 1 0 0\nv 0 1 0\nv -1 0 0\n"
          "f 1 2 3\nf 1 2 4\nf 1 2 5\n";
-  ExpectFinwingFailure("assets convert " + dir_ + "/book.obj " + dir_ +
-                           "/out.stl",
-                       "not a manifold", 2);
-  ExpectFinwingFailure("assets foil --chord 0.1 --span 0.1 --naca 12 --out " +
-                           dir_ + "/x.obj",
-                       "--naca 12", 2);
-  ExpectFinwingFailure("assets foil --chord 0.1 --span 0.1 --out " + dir_ +
-                           "/x.fbx",
-                       ".obj, .stl", 2);
-  ExpectFinwingFailure("assets fish --length 1 --thickness 0.1 --out " +
-                           dir_ + "/no/such/x.obj",
-                       "cannot write", 2);
+  ExpectFinwingFailure(
+      "assets convert " + dir_ + "/book.obj " + dir_ + "/out.stl",
+      "not a manifold", 2);
+  ExpectFinwingFailure(
+      "assets foil --chord 0.1 --span 0.1 --naca 12 --out " + dir_ + "/x.obj",
+      "--naca 12", 2);
+  ExpectFinwingFailure(
+      "assets foil --chord 0.1 --span 0.1 --out " + dir_ + "/x.fbx",
+      ".obj, .stl", 2);
+  ExpectFinwingFailure(
+      "assets fish --length 1 --thickness 0.1 --out " + dir_ + "/no/such/x.obj",
+      "cannot write", 2);
 }
 
 }  // namespace

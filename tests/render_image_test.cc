@@ -46,8 +46,8 @@ Eigen::Vector2d Project(const mjvGLCamera& c, int width, int height,
   const double half_height = 0.5 * (c.frustum_top - c.frustum_bottom);
   const double half_width = half_height * width / height;
   const double ndc_x = (xn - c.frustum_center) / half_width;
-  const double ndc_y = (yn - 0.5 * (c.frustum_top + c.frustum_bottom)) /
-                       half_height;
+  const double ndc_y =
+      (yn - 0.5 * (c.frustum_top + c.frustum_bottom)) / half_height;
   return {0.5 * (ndc_x + 1) * width, height - 0.5 * (ndc_y + 1) * height};
 }
 
@@ -95,9 +95,9 @@ TEST(RenderImage, BundledModelIsNotUniform) {
 TEST(RenderImage, ArrowsAppearWhereTheForcesProject) {
   // One foil in a stream at an angle of attack: lift, drag and flow arrows
   // of known length; the body is grey so that the colours are the arrows'.
-  std::string xml = test::OneFoilModel(
-      "z", "site=wing_qc chord=0.1 span=0.1 cl=2 cd=1",
-      "density=1000 velocity=-1,0.4,0");
+  std::string xml =
+      test::OneFoilModel("z", "site=wing_qc chord=0.1 span=0.1 cl=2 cd=1",
+                         "density=1000 velocity=-1,0.4,0");
   const std::string grey = R"(<geom type="box")";
   xml.replace(xml.find(grey), grey.size(),
               R"(<geom type="box" rgba="0.35 0.35 0.35 1")");
@@ -115,7 +115,8 @@ TEST(RenderImage, ArrowsAppearWhereTheForcesProject) {
   Style style = DefaultStyle(sim->model(), overlays);
   double max_force = 0;
   for (const VectorSample& v : in.vectors) {
-    if (v.kind != Quantity::kFlow) max_force = std::max(max_force, v.value.norm());
+    if (v.kind != Quantity::kFlow)
+      max_force = std::max(max_force, v.value.norm());
   }
   ASSERT_GT(max_force, 1.0);
   // Longest force arrow 0.1 m, flow arrow 0.1 m.
@@ -139,22 +140,22 @@ TEST(RenderImage, ArrowsAppearWhereTheForcesProject) {
     if (arrow.norm() < 0.03) continue;
     // The middle of the shaft: lift and drag start at the quarter-chord
     // point, the flow arrow ends there.
-    const Eigen::Vector3d mid = v.origin + style.overlay_offset +
-                                (force ? 0.5 : -0.5) * arrow;
+    const Eigen::Vector3d mid =
+        v.origin + style.overlay_offset + (force ? 0.5 : -0.5) * arrow;
     const Eigen::Vector2d px = Project(gl, size.width, size.height, mid);
     ASSERT_TRUE(px.x() > 0 && px.x() < size.width && px.y() > 0 &&
                 px.y() < size.height)
         << px.transpose();
-    const int hits =
-        v.kind == Quantity::kLift   ? CountNear(image, px, 2, Bluish)
-        : v.kind == Quantity::kDrag ? CountNear(image, px, 2, Reddish)
-                                    : CountNear(image, px, 2, Greyish);
+    const int hits = v.kind == Quantity::kLift ? CountNear(image, px, 2, Bluish)
+                     : v.kind == Quantity::kDrag
+                         ? CountNear(image, px, 2, Reddish)
+                         : CountNear(image, px, 2, Greyish);
     EXPECT_GE(hits, 3) << "quantity " << static_cast<int>(v.kind) << " at "
                        << px.transpose();
     // And the colour is not everywhere: far off the arrow it is absent.
-    const Eigen::Vector2d off = Project(
-        gl, size.width, size.height,
-        v.origin + style.overlay_offset + (force ? -0.6 : 0.6) * arrow);
+    const Eigen::Vector2d off =
+        Project(gl, size.width, size.height,
+                v.origin + style.overlay_offset + (force ? -0.6 : 0.6) * arrow);
     if (v.kind == Quantity::kLift) {
       EXPECT_EQ(CountNear(image, off, 2, Bluish), 0) << off.transpose();
     }
@@ -188,9 +189,9 @@ TEST(RenderImage, MatchesTheStoredReference) {
   // shifted by 8 pixels is far off.
   Image shifted(image.width, image.height);
   Blit(image, 8, 0, shifted);
-  EXPECT_GT(MeanAbsoluteDifference(Downsample(shifted, 4),
-                                   Downsample(reference, 4)),
-            mad + 1.0);
+  EXPECT_GT(
+      MeanAbsoluteDifference(Downsample(shifted, 4), Downsample(reference, 4)),
+      mad + 1.0);
 }
 
 }  // namespace

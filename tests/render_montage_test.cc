@@ -79,7 +79,8 @@ TEST(RenderMontage, EightPanelsInTwoRowsOfFourInPhaseOrder) {
   }
   // The ball moves 7/8 m of the 1.25 m the top view spans from the first
   // panel to the last: about 0.7 of a 160 px panel, give or take the fit.
-  const double travel = RedColumn(image, layout, 7) - RedColumn(image, layout, 0);
+  const double travel =
+      RedColumn(image, layout, 7) - RedColumn(image, layout, 0);
   EXPECT_GT(travel, 0.45 * w);
   EXPECT_LT(travel, 0.95 * w);
 }

@@ -20,8 +20,7 @@ class TempDirTest : public ::testing::Test {
   // Regular files below the folder.
   int Files() const {
     int n = 0;
-    for (const auto& e :
-         std::filesystem::recursive_directory_iterator(dir_)) {
+    for (const auto& e : std::filesystem::recursive_directory_iterator(dir_)) {
       if (e.is_regular_file()) ++n;
     }
     return n;
