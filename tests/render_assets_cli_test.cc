@@ -23,7 +23,7 @@ struct Result {
   std::string out, err;
 };
 
-class Cli : public finwing::test::TempDirTest {
+class RenderAssetsCli : public finwing::test::TempDirTest {
  protected:
   // `finwing ARGS`, stdout and stderr kept.
   Result Finwing(const std::string& args) const {
@@ -69,7 +69,7 @@ class Cli : public finwing::test::TempDirTest {
   }
 };
 
-TEST_F(Cli, RenderSizeBeyondTheOffscreenBuffer) {
+TEST_F(RenderAssetsCli, RenderSizeBeyondTheOffscreenBuffer) {
   ExpectFailure("--size 5000x4000 --out " + dir_ + "/big.png",
                 "off-screen buffer");
   ExpectFailure(
@@ -77,25 +77,25 @@ TEST_F(Cli, RenderSizeBeyondTheOffscreenBuffer) {
       "offwidth");
 }
 
-TEST_F(Cli, RenderUnknownCamera) {
+TEST_F(RenderAssetsCli, RenderUnknownCamera) {
   ExpectFailure("--camera nosuchcam --out " + dir_ + "/cam.png",
                 "--camera nosuchcam: the model has no such camera");
   ExpectFailure("--camera track:nobody --out " + dir_ + "/cam.png",
                 "no such body");
 }
 
-TEST_F(Cli, RenderMontageCountZero) {
+TEST_F(RenderAssetsCli, RenderMontageCountZero) {
   ExpectFailure("--montage 0 --period 0.5 --out " + dir_ + "/m.png",
                 "--montage 0");
   ExpectFailure("--strobe 0 --period 0.5 --out " + dir_ + "/s.png",
                 "--strobe 0");
 }
 
-TEST_F(Cli, RenderMontageWithoutPeriod) {
+TEST_F(RenderAssetsCli, RenderMontageWithoutPeriod) {
   ExpectFailure("--montage 4 --out " + dir_ + "/m.png", "--period");
 }
 
-TEST_F(Cli, RenderUnwritableOutputPath) {
+TEST_F(RenderAssetsCli, RenderUnwritableOutputPath) {
   ExpectFailure("--out " + dir_ + "/missing/dir/x.png", "cannot write");
   ExpectFailure("--montage 2 --period 0.1 --out /proc/finwing.png",
                 "cannot write");
@@ -104,7 +104,7 @@ TEST_F(Cli, RenderUnwritableOutputPath) {
   ExpectFailure("--out " + dir_ + "/x.jpg", ".png");
 }
 
-TEST_F(Cli, RenderGoodMontageWritesOneFile) {
+TEST_F(RenderAssetsCli, RenderGoodMontageWritesOneFile) {
   const Result r =
       Run("--montage 2 --period 0.1 --size 160x120 --out " + dir_ + "/ok.png");
   EXPECT_EQ(r.status, 0) << r.err;
@@ -112,7 +112,7 @@ TEST_F(Cli, RenderGoodMontageWritesOneFile) {
   EXPECT_EQ(Files(), 1);
 }
 
-TEST_F(Cli, AssetsGenerateConvertAndMeasure) {
+TEST_F(RenderAssetsCli, AssetsGenerateConvertAndMeasure) {
   Result r = Finwing("assets foil --chord 0.2 --span 0.5 --naca 0012 --out " +
                      dir_ + "/fin.stl");
   ASSERT_EQ(r.status, 0) << r.err;
@@ -134,7 +134,7 @@ TEST_F(Cli, AssetsGenerateConvertAndMeasure) {
   EXPECT_EQ(Files(), 3);
 }
 
-TEST_F(Cli, AssetsBadInput) {
+TEST_F(RenderAssetsCli, AssetsBadInput) {
   std::ofstream(dir_ + "/empty.stl").close();
   ExpectFinwingFailure("assets measure " + dir_ + "/empty.stl", "empty.stl", 1);
   std::ofstream(dir_ + "/book.obj")
