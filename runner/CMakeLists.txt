@@ -18,6 +18,8 @@ add_library(finwing_runner STATIC
   cmd_run.cc
   cmd_phase_sweep.cc
   plot.cc
+  cmd_render.cc
+  cmd_assets.cc
   cli_util.cc
   gait_run.cc
   io.cc
@@ -31,7 +33,8 @@ target_include_directories(finwing_runner PUBLIC
 target_compile_definitions(finwing_runner PRIVATE
   FINWING_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(finwing_runner
-  PUBLIC finwing finwing_models CLI11::CLI11 nlohmann_json::nlohmann_json
+  PUBLIC finwing finwing_models finwing_render finwing_assets CLI11::CLI11
+    nlohmann_json::nlohmann_json
   PRIVATE finwing_flags OpenSSL::Crypto)
 
 add_subdirectory(sweep)

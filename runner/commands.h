@@ -14,5 +14,7 @@ void AddSweepCommand(CLI::App& app);
 void AddMergeCommand(CLI::App& app);
 void AddOptimizeCommand(CLI::App& app);
 void AddPlotCommand(CLI::App& app);
+void AddRenderCommand(CLI::App& app);
+void AddAssetsCommand(CLI::App& app);
 
 }  // namespace finwing::cli

@@ -24,8 +24,20 @@ echo "== The heaving and pitching foil of Table 3.2 (Fig. 3.10) =="
 
 echo "== Plugin cost against bare MuJoCo (same tree, same run) =="
 "$FINWING" bench --repeats 3 --steps 5000
-# Gait sweep, optimization and figures of Ch. 4 on the quick experiment.
+
+echo "== Gait sweep, optimization and the figures of Ch. 4 (quick experiment) =="
 "$FINWING" sweep experiments/quick.toml --out "$OUT/quick" --quiet
 "$FINWING" optimize "$OUT/quick" --out "$OUT/quick_optimal" \
   --gamma 0,1,5,10,20,50,75,100 --speeds 1,2,5,10,15 --adaptive
 "$FINWING" plot "$OUT/quick_optimal"
+
+echo "== Off-screen rendering (docs/rendering.md) =="
+# The montage of the Table 3.2 foil over one period (Fig. 3.20), the strobe
+# diagram of the tuna's gait (Fig. 3.13) and a short MP4 of the tuna
+# swimming, slowed down 8 times.
+"$FINWING" render models/foil_heave_pitch.xml --montage 8 --size 480x360 \
+  --out "$OUT/foil_heave_pitch_montage.png"
+"$FINWING" render models/tuna.xml --strobe 8 --start 2 \
+  --out "$OUT/tuna_strobe.png"
+"$FINWING" render models/tuna.xml --video "$OUT/tuna.mp4" --camera track \
+  --start 2 --duration 0.5 --slowdown 8 --fps 30

@@ -69,3 +69,26 @@ endforeach()
 add_dependencies(sweep_cli_test finwing_cli)
 set_tests_properties(sweep_cli_test PROPERTIES TIMEOUT 1200)
 set_tests_properties(sweep_steady_test PROPERTIES TIMEOUT 3000 LABELS long)
+
+# Off-screen rendering (OSMesa) and assets.
+foreach(name render_image_test render_montage_test render_video_test)
+  finwing_test(${name})
+  target_link_libraries(${name} PRIVATE finwing_render)
+  target_compile_definitions(${name} PRIVATE
+    FINWING_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+endforeach()
+
+finwing_test(assets_test)
+target_link_libraries(assets_test PRIVATE finwing_assets)
+
+add_executable(render_assets_cli_test render_assets_cli_test.cc)
+target_include_directories(render_assets_cli_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(render_assets_cli_test PRIVATE GTest::gtest GTest::gtest_main
+  nlohmann_json::nlohmann_json)
+target_compile_definitions(render_assets_cli_test PRIVATE
+  FINWING_CLI="$<TARGET_FILE:finwing_cli>"
+  FINWING_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+add_dependencies(render_assets_cli_test finwing_cli)
+set_target_properties(render_assets_cli_test PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+gtest_discover_tests(render_assets_cli_test DISCOVERY_TIMEOUT 60)
