@@ -9,6 +9,8 @@ if(GIT_FOUND)
     set(FINWING_GIT_REVISION "unknown")
   endif()
 endif()
+add_subdirectory(analytic)
+
 configure_file(version.h.in ${CMAKE_BINARY_DIR}/generated/runner/version.h)
 
 add_library(finwing_runner STATIC
@@ -16,6 +18,8 @@ add_library(finwing_runner STATIC
   cmd_bench.cc
   cmd_model.cc
   cmd_run.cc
+  cmd_compare.cc
+  compare.cc
   cli_util.cc
   gait_run.cc
   io.cc
@@ -29,7 +33,7 @@ target_include_directories(finwing_runner PUBLIC
 target_compile_definitions(finwing_runner PRIVATE
   FINWING_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(finwing_runner
-  PUBLIC finwing finwing_models CLI11::CLI11 nlohmann_json::nlohmann_json
+  PUBLIC finwing finwing_models finwing_analytic CLI11::CLI11 nlohmann_json::nlohmann_json
   PRIVATE finwing_flags OpenSSL::Crypto)
 
 add_executable(finwing_cli main.cc)

@@ -9,5 +9,6 @@ void AddValidateCommand(CLI::App& app);
 void AddBenchCommand(CLI::App& app);
 void AddModelCommand(CLI::App& app);
 void AddRunCommand(CLI::App& app);
+void AddCompareCommand(CLI::App& app);
 
 }  // namespace finwing::cli

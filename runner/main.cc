@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   finwing::cli::SetCommandLine(argc, argv);
   finwing::cli::AddModelCommand(app);
   finwing::cli::AddRunCommand(app);
+  finwing::cli::AddCompareCommand(app);
   finwing::cli::AddValidateCommand(app);
   finwing::cli::AddBenchCommand(app);
   try {

@@ -26,3 +26,9 @@ target_include_directories(host_callback_test PRIVATE ${PROJECT_SOURCE_DIR})
 set_target_properties(host_callback_test PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 gtest_discover_tests(host_callback_test DISCOVERY_TIMEOUT 60)
+
+# The analytic model and its comparison with the plugin model (issue 5).
+foreach(t analytic_mass_matrix_test analytic_model_test analytic_compare_test)
+  finwing_test(${t})
+  target_link_libraries(${t} PRIVATE finwing_runner finwing_analytic)
+endforeach()

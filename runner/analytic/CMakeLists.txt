@@ -1,0 +1,15 @@
+# The independent analytic model of the multi-link fish (Sec. 3.2, App. B.1):
+# its own formulas, no physics from plugins/ (it shares the morphology and
+# the gait description only).
+find_package(Boost 1.74 REQUIRED)
+add_library(finwing_analytic STATIC
+  chain.cc
+  dynamics.cc
+  appendix_b1.cc
+  group_dynamics.cc
+  analytic_run.cc
+)
+target_include_directories(finwing_analytic PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(finwing_analytic
+  PUBLIC finwing_models Eigen3::Eigen Boost::headers
+  PRIVATE finwing_flags)

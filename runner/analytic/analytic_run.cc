@@ -1,0 +1,126 @@
+#include "runner/analytic/analytic_run.h"
+
+#include <algorithm>
+#include <boost/numeric/odeint.hpp>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "runner/analytic/group_dynamics.h"
+
+namespace finwing::analytic {
+namespace odeint = boost::numeric::odeint;
+
+AnalyticFish::AnalyticFish(const FishDynamics& dynamics,
+                           const gait::Gait& gait)
+    : dynamics_(dynamics), waveforms_(gait.Waveforms()) {
+  const size_t shape = dynamics.dofs() - 3;
+  if (waveforms_.size() != shape) {
+    throw std::invalid_argument(
+        "analytic model: the gait has " + std::to_string(waveforms_.size()) +
+        " coordinates, the fish " + std::to_string(shape) + " (2L)");
+  }
+}
+
+void AnalyticFish::Shape(double t, VecX* s, VecX* sdot, VecX* sddot) const {
+  const int n = static_cast<int>(waveforms_.size());
+  s->resize(n);
+  sdot->resize(n);
+  sddot->resize(n);
+  for (int k = 0; k < n; ++k) {
+    const gait::PathSample p = waveforms_[k]->At(t);
+    (*s)[k] = p.value;
+    (*sdot)[k] = p.rate;
+    (*sddot)[k] = p.accel;
+  }
+}
+
+void AnalyticFish::Full(const GroupState& x, double t, VecX* q,
+                        VecX* qdot) const {
+  VecX s, sdot, sddot;
+  Shape(t, &s, &sdot, &sddot);
+  const int n = dynamics_.dofs();
+  q->resize(n);
+  qdot->resize(n);
+  *q << x[0], x[1], x[2], s;
+  *qdot << x[3], x[4], x[5], sdot;
+}
+
+void AnalyticFish::Rate(const GroupState& x, double t, GroupState* dxdt,
+                        VecX* torques) const {
+  VecX s, sdot, sddot;
+  Shape(t, &s, &sdot, &sddot);
+  const int n = dynamics_.dofs();
+  VecX q(n), qdot(n);
+  q << x[0], x[1], x[2], s;
+  qdot << x[3], x[4], x[5], sdot;
+  const Evaluation e = dynamics_.Evaluate(q, qdot);
+  const GroupAcceleration g = SolveGroup(e.mass, e.bias - e.hydro, sddot);
+  (*dxdt)[0] = x[3];
+  (*dxdt)[1] = x[4];
+  (*dxdt)[2] = x[5];
+  (*dxdt)[3] = g.rddot[0];
+  (*dxdt)[4] = g.rddot[1];
+  (*dxdt)[5] = g.rddot[2];
+  (*dxdt)[6] = g.torques.dot(sdot);
+  if (torques) *torques = g.torques;
+}
+
+AnalyticResult AnalyticFish::Run(const AnalyticSettings& o) const {
+  const auto wall0 = std::chrono::steady_clock::now();
+  // Observation times: the mean-speed grid and the requested samples.
+  const long grid = std::lround((o.duration - o.average_from) / o.quadrature_dt);
+  std::vector<double> times = {0.0};
+  for (long i = 0; i < grid; ++i) {
+    times.push_back(o.average_from + i * o.quadrature_dt);
+  }
+  for (double t : o.sample_times) times.push_back(t);
+  times.push_back(o.duration);
+  std::sort(times.begin(), times.end());
+  times.erase(std::unique(times.begin(), times.end()), times.end());
+
+  AnalyticResult r;
+  long evaluations = 0;
+  auto system = [&](const GroupState& x, GroupState& dxdt, double t) {
+    ++evaluations;
+    Rate(x, t, &dxdt);
+  };
+  double speed_sum = 0, turn_sum = 0;
+  long grid_seen = 0;
+  size_t next_sample = 0;
+  auto observer = [&](const GroupState& x, double t) {
+    const double in_grid = (t - o.average_from) / o.quadrature_dt;
+    const long i = std::lround(in_grid);
+    if (t >= o.average_from - 1e-12 && i < grid &&
+        std::fabs(in_grid - i) < 1e-6) {
+      speed_sum += std::hypot(x[3], x[4]);
+      turn_sum += x[5];
+      ++grid_seen;
+    }
+    while (next_sample < o.sample_times.size() &&
+           o.sample_times[next_sample] <= t + 1e-12) {
+      AnalyticSample s;
+      s.t = t;
+      Full(x, t, &s.q, &s.qdot);
+      GroupState rate;
+      Rate(x, t, &rate, &s.torques);
+      s.joint_work = x[6];
+      r.samples.push_back(std::move(s));
+      ++next_sample;
+    }
+  };
+  GroupState x0 = {0, 0, 0, o.initial_speed, 0, 0, 0};
+  auto stepper = odeint::make_dense_output(
+      o.atol, o.rtol, odeint::runge_kutta_dopri5<GroupState>());
+  r.steps = static_cast<long>(odeint::integrate_times(
+      stepper, system, x0, times.begin(), times.end(), 1e-4, observer));
+  r.rhs_evaluations = evaluations;
+  r.mean_speed = grid_seen ? speed_sum / grid_seen : std::nan("");
+  r.turn_rate = grid_seen ? turn_sum / grid_seen : std::nan("");
+  r.wall_seconds = std::chrono::duration<double>(
+                       std::chrono::steady_clock::now() - wall0)
+                       .count();
+  return r;
+}
+
+}  // namespace finwing::analytic

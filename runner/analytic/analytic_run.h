@@ -1,0 +1,69 @@
+// A run of the analytic model: the shape follows the gait exactly (3.63)-
+// (3.65), the group coordinates follow (3.59), integrated with the adaptive
+// Dormand-Prince 5(4) pair (Boost.Odeint runge_kutta_dopri5 with dense
+// output; MATLAB's ode45 of App. D.2).
+#pragma once
+
+#include <Eigen/Dense>
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "plugins/gait/gait.h"
+#include "runner/analytic/dynamics.h"
+
+namespace finwing::analytic {
+
+struct AnalyticSettings {
+  double duration = 30;       // [s] (App. D.2)
+  double average_from = 10;   // [s] mean speed over t >= this (App. D.2)
+  double initial_speed = 0.3;  // forward speed at t = 0 along x [m/s]
+  double rtol = 1e-9;         // relative error tolerance per step [-]
+  double atol = 1e-10;        // absolute error tolerance per step [SI]
+  // The mean speed is the mean of |v_nose| on the grid average_from + i dt,
+  // i = 0..N-1 (the plugin model's rule with its time step). [s]
+  double quadrature_dt = 1e-3;
+  // States are recorded at these times (increasing, within [0, duration]).
+  std::vector<double> sample_times;
+};
+
+struct AnalyticSample {
+  double t = 0;
+  VecX q;        // (x, y, theta_b, phi_1..phi_2L)
+  VecX qdot;
+  VecX torques;  // joint torques u~ (3.55) [N m]
+  double joint_work = 0;  // int_0^t u~ . sdot dt [J]
+};
+
+struct AnalyticResult {
+  double mean_speed = 0;  // mean nose speed over the window [m/s]
+  double turn_rate = 0;   // mean theta_b rate over the window [rad/s]
+  std::vector<AnalyticSample> samples;
+  long rhs_evaluations = 0;
+  long steps = 0;  // accepted adaptive steps
+  double wall_seconds = 0;
+};
+
+// Group state (x, y, theta_b, xdot, ydot, theta_bdot) plus the joint work.
+using GroupState = std::array<double, 7>;
+
+class AnalyticFish {
+ public:
+  AnalyticFish(const FishDynamics& dynamics, const gait::Gait& gait);
+
+  // Shape path (the gait's coordinates phi_1..phi_2L) at time t.
+  void Shape(double t, VecX* s, VecX* sdot, VecX* sddot) const;
+  // Generalized coordinates and velocities from a group state at time t.
+  void Full(const GroupState& x, double t, VecX* q, VecX* qdot) const;
+  // d/dt of the group state; `torques` (optional) receives u~.
+  void Rate(const GroupState& x, double t, GroupState* dxdt,
+            VecX* torques = nullptr) const;
+
+  AnalyticResult Run(const AnalyticSettings& settings) const;
+
+ private:
+  const FishDynamics& dynamics_;
+  std::vector<std::unique_ptr<gait::Waveform>> waveforms_;
+};
+
+}  // namespace finwing::analytic

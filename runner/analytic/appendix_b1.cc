@@ -1,0 +1,91 @@
+#include "runner/analytic/appendix_b1.h"
+
+#include <cmath>
+
+namespace finwing::analytic {
+
+MatX AppendixB1MassMatrix(const Chain& chain, const VecX& q) {
+  const auto& t = chain.link_table();
+  const int n2 = chain.links() - 1;  // 2L
+  const double mb = t[0].mass, lb = t[0].length, ib = t[0].inertia;
+  const double th = q[2];
+  // 1-based accessors of the appendix: l(i), m(i), I(i), phi(i), i = 1..2L.
+  auto l = [&](int i) { return t[i].length; };
+  auto m = [&](int i) { return t[i].mass; };
+  auto inertia = [&](int i) { return t[i].inertia; };
+  auto phi = [&](int i) { return q[2 + i]; };
+  // sum_{j=from}^{2L} m_j
+  auto mass_from = [&](int from) {
+    double s = 0;
+    for (int j = from; j <= n2; ++j) s += m(j);
+    return s;
+  };
+  MatX M = MatX::Zero(3 + n2, 3 + n2);
+  // M_r.
+  M(0, 0) = M(1, 1) = mb + mass_from(1);
+  double m13 = mb * lb / 2 * std::sin(th);
+  double m23 = -mb * lb / 2 * std::cos(th);
+  for (int i = 1; i <= n2; ++i) {
+    double s = lb * std::sin(th) + l(i) / 2 * std::sin(phi(i) + th);
+    double c = lb * std::cos(th) + l(i) / 2 * std::cos(phi(i) + th);
+    for (int j = 1; j <= i - 1; ++j) {
+      s += l(j) * std::sin(phi(j) + th);
+      c += l(j) * std::cos(phi(j) + th);
+    }
+    m13 += m(i) * s;
+    m23 -= m(i) * c;
+  }
+  M(0, 2) = M(2, 0) = m13;
+  M(1, 2) = M(2, 1) = m23;
+  double m33 = ib;
+  for (int i = 1; i <= n2; ++i) m33 += inertia(i);
+  double body_part = lb * mb / 4;
+  for (int i = 1; i <= n2; ++i) {
+    double inner = lb + l(i) * std::cos(phi(i));
+    for (int j = 1; j <= i - 1; ++j) inner += 2 * l(j) * std::cos(phi(j));
+    body_part += m(i) * inner;
+  }
+  m33 += lb * body_part;
+  for (int i = 1; i <= n2; ++i) {
+    double bracket = l(i) * m(i) / 4;
+    for (int j = i + 1; j <= n2; ++j) {
+      double inner = l(i) + l(j) * std::cos(phi(j) - phi(i));
+      for (int k = i + 1; k <= j - 1; ++k) {
+        inner += 2 * l(k) * std::cos(phi(k) - phi(i));
+      }
+      bracket += m(j) * inner;
+    }
+    m33 += l(i) * bracket;
+  }
+  M(2, 2) = m33;
+  // M_s.
+  for (int i = 1; i <= n2; ++i) {
+    M(2 + i, 2 + i) = inertia(i) + m(i) * l(i) * l(i) / 4 +
+                      l(i) * l(i) * mass_from(i + 1);
+    for (int j = i + 1; j <= n2; ++j) {
+      const double v = l(i) * l(j) / 2 * std::cos(phi(i) - phi(j)) *
+                       (m(j) + 2 * mass_from(j + 1));
+      M(2 + i, 2 + j) = M(2 + j, 2 + i) = v;
+    }
+  }
+  // M_rs.
+  for (int i = 1; i <= n2; ++i) {
+    const double w = m(i) + 2 * mass_from(i + 1);
+    M(0, 2 + i) = M(2 + i, 0) = l(i) / 2 * std::sin(phi(i) + th) * w;
+    M(1, 2 + i) = M(2 + i, 1) = -l(i) / 2 * std::cos(phi(i) + th) * w;
+    double own = l(i) / 2 + lb * std::cos(phi(i));
+    for (int j = 1; j <= i - 1; ++j) own += l(j) * std::cos(phi(j) - phi(i));
+    double v = inertia(i) + m(i) * l(i) / 2 * own;
+    for (int j = i + 1; j <= n2; ++j) {
+      double inner = lb * std::cos(phi(i)) + l(j) / 2 * std::cos(phi(j) - phi(i));
+      for (int k = 1; k <= j - 1; ++k) {
+        inner += l(k) * std::cos(phi(k) - phi(i));
+      }
+      v += l(i) * m(j) * inner;
+    }
+    M(2, 2 + i) = M(2 + i, 2) = v;
+  }
+  return M;
+}
+
+}  // namespace finwing::analytic

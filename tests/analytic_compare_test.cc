@@ -1,0 +1,115 @@
+// The plugin model against the analytic model over 10 s: L = 1, 2, 3; added
+// mass and downwash off, each alone and both on; a slow, the default and a
+// fast gait; the tuna's text set and App. D.2's code set; plus a turning gait.
+// Tolerances of issue 5, never loosened: a failure is a bug in one model.
+#include <gtest/gtest.h>
+
+#include "runner/compare.h"
+#include "tests/analytic_fixtures.h"
+
+namespace finwing {
+namespace {
+
+struct Case {
+  std::string set;  // text | appendix
+  int links;
+  bool added_mass;
+  bool downwash;
+  std::string gait_name;
+};
+
+std::string GaitKeys(const std::string& name, int links) {
+  // Travelling wave along the pairs for L > 1 (successive peduncles 45 deg
+  // apart), fins 90 deg ahead of their peduncles (Fig. 3.16).
+  const std::string wave = links > 1 ? " wave_deg=45" : "";
+  if (name == "slow") return "omega_hz=5 amp_deg=20 phase_deg=90" + wave;
+  if (name == "fast") return "omega_hz=25 amp_deg=30 phase_deg=90" + wave;
+  if (name == "turning") {
+    return "omega_hz=15 amp_deg=30 phase_deg=90 mean_deg=10" + wave;
+  }
+  return "omega_hz=15 amp_deg=30 phase_deg=90" + wave;
+}
+
+cli::CompareResult RunCase(const Case& c) {
+  fish::Morphology m = testing::WithLinks(
+      c.set == "appendix" ? fish::Morphology::AppendixSet()
+                          : fish::Morphology::TextSet(),
+      c.links);
+  m.added_mass = c.added_mass;
+  m.downwash = c.downwash;
+  cli::FishSource fish;
+  fish.morphology = m;
+  fish.label = c.set + " L=" + std::to_string(c.links);
+  fish.model_xml = testing::FishXml(m, GaitKeys(c.gait_name, c.links));
+  fish.sim = Simulation::FromXml(fish.model_xml, fish.label);
+  cli::CompareSettings s;
+  s.duration = 10;
+  s.average_from = 2;
+  s.check_mass_matrix = false;  // analytic_mass_matrix_test
+  return cli::Compare(fish, s);
+}
+
+void ExpectAgreement(const Case& c) {
+  const cli::CompareResult r = RunCase(c);
+  const std::string what = c.set + " L=" + std::to_string(c.links) +
+                           " AM=" + std::to_string(c.added_mass) +
+                           " DW=" + std::to_string(c.downwash) + " gait " +
+                           c.gait_name + " (" + r.gait + "): " + r.verdict;
+  // The fish does swim: the comparison is not of two fish at rest.
+  EXPECT_GT(r.analytic.mean_speed, 0.02) << what;
+  EXPECT_LT(r.mean_speed_rel_err, cli::kMeanSpeedTolerance) << what;
+  EXPECT_LT(r.max_position_err_bl, cli::kPositionTolerance) << what;
+  EXPECT_LT(r.max_heading_err_rad, cli::kHeadingTolerance) << what;
+  std::cout << "[compare] " << what << " mean_speed_rel_err "
+            << r.mean_speed_rel_err << " max_position_err_bl "
+            << r.max_position_err_bl << " max_heading_err_rad "
+            << r.max_heading_err_rad << "\n";
+}
+
+class CompareMatrixTest
+    : public ::testing::TestWithParam<
+          std::tuple<std::string, int, int, std::string>> {};
+
+TEST_P(CompareMatrixTest, PluginAndAnalyticModelsAgree) {
+  const auto [set, links, switches, gait] = GetParam();
+  ExpectAgreement({set, links, (switches & 1) != 0, (switches & 2) != 0,
+                   gait});
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Matrix, CompareMatrixTest,
+    ::testing::Combine(::testing::Values("text", "appendix"),
+                       ::testing::Values(1, 2, 3),
+                       ::testing::Values(0, 1, 2, 3),
+                       ::testing::Values("slow", "default", "fast")),
+    [](const auto& info) {
+      const int sw = std::get<2>(info.param);
+      return std::get<0>(info.param) + "_L" +
+             std::to_string(std::get<1>(info.param)) +
+             (sw & 1 ? "_AM" : "_noAM") + (sw & 2 ? "_DW" : "_noDW") + "_" +
+             std::get<3>(info.param);
+    });
+
+class TurningTest : public ::testing::TestWithParam<std::tuple<std::string, int>> {};
+
+TEST_P(TurningTest, TurningGaitAgrees) {
+  const auto [set, links] = GetParam();
+  ExpectAgreement({set, links, true, true, "turning"});
+}
+
+INSTANTIATE_TEST_SUITE_P(Turning, TurningTest,
+                         ::testing::Combine(::testing::Values("text",
+                                                              "appendix"),
+                                            ::testing::Values(1, 2)),
+                         [](const auto& info) {
+                           return std::get<0>(info.param) + "_L" +
+                                  std::to_string(std::get<1>(info.param));
+                         });
+
+TEST(CompareTest, TurningGaitTurns) {
+  const cli::CompareResult r = RunCase({"text", 1, true, true, "turning"});
+  EXPECT_GT(std::fabs(r.analytic.turn_rate), 0.01);
+}
+
+}  // namespace
+}  // namespace finwing
