@@ -28,7 +28,8 @@ set_target_properties(host_callback_test PROPERTIES
 gtest_discover_tests(host_callback_test DISCOVERY_TIMEOUT 60)
 
 # The analytic model and its comparison with the plugin model (issue 5).
-foreach(t analytic_mass_matrix_test analytic_model_test analytic_compare_test)
+foreach(t analytic_mass_matrix_test analytic_model_test
+    analytic_acceleration_test analytic_compare_test)
   finwing_test(${t})
   target_link_libraries(${t} PRIVATE finwing_runner finwing_analytic)
 endforeach()

@@ -23,7 +23,7 @@ std::string GaitKeys(const std::string& name, int links) {
   // apart), fins 90 deg ahead of their peduncles (Fig. 3.16).
   const std::string wave = links > 1 ? " wave_deg=45" : "";
   if (name == "slow") return "omega_hz=5 amp_deg=20 phase_deg=90" + wave;
-  if (name == "fast") return "omega_hz=25 amp_deg=30 phase_deg=90" + wave;
+  if (name == "fast") return "omega_hz=18 amp_deg=30 phase_deg=90" + wave;
   if (name == "turning") {
     return "omega_hz=15 amp_deg=30 phase_deg=90 mean_deg=10" + wave;
   }

@@ -8,6 +8,7 @@
 
 #include "plugins/host/config.h"
 #include "runner/analytic/analytic_run.h"
+#include "runner/analytic/appendix_b1.h"
 #include "runner/analytic/group_dynamics.h"
 #include "tests/analytic_fixtures.h"
 
@@ -138,6 +139,39 @@ TEST(AnalyticModelTest, VelocityTermsAreTheEulerLagrangeTermsOfTPlusTA) {
       << "finite differences " << c_fd.transpose() << "\nanalytic "
       << e.bias.transpose();
 }
+
+class AppendixB12Test : public ::testing::TestWithParam<int> {};
+
+TEST_P(AppendixB12Test, CorrectedClosedFormsEqualTheVelocityTerms) {
+  const int links = GetParam();
+  const analytic::FishDynamics dyn(InVacuum(links));
+  std::mt19937 rng(21 + links);
+  std::uniform_real_distribution<double> u(-1.5, 1.5);
+  const int n = dyn.dofs();
+  double printed_worst = 0;
+  for (int trial = 0; trial < 100; ++trial) {
+    Eigen::VectorXd q(n), qd(n);
+    for (int i = 0; i < n; ++i) {
+      q[i] = u(rng);
+      qd[i] = 2 * u(rng);
+    }
+    const Eigen::VectorXd c = dyn.Evaluate(q, qd).bias;
+    const double scale = c.cwiseAbs().maxCoeff();
+    const Eigen::VectorXd fixed = analytic::AppendixB12Bias(
+        dyn.chain(), q, qd, analytic::B12Variant::kCorrected);
+    ASSERT_LT((fixed - c).cwiseAbs().maxCoeff(), 1e-12 * scale)
+        << "L = " << links << "\nvirtual work " << c.transpose()
+        << "\nApp. B.1.2 corrected " << fixed.transpose();
+    const Eigen::VectorXd printed = analytic::AppendixB12Bias(
+        dyn.chain(), q, qd, analytic::B12Variant::kAsPrinted);
+    printed_worst =
+        std::max(printed_worst, (printed - c).cwiseAbs().maxCoeff() / scale);
+  }
+  // The misprint of c^(3+i)_(3,3) shows: the printed form is wrong.
+  EXPECT_GT(printed_worst, 1e-3) << "L = " << links;
+}
+
+INSTANTIATE_TEST_SUITE_P(Links, AppendixB12Test, ::testing::Values(1, 2, 3, 4));
 
 TEST(AnalyticModelTest, PartitionedInverseSolvesTheFullEquations) {
   const fish::Morphology m = testing::IrregularFish(3);

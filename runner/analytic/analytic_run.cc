@@ -88,11 +88,11 @@ AnalyticResult AnalyticFish::Run(const AnalyticSettings& o) const {
   double speed_sum = 0, turn_sum = 0;
   long grid_seen = 0;
   size_t next_sample = 0;
+  // Each grid point counts once, even where a sample time lies within
+  // rounding of it (both are then observed).
   auto observer = [&](const GroupState& x, double t) {
-    const double in_grid = (t - o.average_from) / o.quadrature_dt;
-    const long i = std::lround(in_grid);
-    if (t >= o.average_from - 1e-12 && i < grid &&
-        std::fabs(in_grid - i) < 1e-6) {
+    const double grid_time = o.average_from + grid_seen * o.quadrature_dt;
+    if (grid_seen < grid && std::fabs(t - grid_time) < 1e-9 * o.quadrature_dt) {
       speed_sum += std::hypot(x[3], x[4]);
       turn_sum += x[5];
       ++grid_seen;

@@ -89,3 +89,75 @@ MatX AppendixB1MassMatrix(const Chain& chain, const VecX& q) {
 }
 
 }  // namespace finwing::analytic
+
+namespace finwing::analytic {
+
+VecX AppendixB12Bias(const Chain& chain, const VecX& q, const VecX& qdot,
+                     B12Variant variant) {
+  const auto& t = chain.link_table();
+  const int n2 = chain.links() - 1;
+  const double mb = t[0].mass, lb = t[0].length;
+  const double th = q[2];
+  auto l = [&](int i) { return t[i].length; };
+  auto m = [&](int i) { return t[i].mass; };
+  auto phi = [&](int i) { return q[2 + i]; };
+  auto mass_from = [&](int from) {
+    double s = 0;
+    for (int j = from; j <= n2; ++j) s += m(j);
+    return s;
+  };
+  // w_i = m_i + 2 sum_{j>i} m_j, the weight that recurs in every element.
+  auto w = [&](int i) { return m(i) + 2 * mass_from(i + 1); };
+  const int n = 3 + n2;
+  // c[k][a][b] for a <= b, 0-based generalized indices.
+  std::vector<MatX> c(n, MatX::Zero(n, n));
+  double c133 = lb * std::cos(th) * (mb + 2 * mass_from(1));
+  double c233 = lb * std::sin(th) * (mb + 2 * mass_from(1));
+  for (int i = 1; i <= n2; ++i) {
+    c133 += l(i) * std::cos(phi(i) + th) * w(i);
+    c233 += l(i) * std::sin(phi(i) + th) * w(i);
+  }
+  c[0](2, 2) = -c133 / 2;
+  c[1](2, 2) = -c233 / 2;
+  for (int i = 1; i <= n2; ++i) {
+    double before = 0;  // sum_{j<i} l_j sin(phi_j - phi_i)
+    for (int j = 1; j < i; ++j) before += l(j) * std::sin(phi(j) - phi(i));
+    double after = 0;  // sum_{j>i} l_j sin(phi_i - phi_j) w_j
+    for (int j = i + 1; j <= n2; ++j) {
+      after += l(j) * std::sin(phi(i) - phi(j)) * w(j);
+    }
+    const int a = 2 + i;
+    if (variant == B12Variant::kAsPrinted) {
+      c[a](2, 2) = l(i) / 2 *
+                   (m(i) * before - lb * std::sin(phi(i)) * (m(i) + mass_from(i + 1)) +
+                    after - 2 * before * mass_from(i + 1));
+    } else {
+      c[a](2, 2) = l(i) / 2 *
+                   (w(i) * before - lb * std::sin(phi(i)) * w(i) - after);
+    }
+    const double c3 = l(i) / 2 * (lb * std::sin(phi(i)) * w(i) + after -
+                                  before * w(i));
+    c[0](a, a) = -l(i) / 2 * std::cos(phi(i) + th) * w(i);
+    c[1](a, a) = -l(i) / 2 * std::sin(phi(i) + th) * w(i);
+    c[2](a, a) = c3;
+    c[0](2, a) = 2 * c[0](a, a);
+    c[1](2, a) = 2 * c[1](a, a);
+    c[2](2, a) = 2 * c3;
+    for (int j = 1; j <= n2; ++j) {
+      double v = 0;
+      if (j < i) v = -l(i) * l(j) / 2 * std::sin(phi(j) - phi(i)) * w(i);
+      if (j > i) v = l(i) * l(j) / 2 * std::sin(phi(i) - phi(j)) * w(j);
+      c[2 + j](a, a) = v;
+      c[2 + j](2, a) = 2 * v;
+    }
+  }
+  VecX bias = VecX::Zero(n);
+  for (int k = 0; k < n; ++k) {
+    for (int a = 0; a < n; ++a) {
+      for (int b = a; b < n; ++b) bias[k] -= c[k](a, b) * qdot[a] * qdot[b];
+    }
+  }
+  return bias;
+}
+
+}  // namespace finwing::analytic

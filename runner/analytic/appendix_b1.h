@@ -11,4 +11,12 @@ namespace finwing::analytic {
 // M_rigid(q) assembled from the App. B.1.1 element formulas.
 MatX AppendixB1MassMatrix(const Chain& chain, const VecX& q);
 
+// App. B.1.2: C(q, qdot) = [-sum_i sum_{j>=i} c^k_ij qdot_i qdot_j]_k of the
+// rigid links. As printed, c^(3+i)_(3,3) has three slips (docs/analytic.md);
+// kCorrected uses the derived form of that coefficient, the others as
+// printed.
+enum class B12Variant { kAsPrinted, kCorrected };
+VecX AppendixB12Bias(const Chain& chain, const VecX& q, const VecX& qdot,
+                     B12Variant variant);
+
 }  // namespace finwing::analytic
