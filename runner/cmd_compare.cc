@@ -115,7 +115,8 @@ void RunCompare(const CompareOptions& o) {
               << r.plugin.sim_time / r.plugin.steps << " s), analytic model "
               << r.analytic.wall_seconds << " s (" << r.analytic.steps
               << " adaptive steps, " << r.analytic.rhs_evaluations
-              << " evaluations)\n";
+              << " evaluations); CPU time: plugin " << r.cpu_seconds_plugin
+              << " s, analytic " << r.cpu_seconds_analytic << " s\n";
   }
   if (!o.out.empty()) {
     WriteTrajectories(r, o.out + "/trajectories.csv");
@@ -148,6 +149,8 @@ void RunCompare(const CompareOptions& o) {
     j["verdict"] = r.verdict;
     j["wall_seconds_plugin"] = r.plugin.wall_seconds;
     j["wall_seconds_analytic"] = r.analytic.wall_seconds;
+    j["cpu_seconds_plugin"] = r.cpu_seconds_plugin;
+    j["cpu_seconds_analytic"] = r.cpu_seconds_analytic;
     j["analytic_steps"] = r.analytic.steps;
     j["analytic_rhs_evaluations"] = r.analytic.rhs_evaluations;
     if (r.reference) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <ctime>
 #include <sstream>
 
 #include "models/generator/fish_generator.h"
@@ -78,6 +79,12 @@ Errors TrajectoryErrors(const TimeSeries& s, const fish::Morphology& m,
 
 double RelErr(double value, double reference) {
   return std::fabs(value - reference) / std::fabs(reference);
+}
+
+double CpuSeconds() {
+  timespec ts;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
 std::string Fixed(double v, int digits) {
@@ -242,7 +249,9 @@ CompareResult Compare(FishSource& fish, const CompareSettings& o) {
   if (!run.servo()) {
     throw ConfigError(fish.label + ": the model has no gait servo");
   }
+  const double cpu0 = CpuSeconds();
   out.plugin = run.Run();
+  out.cpu_seconds_plugin = CpuSeconds() - cpu0;
   out.max_tracking_error = out.plugin.max_tracking_error;
   const gait::Gait& gait = run.servo()->gait();
   out.gait = gait.ToString(run.servo()->layout());
@@ -258,7 +267,9 @@ CompareResult Compare(FishSource& fish, const CompareSettings& o) {
   as.atol = o.atol;
   as.quadrature_dt = fish.sim->timestep();
   as.sample_times = Times(series);
+  const double cpu1 = CpuSeconds();
   out.analytic = model.Run(as);
+  out.cpu_seconds_analytic = CpuSeconds() - cpu1;
 
   out.mean_speed_rel_err =
       RelErr(out.plugin.mean_speed, out.analytic.mean_speed);

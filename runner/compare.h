@@ -68,6 +68,10 @@ struct CompareResult {
   std::vector<TrajectoryRow> rows;
   std::optional<ReferenceResult> reference;
   std::string gait;  // canonical gait keys
+  // CPU time of each model's run [s] (wall times are in plugin/analytic;
+  // on a shared machine the CPU time is the fairer side-by-side figure).
+  double cpu_seconds_plugin = 0;
+  double cpu_seconds_analytic = 0;
 };
 
 // The fish of MODEL_OR_MORPHOLOGY: a generated MJCF (morphology read from

@@ -7,3 +7,4 @@ OUT=${FINWING_DEMO_OUT:-demo_out}
 mkdir -p "$OUT"
 "$FINWING" validate models/bench_three_foils.xml
 "$FINWING" bench --repeats 3 --steps 5000
+"$FINWING" compare models/tuna.xml --timing --out "$OUT/compare"

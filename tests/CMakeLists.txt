@@ -33,3 +33,12 @@ foreach(t analytic_mass_matrix_test analytic_model_test
   finwing_test(${t})
   target_link_libraries(${t} PRIVATE finwing_runner finwing_analytic)
 endforeach()
+add_test(NAME compare_cli_writes_outputs
+  COMMAND finwing_cli compare text --duration 2 --average-from 1
+    --reference mujoco-ellipsoid --out ${CMAKE_BINARY_DIR}/compare_cli_test)
+set_tests_properties(compare_cli_writes_outputs PROPERTIES
+  PASS_REGULAR_EXPRESSION "agree: .*wrote .*compare.json, trajectories.csv")
+add_test(NAME compare_cli_rejects_unknown_fish
+  COMMAND finwing_cli compare no_such_fish)
+set_tests_properties(compare_cli_rejects_unknown_fish PROPERTIES
+  PASS_REGULAR_EXPRESSION "MODEL_OR_MORPHOLOGY 'no_such_fish': expected an MJCF file")

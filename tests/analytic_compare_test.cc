@@ -46,6 +46,10 @@ cli::CompareResult RunCase(const Case& c) {
   s.duration = 10;
   s.average_from = 2;
   s.check_mass_matrix = false;  // analytic_mass_matrix_test
+  // 1e-8 keeps the analytic model's own error two orders below the
+  // tolerances (it moves the results by < 1e-6 l0) and the matrix quick.
+  s.rtol = 1e-8;
+  s.atol = 1e-9;
   return cli::Compare(fish, s);
 }
 

@@ -55,6 +55,14 @@ VecX Chain::AngleGradient(int k) const {
   return a;
 }
 
+void Chain::AddAngleOuter(int j, int k, double w, MatX* m) const {
+  const int rows[2] = {2, 2 + j};
+  const int cols[2] = {2, 2 + k};
+  for (int r = 0; r < (j > 0 ? 2 : 1); ++r) {
+    for (int c = 0; c < (k > 0 ? 2 : 1); ++c) (*m)(rows[r], cols[c]) += w;
+  }
+}
+
 PointState Chain::Point(const VecX& q, const VecX& qdot, int k,
                         double s) const {
   // r = r_b - sum_{n<k} l_n e(a_n) - s e(a_k): (3.35)-(3.36) with
@@ -63,7 +71,7 @@ PointState Chain::Point(const VecX& q, const VecX& qdot, int k,
   // (3.37)-(3.39). Differentiating twice, d/dt(-c e_perp(a) adot) =
   // c e(a) adot^2 - c e_perp(a) addot, so Jdot qdot = sum c_n adot_n^2 e(a_n).
   PointState p;
-  p.jacobian = MatX::Zero(2, dofs());
+  p.jacobian = PointJacobian::Zero(2, dofs());
   p.jacobian(0, 0) = 1.0;
   p.jacobian(1, 1) = 1.0;
   p.r = Vec2(q[0], q[1]);

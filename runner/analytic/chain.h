@@ -23,6 +23,11 @@ namespace finwing::analytic {
 using Vec2 = Eigen::Vector2d;
 using VecX = Eigen::VectorXd;
 using MatX = Eigen::MatrixXd;
+// At most 3 + 2 * 32 generalized coordinates (Morphology allows L <= 32):
+// point Jacobians live on the stack, the right-hand side allocates less.
+inline constexpr int kMaxDofs = 3 + 2 * 32;
+using PointJacobian =
+    Eigen::Matrix<double, 2, Eigen::Dynamic, Eigen::ColMajor, 2, kMaxDofs>;
 
 // One rigid link of the chain.
 struct Link {
@@ -51,7 +56,7 @@ struct Foil {
 struct PointState {
   Vec2 r = Vec2::Zero();
   Vec2 v = Vec2::Zero();
-  MatX jacobian;
+  PointJacobian jacobian;
   Vec2 bias_accel = Vec2::Zero();
 };
 
@@ -69,6 +74,8 @@ class Chain {
   double AngleRate(const VecX& qdot, int k) const;
   // d a_k / dq (1 x n as a column): 1 for theta_b and for phi_k.
   VecX AngleGradient(int k) const;
+  // Adds w * grad(a_j) grad(a_k)^T to `m` (the sparse outer product).
+  void AddAngleOuter(int j, int k, double w, MatX* m) const;
 
   // The point at distance s behind the leading edge of link k (3.35)-(3.39).
   // The leading edge of link k is the trailing edge of link k-1 (3.3).

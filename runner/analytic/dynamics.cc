@@ -124,7 +124,7 @@ void FishDynamics::LiftAndDrag(const VecX& q, const VecX& qdot, VecX* hydro,
     // Virtual work (3.32): the force acts at the quarter chord, so its
     // generalized force is J_qc^T f; this is (3.40)-(3.48) with the indices
     // of (3.44), (3.47) taken from (3.38)-(3.39).
-    *hydro += qc.jacobian.transpose() * (s.lift + s.drag);
+    hydro->noalias() += qc.jacobian.transpose() * (s.lift + s.drag);
   }
 }
 
@@ -150,12 +150,14 @@ void FishDynamics::AddedMassTerms(const VecX& q, const VecX& qdot,
     const Vec2 u = mid.v - foils[f].flow_mid;
     const double un = b2.dot(u), ub = b1.dot(u);
     const VecX normal = mid.jacobian.transpose() * b2;
-    const VecX grad = chain_.AngleGradient(k);
     const double m2 = am_[f].m2, m3 = am_[f].m3;
-    *mass += m2 * normal * normal.transpose() + m3 * grad * grad.transpose();
-    *bias += m2 * ((-adot * ub + b2.dot(mid.bias_accel)) * normal -
-                   un * adot * (mid.jacobian.transpose() * b1) +
-                   un * ub * grad);
+    mass->noalias() += m2 * normal * normal.transpose();
+    chain_.AddAngleOuter(k, k, m3, mass);
+    bias->noalias() += m2 * ((-adot * ub + b2.dot(mid.bias_accel)) * normal -
+                             un * adot * (mid.jacobian.transpose() * b1));
+    // + m2 u_n u_b grad(a).
+    (*bias)[2] += m2 * un * ub;
+    if (k > 0) (*bias)[2 + k] += m2 * un * ub;
   }
 }
 
@@ -170,12 +172,13 @@ Evaluation FishDynamics::Evaluate(const VecX& q, const VecX& qdot) const {
   for (int k = 0; k < chain_.links(); ++k) {
     const Link& link = chain_.link_table()[k];
     const PointState mid = chain_.Point(q, qdot, k, link.length / 2);
-    const VecX grad = chain_.AngleGradient(k);
-    e.mass += link.mass * mid.jacobian.transpose() * mid.jacobian +
-              link.inertia * grad * grad.transpose();
-    e.bias += link.mass * mid.jacobian.transpose() * mid.bias_accel;
+    e.mass.noalias() += link.mass * mid.jacobian.transpose() * mid.jacobian;
+    chain_.AddAngleOuter(k, k, link.inertia, &e.mass);
+    e.bias.noalias() += link.mass * mid.jacobian.transpose() * mid.bias_accel;
     // (3.49): -b_d psidot on every link's angle.
-    e.hydro -= link.bd * chain_.AngleRate(qdot, k) * grad;
+    const double damping = link.bd * chain_.AngleRate(qdot, k);
+    e.hydro[2] -= damping;
+    if (k > 0) e.hydro[2 + k] -= damping;
   }
   LiftAndDrag(q, qdot, &e.hydro, &e.foils);
   if (added_mass_) AddedMassTerms(q, qdot, e.foils, &e.mass, &e.bias);
