@@ -110,29 +110,24 @@ TEST(AnalyticModelTest, VelocityTermsAreTheEulerLagrangeTermsOfTPlusTA) {
   const analytic::Evaluation e = dyn.Evaluate(q, qd);
   std::vector<analytic::Vec2> flow;
   for (const auto& f : e.foils) flow.push_back(f.flow_mid);
-  // With qddot = 0: d/dt dL/dqdot = (d^2 L / dqdot dq) qdot.
+  // With qddot = 0: d/dt dL/dqdot = (d^2 L / dqdot dq) qdot. Central
+  // differences of L in q (which = 0) or qdot (which = 1).
   const double h = 1e-5;
-  auto dl_dqd = [&](const Eigen::VectorXd& qq, const Eigen::VectorXd& vv) {
+  auto gradient = [&](const Eigen::VectorXd& qq, const Eigen::VectorXd& vv,
+                      int which) {
     Eigen::VectorXd g(n);
     for (int i = 0; i < n; ++i) {
-      Eigen::VectorXd vp = vv, vm = vv;
-      vp[i] += h;
-      vm[i] -= h;
-      g[i] = (Lagrangian(dyn, qq, vp, flow) - Lagrangian(dyn, qq, vm, flow)) /
+      Eigen::VectorXd qp = qq, qm = qq, vp = vv, vm = vv;
+      (which ? vp : qp)[i] += h;
+      (which ? vm : qm)[i] -= h;
+      g[i] = (Lagrangian(dyn, qp, vp, flow) - Lagrangian(dyn, qm, vm, flow)) /
              (2 * h);
     }
     return g;
   };
-  const Eigen::VectorXd ddt = (dl_dqd(q + h * qd, qd) - dl_dqd(q - h * qd, qd)) /
-                              (2 * h);
-  Eigen::VectorXd dl_dq(n);
-  for (int i = 0; i < n; ++i) {
-    Eigen::VectorXd qp = q, qm = q;
-    qp[i] += h;
-    qm[i] -= h;
-    dl_dq[i] = (Lagrangian(dyn, qp, qd, flow) - Lagrangian(dyn, qm, qd, flow)) /
-               (2 * h);
-  }
+  const Eigen::VectorXd ddt =
+      (gradient(q + h * qd, qd, 1) - gradient(q - h * qd, qd, 1)) / (2 * h);
+  const Eigen::VectorXd dl_dq = gradient(q, qd, 0);
   const Eigen::VectorXd c_fd = ddt - dl_dq;
   EXPECT_LT((c_fd - e.bias).cwiseAbs().maxCoeff(),
             1e-5 * e.bias.cwiseAbs().maxCoeff())

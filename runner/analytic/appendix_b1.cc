@@ -3,23 +3,40 @@
 #include <cmath>
 
 namespace finwing::analytic {
+namespace {
 
-MatX AppendixB1MassMatrix(const Chain& chain, const VecX& q) {
-  const auto& t = chain.link_table();
-  const int n2 = chain.links() - 1;  // 2L
-  const double mb = t[0].mass, lb = t[0].length, ib = t[0].inertia;
-  const double th = q[2];
-  // 1-based accessors of the appendix: l(i), m(i), I(i), phi(i), i = 1..2L.
-  auto l = [&](int i) { return t[i].length; };
-  auto m = [&](int i) { return t[i].mass; };
-  auto inertia = [&](int i) { return t[i].inertia; };
-  auto phi = [&](int i) { return q[2 + i]; };
+// The appendix's sequential, 1-based notation: l(i), m(i), I(i), phi(i) for
+// the links i = 1..2L, the body apart.
+struct Sequential {
+  Sequential(const Chain& chain, const VecX& q)
+      : t(chain.link_table()), q(q), n2(chain.links() - 1) {}
+  double l(int i) const { return t[i].length; }
+  double m(int i) const { return t[i].mass; }
+  double inertia(int i) const { return t[i].inertia; }
+  double phi(int i) const { return q[2 + i]; }
   // sum_{j=from}^{2L} m_j
-  auto mass_from = [&](int from) {
+  double mass_from(int from) const {
     double s = 0;
     for (int j = from; j <= n2; ++j) s += m(j);
     return s;
-  };
+  }
+  const std::vector<Link>& t;
+  const VecX& q;
+  const int n2;  // 2L
+};
+
+}  // namespace
+
+MatX AppendixB1MassMatrix(const Chain& chain, const VecX& q) {
+  const Sequential a(chain, q);
+  const int n2 = a.n2;
+  const double mb = a.t[0].mass, lb = a.t[0].length, ib = a.t[0].inertia;
+  const double th = q[2];
+  auto l = [&](int i) { return a.l(i); };
+  auto m = [&](int i) { return a.m(i); };
+  auto inertia = [&](int i) { return a.inertia(i); };
+  auto phi = [&](int i) { return a.phi(i); };
+  auto mass_from = [&](int from) { return a.mass_from(from); };
   MatX M = MatX::Zero(3 + n2, 3 + n2);
   // M_r.
   M(0, 0) = M(1, 1) = mb + mass_from(1);
@@ -88,24 +105,16 @@ MatX AppendixB1MassMatrix(const Chain& chain, const VecX& q) {
   return M;
 }
 
-}  // namespace finwing::analytic
-
-namespace finwing::analytic {
-
 VecX AppendixB12Bias(const Chain& chain, const VecX& q, const VecX& qdot,
                      B12Variant variant) {
-  const auto& t = chain.link_table();
-  const int n2 = chain.links() - 1;
-  const double mb = t[0].mass, lb = t[0].length;
+  const Sequential a(chain, q);
+  const int n2 = a.n2;
+  const double mb = a.t[0].mass, lb = a.t[0].length;
   const double th = q[2];
-  auto l = [&](int i) { return t[i].length; };
-  auto m = [&](int i) { return t[i].mass; };
-  auto phi = [&](int i) { return q[2 + i]; };
-  auto mass_from = [&](int from) {
-    double s = 0;
-    for (int j = from; j <= n2; ++j) s += m(j);
-    return s;
-  };
+  auto l = [&](int i) { return a.l(i); };
+  auto m = [&](int i) { return a.m(i); };
+  auto phi = [&](int i) { return a.phi(i); };
+  auto mass_from = [&](int from) { return a.mass_from(from); };
   // w_i = m_i + 2 sum_{j>i} m_j, the weight that recurs in every element.
   auto w = [&](int i) { return m(i) + 2 * mass_from(i + 1); };
   const int n = 3 + n2;
