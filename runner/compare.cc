@@ -6,6 +6,8 @@
 #include <sstream>
 
 #include "models/generator/fish_generator.h"
+#include "plugins/added_mass/added_mass_plugin.h"
+#include "plugins/downwash/downwash_plugin.h"
 #include "runner/io.h"
 
 namespace finwing::cli {
@@ -166,6 +168,41 @@ void RunReference(const FishSource& fish, const CompareSettings& o,
   out->reference = ref;
 }
 
+// The plugin model must make the choices the morphology states (design notes
+// 4.1, 4.2, 4.4): an MJCF whose plugin texts were edited apart from its
+// finwing:morphology text would compare two different models.
+void CheckSameChoices(Simulation& sim, const fish::Morphology& m,
+                      const std::string& label) {
+  const auto am = sim.plugins().All<AddedMassPlugin>();
+  const auto dw = sim.plugins().All<DownwashPlugin>();
+  auto fail = [&](const std::string& key, const std::string& what) {
+    throw ConfigError(label + ": the morphology says " + key + " but " + what +
+                      "; regenerate the model with `finwing model fish`");
+  };
+  if (m.added_mass != !am.empty()) {
+    fail(std::string("added_mass=") + (m.added_mass ? "true" : "false"),
+         "the model has " + std::to_string(am.size()) + " added_mass plugins");
+  }
+  if (m.downwash != !dw.empty()) {
+    fail(std::string("downwash=") + (m.downwash ? "true" : "false"),
+         "the model has " + std::to_string(dw.size()) + " downwash plugins");
+  }
+  const bool plate = m.added_mass_form == "flat_plate";
+  for (const auto* p : am) {
+    if ((p->form() == laws::AddedMassForm::kFlatPlate) != plate) {
+      fail("added_mass_form=" + m.added_mass_form,
+           "its added_mass plugin uses the other form");
+    }
+  }
+  const bool eq331 = m.downwash_form == "eq331";
+  for (const auto* p : dw) {
+    if ((p->form() == laws::DownwashForm::kEquation331) != eq331) {
+      fail("downwash_form=" + m.downwash_form,
+           "its downwash plugin uses the other form");
+    }
+  }
+}
+
 }  // namespace
 
 FishSource LoadFish(const std::string& arg) {
@@ -181,6 +218,7 @@ FishSource LoadFish(const std::string& arg) {
                         "needs a fish made by `finwing model fish`");
     }
     f.morphology = *m;
+    CheckSameChoices(*f.sim, f.morphology, arg);
     return f;
   }
   std::optional<fish::Morphology> m;
@@ -201,6 +239,7 @@ FishSource LoadFish(const std::string& arg) {
   options.name = "compare";
   f.model_xml = fish::FishMjcf(f.morphology, options);
   f.sim = Simulation::FromXml(f.model_xml, arg);
+  CheckSameChoices(*f.sim, f.morphology, arg);
   return f;
 }
 

@@ -110,6 +110,25 @@ INSTANTIATE_TEST_SUITE_P(Turning, TurningTest,
                                   std::to_string(std::get<1>(info.param));
                          });
 
+TEST(CompareTest, AlternativeFormsAgree) {
+  // Both models switch together to (3.31)'s downwash and the flat-plate
+  // added mass (design notes 4.1, 4.2).
+  fish::Morphology m = testing::WithLinks(fish::Morphology::TextSet(), 2);
+  m.downwash_form = "eq331";
+  m.added_mass_form = "flat_plate";
+  cli::FishSource fish;
+  fish.morphology = m;
+  fish.label = "alternative forms";
+  fish.model_xml = testing::FishXml(m, GaitKeys("default", 2));
+  fish.sim = Simulation::FromXml(fish.model_xml, fish.label);
+  cli::CompareSettings s;
+  s.duration = 10;
+  s.average_from = 2;
+  const cli::CompareResult r = cli::Compare(fish, s);
+  EXPECT_TRUE(r.agree) << r.verdict;
+  EXPECT_LT(r.mass_matrix_max_rel_err, 1e-9);
+}
+
 TEST(CompareTest, TurningGaitTurns) {
   const cli::CompareResult r = RunCase({"text", 1, true, true, "turning"});
   EXPECT_GT(std::fabs(r.analytic.turn_rate), 0.01);
