@@ -59,8 +59,8 @@ bool Plot(const std::string& out_dir, const std::string& label) {
   const std::string script =
       std::string(FINWING_SOURCE_DIR) + "/scripts/plot_compare.py";
   const std::string cmd = "/usr/bin/python3 '" + script + "' '" + out_dir +
-                          "/trajectories.csv' '" + out_dir +
-                          "/compare.png' '" + label + "'";
+                          "/trajectories.csv' '" + out_dir + "/compare.png' '" +
+                          label + "'";
   if (std::system(cmd.c_str()) != 0) {
     std::cerr << "finwing compare: the plot was not written (" << script
               << " needs python3-matplotlib; scripts/install-deps.sh)\n";
@@ -96,8 +96,8 @@ void RunCompare(const CompareOptions& o) {
   const CompareResult r = Compare(fish, s);
   std::cout << o.model << ": " << r.gait << "\n"
             << "  mean speed: plugin " << r.plugin.mean_speed
-            << " m/s, analytic " << r.analytic.mean_speed
-            << " m/s, rel. error " << r.mean_speed_rel_err << "\n"
+            << " m/s, analytic " << r.analytic.mean_speed << " m/s, rel. error "
+            << r.mean_speed_rel_err << "\n"
             << "  max nose distance " << r.max_position_err_bl
             << " l0, max heading difference " << r.max_heading_err_rad
             << " rad, mass matrix rel. error " << r.mass_matrix_max_rel_err
@@ -110,8 +110,8 @@ void RunCompare(const CompareOptions& o) {
               << r.reference->max_position_err_bl << " l0\n";
   }
   if (o.timing) {
-    std::cout << "  wall time: plugin model " << r.plugin.wall_seconds
-              << " s (" << r.plugin.steps << " steps of "
+    std::cout << "  wall time: plugin model " << r.plugin.wall_seconds << " s ("
+              << r.plugin.steps << " steps of "
               << r.plugin.sim_time / r.plugin.steps << " s), analytic model "
               << r.analytic.wall_seconds << " s (" << r.analytic.steps
               << " adaptive steps, " << r.analytic.rhs_evaluations
@@ -158,10 +158,8 @@ void RunCompare(const CompareOptions& o) {
           {"name", r.reference->name},
           {"mean_speed", r.reference->mean_speed},
           {"mean_speed_rel_err_vs_analytic", r.reference->mean_speed_rel_err},
-          {"max_position_err_bl_vs_analytic",
-           r.reference->max_position_err_bl},
-          {"max_heading_err_rad_vs_analytic",
-           r.reference->max_heading_err_rad},
+          {"max_position_err_bl_vs_analytic", r.reference->max_position_err_bl},
+          {"max_heading_err_rad_vs_analytic", r.reference->max_heading_err_rad},
           {"wall_seconds", r.reference->wall_seconds}};
     }
     j["files"] = {{"trajectories", "trajectories.csv"},

@@ -19,8 +19,7 @@ bool EndsWith(const std::string& s, const std::string& suffix) {
 }
 
 int Column(const TimeSeries& series, const std::string& name) {
-  const auto it =
-      std::find(series.columns.begin(), series.columns.end(), name);
+  const auto it = std::find(series.columns.begin(), series.columns.end(), name);
   if (it == series.columns.end()) {
     throw std::logic_error("compare: no column '" + name + "' in the series");
   }
@@ -37,8 +36,7 @@ Eigen::VectorXd SeriesQ(const TimeSeries& s, const fish::Morphology& m,
   q[1] = s.values[r * nc + Column(s, "y")];
   q[2] = s.values[r * nc + Column(s, "theta")];
   for (int i = 0; i < m.links; ++i) {
-    q[3 + 2 * i] =
-        s.values[r * nc + Column(s, "phi_" + fish::PeduncleName(i))];
+    q[3 + 2 * i] = s.values[r * nc + Column(s, "phi_" + fish::PeduncleName(i))];
     q[4 + 2 * i] = s.values[r * nc + Column(s, "phi_" + fish::FinName(i))];
   }
   return q;
@@ -57,7 +55,8 @@ RunSettings PluginSettings(const CompareSettings& o) {
 
 std::vector<double> Times(const TimeSeries& s) {
   std::vector<double> t;
-  for (size_t r = 0; r < s.rows(); ++r) t.push_back(s.values[r * s.columns.size()]);
+  for (size_t r = 0; r < s.rows(); ++r)
+    t.push_back(s.values[r * s.columns.size()]);
   return t;
 }
 
@@ -73,7 +72,8 @@ Errors TrajectoryErrors(const TimeSeries& s, const fish::Morphology& m,
   for (size_t r = 0; r < rows; ++r) {
     const Eigen::VectorXd q = SeriesQ(s, m, r);
     const Eigen::VectorXd& qa = a.samples[r].q;
-    e.position_bl = std::max(e.position_bl, (q.head<2>() - qa.head<2>()).norm() / m.l0);
+    e.position_bl =
+        std::max(e.position_bl, (q.head<2>() - qa.head<2>()).norm() / m.l0);
     e.heading = std::max(e.heading, std::fabs(q[2] - qa[2]));
   }
   return e;
@@ -158,12 +158,11 @@ void RunReference(const FishSource& fish, const CompareSettings& o,
     const Eigen::VectorXd q = SeriesQ(series, fish.morphology, r);
     TrajectoryRow& row = out->rows[r];
     row.reference = q.head<3>();
-    ref.max_position_err_bl =
-        std::max(ref.max_position_err_bl,
-                 (q.head<2>() - row.analytic.head<2>()).norm() /
-                     fish.morphology.l0);
-    ref.max_heading_err_rad = std::max(
-        ref.max_heading_err_rad, std::fabs(q[2] - row.analytic[2]));
+    ref.max_position_err_bl = std::max(
+        ref.max_position_err_bl,
+        (q.head<2>() - row.analytic.head<2>()).norm() / fish.morphology.l0);
+    ref.max_heading_err_rad =
+        std::max(ref.max_heading_err_rad, std::fabs(q[2] - row.analytic[2]));
   }
   out->reference = ref;
 }
@@ -283,6 +282,10 @@ double MassMatrixRelError(Simulation& sim, const fish::Morphology& morph,
 }
 
 CompareResult Compare(FishSource& fish, const CompareSettings& o) {
+  if (!o.reference.empty() && o.reference != "mujoco-ellipsoid") {
+    throw ConfigError("--reference: expected mujoco-ellipsoid, got '" +
+                      o.reference + "'");
+  }
   CompareResult out;
   GaitRun run(*fish.sim, PluginSettings(o));
   if (!run.servo()) {
@@ -327,10 +330,10 @@ CompareResult Compare(FishSource& fish, const CompareSettings& o) {
     // Every sample of the plugin model's trajectory, at most ~2000.
     const size_t stride = std::max<size_t>(1, series.rows() / 2000);
     for (size_t r = 0; r < series.rows(); r += stride) {
-      out.mass_matrix_max_rel_err = std::max(
-          out.mass_matrix_max_rel_err,
-          MassMatrixRelError(*fish.sim, fish.morphology,
-                             SeriesQ(series, fish.morphology, r)));
+      out.mass_matrix_max_rel_err =
+          std::max(out.mass_matrix_max_rel_err,
+                   MassMatrixRelError(*fish.sim, fish.morphology,
+                                      SeriesQ(series, fish.morphology, r)));
     }
   }
   out.agree = out.mean_speed_rel_err < kMeanSpeedTolerance &&
@@ -344,15 +347,11 @@ CompareResult Compare(FishSource& fish, const CompareSettings& o) {
   } else if (o.diagnose) {
     out.verdict = Diagnose(fish, o, out, model, as);
   } else {
-    out.verdict = "disagree beyond tolerance (rerun without --no-diagnose "
-                  "to tell which model drifts)";
+    out.verdict =
+        "disagree beyond tolerance (rerun without --no-diagnose "
+        "to tell which model drifts)";
   }
-  if (o.reference == "mujoco-ellipsoid") {
-    RunReference(fish, o, out.gait, &out);
-  } else if (!o.reference.empty()) {
-    throw ConfigError("--reference: expected mujoco-ellipsoid, got '" +
-                      o.reference + "'");
-  }
+  if (o.reference == "mujoco-ellipsoid") RunReference(fish, o, out.gait, &out);
   return out;
 }
 
@@ -382,9 +381,9 @@ std::string EllipsoidReferenceXml(const fish::Morphology& morphology,
       const auto at = line.find(from);
       if (at != std::string::npos) line.replace(at, from.size(), to);
     };
-    replace("density=\"0\" viscosity=\"0\"",
-            "density=\"" + std::to_string(m.density) + "\" viscosity=\"" +
-                nu + "\"");
+    replace("density=\"0\" viscosity=\"0\"", "density=\"" +
+                                                 std::to_string(m.density) +
+                                                 "\" viscosity=\"" + nu + "\"");
     if (line.find("\"finwing:medium\"") != std::string::npos) {
       replace("\"/>", " allow_mujoco_fluid=true\"/>");
     }

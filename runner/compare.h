@@ -24,9 +24,9 @@ inline constexpr double kPositionTolerance = 1e-2;   // body lengths l0
 inline constexpr double kHeadingTolerance = 1e-2;    // rad
 
 struct CompareSettings {
-  double duration = 30;        // [s]
-  double average_from = 10;    // [s]
-  double initial_speed = 0.3;  // [m/s]
+  double duration = 30;                     // [s]
+  double average_from = 10;                 // [s]
+  double initial_speed = 0.3;               // [m/s]
   std::map<std::string, std::string> gait;  // --gait overrides
   std::optional<double> timestep;           // plugin model [s]
   double rtol = 1e-9;                       // analytic model
@@ -41,7 +41,7 @@ struct CompareSettings {
 
 struct TrajectoryRow {
   double t = 0;
-  Eigen::Vector3d plugin = Eigen::Vector3d::Zero();    // x, y, theta_b
+  Eigen::Vector3d plugin = Eigen::Vector3d::Zero();  // x, y, theta_b
   Eigen::Vector3d analytic = Eigen::Vector3d::Zero();
   std::optional<Eigen::Vector3d> reference;
 };

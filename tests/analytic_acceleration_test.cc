@@ -15,8 +15,8 @@
 namespace finwing {
 namespace {
 
-class AccelerationTest
-    : public ::testing::TestWithParam<std::tuple<int, int>> {};
+class AccelerationTest : public ::testing::TestWithParam<std::tuple<int, int>> {
+};
 
 TEST_P(AccelerationTest, PluginAndAnalyticAccelerationsAgree) {
   const auto [links, switches] = GetParam();
@@ -25,8 +25,9 @@ TEST_P(AccelerationTest, PluginAndAnalyticAccelerationsAgree) {
   m.downwash = (switches & 2) != 0;
   m.velocity = Eigen::Vector3d(-0.3, 0.05, 0);
   auto sim = Simulation::FromXml(
-      testing::FishXml(m, "omega_hz=4 amp_deg=30 phase_deg=90 wave_deg=30 "
-                          "mean_deg=5"),
+      testing::FishXml(m,
+                       "omega_hz=4 amp_deg=30 phase_deg=90 wave_deg=30 "
+                       "mean_deg=5"),
       "irregular fish");
   auto* servo = sim->plugins().All<GaitServoPlugin>().at(0);
   const analytic::FishDynamics dynamics(m);
@@ -38,7 +39,7 @@ TEST_P(AccelerationTest, PluginAndAnalyticAccelerationsAgree) {
   const int n = 3 + 2 * links;
   for (int trial = 0; trial < 20; ++trial) {
     const double t = 0.05 * trial + 0.3 * std::fabs(u(rng));
-    analytic::GroupState x = {u(rng), u(rng), u(rng), 1.5 * u(rng),
+    analytic::GroupState x = {u(rng),       u(rng),     u(rng), 1.5 * u(rng),
                               0.5 * u(rng), 2 * u(rng), 0};
     Eigen::VectorXd q, qd;
     model.Full(x, t, &q, &qd);

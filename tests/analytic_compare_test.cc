@@ -31,10 +31,10 @@ std::string GaitKeys(const std::string& name, int links) {
 }
 
 cli::CompareResult RunCase(const Case& c) {
-  fish::Morphology m = testing::WithLinks(
-      c.set == "appendix" ? fish::Morphology::AppendixSet()
-                          : fish::Morphology::TextSet(),
-      c.links);
+  fish::Morphology m =
+      testing::WithLinks(c.set == "appendix" ? fish::Morphology::AppendixSet()
+                                             : fish::Morphology::TextSet(),
+                         c.links);
   m.added_mass = c.added_mass;
   m.downwash = c.downwash;
   cli::FishSource fish;
@@ -70,14 +70,13 @@ void ExpectAgreement(const Case& c) {
             << r.max_heading_err_rad << "\n";
 }
 
-class CompareMatrixTest
-    : public ::testing::TestWithParam<
-          std::tuple<std::string, int, int, std::string>> {};
+class CompareMatrixTest : public ::testing::TestWithParam<
+                              std::tuple<std::string, int, int, std::string>> {
+};
 
 TEST_P(CompareMatrixTest, PluginAndAnalyticModelsAgree) {
   const auto [set, links, switches, gait] = GetParam();
-  ExpectAgreement({set, links, (switches & 1) != 0, (switches & 2) != 0,
-                   gait});
+  ExpectAgreement({set, links, (switches & 1) != 0, (switches & 2) != 0, gait});
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -94,7 +93,8 @@ INSTANTIATE_TEST_SUITE_P(
              std::get<3>(info.param);
     });
 
-class TurningTest : public ::testing::TestWithParam<std::tuple<std::string, int>> {};
+class TurningTest
+    : public ::testing::TestWithParam<std::tuple<std::string, int>> {};
 
 TEST_P(TurningTest, TurningGaitAgrees) {
   const auto [set, links] = GetParam();

@@ -86,9 +86,9 @@ inline fish::Morphology IrregularFish(int links) {
   return m;
 }
 
-inline std::string FishXml(const fish::Morphology& m,
-                           const std::string& gait =
-                               "omega_hz=15 amp_deg=30 phase_deg=90") {
+inline std::string FishXml(
+    const fish::Morphology& m,
+    const std::string& gait = "omega_hz=15 amp_deg=30 phase_deg=90") {
   fish::FishModelOptions o;
   o.name = "analytic_test";
   o.gait = gait;

@@ -24,8 +24,8 @@ Eigen::VectorXd RandomConfiguration(std::mt19937& rng, int links) {
   return q;
 }
 
-class MassMatrixTest
-    : public ::testing::TestWithParam<std::tuple<int, bool>> {};
+class MassMatrixTest : public ::testing::TestWithParam<std::tuple<int, bool>> {
+};
 
 TEST_P(MassMatrixTest, EqualsMujocoAt100RandomConfigurations) {
   const auto [links, added_mass] = GetParam();

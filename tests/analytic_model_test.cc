@@ -43,9 +43,9 @@ TEST_P(ConservationTest, MomentumConstantAndEnergyChangesByJointWork) {
   const int links = GetParam();
   const analytic::FishDynamics dynamics(InVacuum(links));
   const analytic::AnalyticFish model(
-      dynamics,
-      TestGait(links, "omega_hz=3 amp_deg=35 phase_deg=80 wave_deg=40 "
-                      "mean_deg=8"));
+      dynamics, TestGait(links,
+                         "omega_hz=3 amp_deg=35 phase_deg=80 wave_deg=40 "
+                         "mean_deg=8"));
   analytic::AnalyticSettings s;
   s.duration = 2.0;
   s.average_from = 1.0;
@@ -84,10 +84,8 @@ double Lagrangian(const analytic::FishDynamics& dyn, const Eigen::VectorXd& q,
   const auto& chain = dyn.chain();
   for (size_t f = 0; f < chain.foils().size(); ++f) {
     const int k = chain.foils()[f].link;
-    const auto mid =
-        chain.Point(q, qd, k, chain.link_table()[k].length / 2);
-    const double un =
-        analytic::Perp(chain.Angle(q, k)).dot(mid.v - flow[f]);
+    const auto mid = chain.Point(q, qd, k, chain.link_table()[k].length / 2);
+    const double un = analytic::Perp(chain.Angle(q, k)).dot(mid.v - flow[f]);
     const double w = chain.AngleRate(qd, k);
     l += 0.5 * dyn.added_masses()[f].m2 * un * un +
          0.5 * dyn.added_masses()[f].m3 * w * w;
@@ -193,8 +191,7 @@ TEST(AnalyticModelTest, PartitionedInverseSolvesTheFullEquations) {
   const auto p = analytic::Partition(e.mass);
   const Eigen::MatrixXd inv = e.mass.inverse();
   EXPECT_LT((inv.topLeftCorner(3, 3) - p.m11).cwiseAbs().maxCoeff(), 1e-9);
-  EXPECT_LT((inv.topRightCorner(3, n - 3) - p.m12).cwiseAbs().maxCoeff(),
-            1e-9);
+  EXPECT_LT((inv.topRightCorner(3, n - 3) - p.m12).cwiseAbs().maxCoeff(), 1e-9);
   EXPECT_LT((inv.bottomRightCorner(n - 3, n - 3) - p.m22).cwiseAbs().maxCoeff(),
             1e-9);
 }

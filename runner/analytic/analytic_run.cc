@@ -11,8 +11,7 @@
 namespace finwing::analytic {
 namespace odeint = boost::numeric::odeint;
 
-AnalyticFish::AnalyticFish(const FishDynamics& dynamics,
-                           const gait::Gait& gait)
+AnalyticFish::AnalyticFish(const FishDynamics& dynamics, const gait::Gait& gait)
     : dynamics_(dynamics), waveforms_(gait.Waveforms()) {
   const size_t shape = dynamics.dofs() - 3;
   if (waveforms_.size() != shape) {
@@ -69,7 +68,8 @@ void AnalyticFish::Rate(const GroupState& x, double t, GroupState* dxdt,
 AnalyticResult AnalyticFish::Run(const AnalyticSettings& o) const {
   const auto wall0 = std::chrono::steady_clock::now();
   // Observation times: the mean-speed grid and the requested samples.
-  const long grid = std::lround((o.duration - o.average_from) / o.quadrature_dt);
+  const long grid =
+      std::lround((o.duration - o.average_from) / o.quadrature_dt);
   std::vector<double> times = {0.0};
   for (long i = 0; i < grid; ++i) {
     times.push_back(o.average_from + i * o.quadrature_dt);
@@ -117,9 +117,9 @@ AnalyticResult AnalyticFish::Run(const AnalyticSettings& o) const {
   r.rhs_evaluations = evaluations;
   r.mean_speed = grid_seen ? speed_sum / grid_seen : std::nan("");
   r.turn_rate = grid_seen ? turn_sum / grid_seen : std::nan("");
-  r.wall_seconds = std::chrono::duration<double>(
-                       std::chrono::steady_clock::now() - wall0)
-                       .count();
+  r.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0)
+          .count();
   return r;
 }
 

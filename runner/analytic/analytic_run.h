@@ -15,11 +15,11 @@
 namespace finwing::analytic {
 
 struct AnalyticSettings {
-  double duration = 30;       // [s] (App. D.2)
-  double average_from = 10;   // [s] mean speed over t >= this (App. D.2)
+  double duration = 30;        // [s] (App. D.2)
+  double average_from = 10;    // [s] mean speed over t >= this (App. D.2)
   double initial_speed = 0.3;  // forward speed at t = 0 along x [m/s]
-  double rtol = 1e-9;         // relative error tolerance per step [-]
-  double atol = 1e-10;        // absolute error tolerance per step [SI]
+  double rtol = 1e-9;          // relative error tolerance per step [-]
+  double atol = 1e-10;         // absolute error tolerance per step [SI]
   // The mean speed is the mean of |v_nose| on the grid average_from + i dt,
   // i = 0..N-1 (the plugin model's rule with its time step). [s]
   double quadrature_dt = 1e-3;
@@ -29,9 +29,9 @@ struct AnalyticSettings {
 
 struct AnalyticSample {
   double t = 0;
-  VecX q;        // (x, y, theta_b, phi_1..phi_2L)
+  VecX q;  // (x, y, theta_b, phi_1..phi_2L)
   VecX qdot;
-  VecX torques;  // joint torques u~ (3.55) [N m]
+  VecX torques;           // joint torques u~ (3.55) [N m]
   double joint_work = 0;  // int_0^t u~ . sdot dt [J]
 };
 
@@ -49,6 +49,8 @@ using GroupState = std::array<double, 7>;
 
 class AnalyticFish {
  public:
+  // `dynamics` must outlive this object; the gait is copied (its waveforms).
+  // Throws std::invalid_argument when the gait does not have 2L coordinates.
   AnalyticFish(const FishDynamics& dynamics, const gait::Gait& gait);
 
   // Shape path (the gait's coordinates phi_1..phi_2L) at time t.

@@ -77,8 +77,8 @@ MatX AppendixB1MassMatrix(const Chain& chain, const VecX& q) {
   M(2, 2) = m33;
   // M_s.
   for (int i = 1; i <= n2; ++i) {
-    M(2 + i, 2 + i) = inertia(i) + m(i) * l(i) * l(i) / 4 +
-                      l(i) * l(i) * mass_from(i + 1);
+    M(2 + i, 2 + i) =
+        inertia(i) + m(i) * l(i) * l(i) / 4 + l(i) * l(i) * mass_from(i + 1);
     for (int j = i + 1; j <= n2; ++j) {
       const double v = l(i) * l(j) / 2 * std::cos(phi(i) - phi(j)) *
                        (m(j) + 2 * mass_from(j + 1));
@@ -94,7 +94,8 @@ MatX AppendixB1MassMatrix(const Chain& chain, const VecX& q) {
     for (int j = 1; j <= i - 1; ++j) own += l(j) * std::cos(phi(j) - phi(i));
     double v = inertia(i) + m(i) * l(i) / 2 * own;
     for (int j = i + 1; j <= n2; ++j) {
-      double inner = lb * std::cos(phi(i)) + l(j) / 2 * std::cos(phi(j) - phi(i));
+      double inner =
+          lb * std::cos(phi(i)) + l(j) / 2 * std::cos(phi(j) - phi(i));
       for (int k = 1; k <= j - 1; ++k) {
         inner += l(k) * std::cos(phi(k) - phi(i));
       }
@@ -137,15 +138,16 @@ VecX AppendixB12Bias(const Chain& chain, const VecX& q, const VecX& qdot,
     }
     const int a = 2 + i;
     if (variant == B12Variant::kAsPrinted) {
-      c[a](2, 2) = l(i) / 2 *
-                   (m(i) * before - lb * std::sin(phi(i)) * (m(i) + mass_from(i + 1)) +
-                    after - 2 * before * mass_from(i + 1));
+      c[a](2, 2) =
+          l(i) / 2 *
+          (m(i) * before - lb * std::sin(phi(i)) * (m(i) + mass_from(i + 1)) +
+           after - 2 * before * mass_from(i + 1));
     } else {
-      c[a](2, 2) = l(i) / 2 *
-                   (w(i) * before - lb * std::sin(phi(i)) * w(i) - after);
+      c[a](2, 2) =
+          l(i) / 2 * (w(i) * before - lb * std::sin(phi(i)) * w(i) - after);
     }
-    const double c3 = l(i) / 2 * (lb * std::sin(phi(i)) * w(i) + after -
-                                  before * w(i));
+    const double c3 =
+        l(i) / 2 * (lb * std::sin(phi(i)) * w(i) + after - before * w(i));
     c[0](a, a) = -l(i) / 2 * std::cos(phi(i) + th) * w(i);
     c[1](a, a) = -l(i) / 2 * std::sin(phi(i) + th) * w(i);
     c[2](a, a) = c3;

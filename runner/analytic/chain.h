@@ -65,7 +65,7 @@ class Chain {
   explicit Chain(const fish::Morphology& morphology);
 
   int links() const { return static_cast<int>(links_.size()); }  // 2L + 1
-  int dofs() const { return 3 + links() - 1; }                    // 3 + 2L
+  int dofs() const { return 3 + links() - 1; }                   // 3 + 2L
   const std::vector<Link>& link_table() const { return links_; }
   const std::vector<Foil>& foils() const { return foils_; }
 

@@ -58,11 +58,10 @@ MatX FishDynamics::AddedMassMatrix(const VecX& q) const {
     const int k = chain_.foils()[f].link;
     const double l = chain_.link_table()[k].length;
     const PointState mid = chain_.Point(q, zero, k, l / 2);
-    const VecX normal =
-        mid.jacobian.transpose() * Perp(chain_.Angle(q, k));
+    const VecX normal = mid.jacobian.transpose() * Perp(chain_.Angle(q, k));
     const VecX a = chain_.AngleGradient(k);
-    mass += am_[f].m2 * normal * normal.transpose() +
-            am_[f].m3 * a * a.transpose();
+    mass +=
+        am_[f].m2 * normal * normal.transpose() + am_[f].m3 * a * a.transpose();
   }
   return mass;
 }
@@ -119,8 +118,8 @@ void FishDynamics::LiftAndDrag(const VecX& q, const VecX& qdot, VecX* hydro,
     // Steps 3 / 8: (3.25)-(3.26), (3.29)-(3.30), times the span.
     const double half_rho_l = 0.5 * rho_ * link.length * f.span;
     s.lift = half_rho_l * f.cl * CrossZ(g[i], s.v_rel);
-    s.drag = half_rho_l *
-             (f.cd_linear * s.v_rel + f.cd * std::fabs(g[i]) * s.v_rel);
+    s.drag =
+        half_rho_l * (f.cd_linear * s.v_rel + f.cd * std::fabs(g[i]) * s.v_rel);
     // Virtual work (3.32): the force acts at the quarter chord, so its
     // generalized force is J_qc^T f; this is (3.40)-(3.48) with the indices
     // of (3.44), (3.47) taken from (3.38)-(3.39).
@@ -189,8 +188,7 @@ double FishDynamics::KineticEnergy(const VecX& q, const VecX& qdot) const {
   return 0.5 * qdot.dot(RigidMassMatrix(q) * qdot);
 }
 
-Eigen::Vector3d FishDynamics::Momentum(const VecX& q,
-                                       const VecX& qdot) const {
+Eigen::Vector3d FishDynamics::Momentum(const VecX& q, const VecX& qdot) const {
   Eigen::Vector3d h = Eigen::Vector3d::Zero();
   for (int k = 0; k < chain_.links(); ++k) {
     const Link& link = chain_.link_table()[k];

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <string>
 #include <vector>
 
 #include "models/generator/morphology.h"

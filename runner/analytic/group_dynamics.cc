@@ -14,8 +14,7 @@ PartitionedInverse Partition(const MatX& mass) {
   const Eigen::LDLT<MatX> schur_ldlt(p.schur);
   p.m22 = schur_ldlt.solve(MatX::Identity(s, s));
   p.m12 = -mr_inv_mrs * p.m22;
-  p.m11 = mr_ldlt.solve(MatX::Identity(3, 3)) -
-          p.m12 * mr_inv_mrs.transpose();
+  p.m11 = mr_ldlt.solve(MatX::Identity(3, 3)) - p.m12 * mr_inv_mrs.transpose();
   return p;
 }
 
