@@ -80,12 +80,13 @@ PointState Chain::Point(const VecX& q, const VecX& qdot, int k,
     const double c = n < k ? links_[n].length : s;
     const double a = Angle(q, n);
     const double adot = AngleRate(qdot, n);
-    const Vec2 column = -c * Perp(a);
-    p.r -= c * Dir(a);
+    const Vec2 dir(std::cos(a), std::sin(a));  // e(a); e_perp = (-sin, cos)
+    const Vec2 column = -c * Vec2(-dir.y(), dir.x());
+    p.r -= c * dir;
     p.v += column * adot;
     p.jacobian.col(2) += column;
     if (n > 0) p.jacobian.col(2 + n) += column;
-    p.bias_accel += c * adot * adot * Dir(a);
+    p.bias_accel += c * adot * adot * dir;
   }
   return p;
 }
