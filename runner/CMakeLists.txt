@@ -20,6 +20,8 @@ add_library(finwing_runner STATIC
   cmd_run.cc
   cmd_compare.cc
   compare.cc
+  cmd_phase_sweep.cc
+  plot.cc
   cli_util.cc
   gait_run.cc
   io.cc

@@ -10,5 +10,6 @@ void AddBenchCommand(CLI::App& app);
 void AddModelCommand(CLI::App& app);
 void AddRunCommand(CLI::App& app);
 void AddCompareCommand(CLI::App& app);
+void AddPhaseSweepCommand(CLI::App& app);
 
 }  // namespace finwing::cli

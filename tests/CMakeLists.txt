@@ -4,8 +4,10 @@ include(GoogleTest)
 # One executable per area; each test file is small and self-contained.
 function(finwing_test name)
   add_executable(${name} ${name}.cc ${ARGN})
-  target_link_libraries(${name} PRIVATE finwing finwing_flags
+  target_link_libraries(${name} PRIVATE finwing finwing_runner finwing_flags
     GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    FINWING_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   set_target_properties(${name} PROPERTIES
     RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
@@ -18,6 +20,18 @@ finwing_test(laws_downwash_test)
 finwing_test(foil_model_test)
 finwing_test(host_bad_input_test)
 finwing_test(host_threads_test)
+finwing_test(added_mass_model_test)
+finwing_test(downwash_model_test)
+finwing_test(stepper_test)
+finwing_test(fish_test)
+finwing_test(foil_heave_pitch_test)
+finwing_test(cli_test)
+target_compile_definitions(cli_test PRIVATE FINWING_BIN="$<TARGET_FILE:finwing_cli>")
+add_dependencies(cli_test finwing_cli)
+
+add_test(NAME BundledModelsAreGenerated
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bundled_models_test.sh
+          $<TARGET_FILE:finwing_cli> ${PROJECT_SOURCE_DIR})
 
 add_executable(host_callback_test host_callback_test.cc)
 target_link_libraries(host_callback_test PRIVATE finwing finwing_flags
@@ -42,3 +56,8 @@ add_test(NAME compare_cli_rejects_unknown_fish
   COMMAND finwing_cli compare no_such_fish)
 set_tests_properties(compare_cli_rejects_unknown_fish PROPERTIES
   PASS_REGULAR_EXPRESSION "MODEL_OR_MORPHOLOGY 'no_such_fish': expected an MJCF file")
+add_test(NAME InstallAndFindPackage
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR}
+          ${PROJECT_SOURCE_DIR})
+add_test(NAME BundledModelsLoadInStockMujoco
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stock_mujoco_test.sh ${PROJECT_SOURCE_DIR})
