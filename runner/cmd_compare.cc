@@ -2,14 +2,15 @@
 // Runs the plugin model and the independent analytic model on the same fish
 // and gait and reports how far apart they are (docs/analytic.md).
 #include <cmath>
-#include <cstdlib>
 #include <iostream>
 #include <memory>
+#include <stdexcept>
 
 #include "runner/cli_util.h"
 #include "runner/commands.h"
 #include "runner/compare.h"
 #include "runner/io.h"
+#include "runner/plot.h"
 #include "runner/provenance.h"
 
 namespace finwing::cli {
@@ -53,17 +54,15 @@ void WriteTrajectories(const CompareResult& r, const std::string& path) {
   f.Commit();
 }
 
-// The plot is made by scripts/plot_compare.py with Debian's python3 and
-// matplotlib; returns false (with a message) when it could not be made.
+// The plot is made by scripts/plots/compare.py (python3-matplotlib); a
+// missing plot is reported, the other outputs stand.
 bool Plot(const std::string& out_dir, const std::string& label) {
-  const std::string script =
-      std::string(FINWING_SOURCE_DIR) + "/scripts/plot_compare.py";
-  const std::string cmd = "/usr/bin/python3 '" + script + "' '" + out_dir +
-                          "/trajectories.csv' '" + out_dir + "/compare.png' '" +
-                          label + "'";
-  if (std::system(cmd.c_str()) != 0) {
-    std::cerr << "finwing compare: the plot was not written (" << script
-              << " needs python3-matplotlib; scripts/install-deps.sh)\n";
+  try {
+    RunPlot("compare.py", {out_dir + "/trajectories.csv",
+                           out_dir + "/compare.png", label});
+  } catch (const std::runtime_error& e) {
+    std::cerr << "finwing compare: the plot was not written: " << e.what()
+              << "\n";
     return false;
   }
   return true;

@@ -2,7 +2,7 @@
 """Plots `finwing compare` trajectories: nose path and heading of the plugin
 model, the analytic model and (if present) the MuJoCo ellipsoid reference.
 
-usage: plot_compare.py TRAJECTORIES.csv OUT.png [TITLE]
+usage: compare.py TRAJECTORIES.csv OUT.png [TITLE]
 """
 import csv
 import sys
@@ -17,7 +17,7 @@ def read(path):
     with open(path, newline="") as f:
         rows = list(csv.DictReader(f))
     if not rows:
-        sys.exit(f"plot_compare.py: {path}: no rows")
+        sys.exit(f"compare.py: {path}: no rows")
     return {k: [float(r[k]) for r in rows] for k in rows[0]}
 
 
