@@ -41,3 +41,6 @@ echo "== Off-screen rendering (docs/rendering.md) =="
   --out "$OUT/tuna_strobe.png"
 "$FINWING" render models/tuna.xml --video "$OUT/tuna.mp4" --camera track \
   --start 2 --duration 0.5 --slowdown 8 --fps 30
+
+echo "== The plugin model against the independent analytic model (Sec. 3.2) =="
+"$FINWING" compare models/tuna.xml --timing --out "$OUT/compare"
