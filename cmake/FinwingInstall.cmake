@@ -12,7 +12,8 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/plugins/
   FILES_MATCHING PATTERN "*.h")
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/models/
   DESTINATION ${CMAKE_INSTALL_DATADIR}/finwing/models
-  FILES_MATCHING PATTERN "*.xml")
+  FILES_MATCHING PATTERN "*.xml" PATTERN "*.obj" PATTERN "*.stl"
+  PATTERN "generator" EXCLUDE)
 install(EXPORT finwingTargets NAMESPACE finwing::
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/finwing)
 

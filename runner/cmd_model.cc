@@ -3,6 +3,10 @@
 #include <iostream>
 #include <memory>
 
+#include <filesystem>
+
+#include "assets/generate.h"
+#include "assets/mesh_io.h"
 #include "models/generator/fish_generator.h"
 #include "runner/cli_util.h"
 #include "runner/commands.h"
@@ -21,8 +25,36 @@ struct FishOptions {
   std::string name;
   double timestep = 1e-3;
   std::string integrator = "RK4";
+  bool no_meshes = false;
   std::string out;
 };
+
+// Visual meshes next to the model (meshes/NAME_body.obj, NAME_fin.obj): a
+// streamlined body and a swept, tapered NACA 0012 caudal fin. Only the look
+// changes; the physics is the morphology's.
+void WriteMeshes(const fish::Morphology& m, const std::string& name,
+                 const std::string& model_path, fish::FishModelOptions* o) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(model_path).parent_path() / "meshes";
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) {
+    throw ConfigError(dir.string() + ": cannot create the mesh folder");
+  }
+  const std::string body = "meshes/" + name + "_body.obj";
+  const std::string fin = "meshes/" + name + "_fin.obj";
+  assets::WriteMesh(assets::FishBodyMesh(m.body_length(), 0.22),
+                    (fs::path(model_path).parent_path() / body).string());
+  const double chord = m.fin_length(m.links - 1);
+  assets::FoilOptions foil;
+  foil.taper = 0.5;
+  foil.sweep_deg = 30;
+  assets::WriteMesh(
+      assets::FoilMesh(chord, std::min(m.span.back(), 0.3 * m.l0), foil),
+      (fs::path(model_path).parent_path() / fin).string());
+  o->body_mesh = body;
+  o->fin_mesh = fin;
+}
 
 void RunFish(const FishOptions& o) {
   auto preset = fish::Preset(o.preset);
@@ -54,19 +86,25 @@ void RunFish(const FishOptions& o) {
   options.comment = "finwing model fish --preset " + o.preset +
                     (o.morphology_file.empty() ? "" : " --morphology ...");
   for (const auto& s : o.set) options.comment += " --set " + s;
+  if (!o.no_meshes && !o.out.empty() && o.out != "-") {
+    WriteMeshes(m, options.name, o.out, &options);
+  }
   if (o.no_added_mass) options.comment += " --no-added-mass";
   if (o.no_downwash) options.comment += " --no-downwash";
   const std::string xml = fish::FishMjcf(m, options);
-  // The model must load, plugins included, before it is written.
-  Simulation::FromXml(xml, o.out.empty() ? "<generated>" : o.out);
   if (o.out.empty() || o.out == "-") {
+    Simulation::FromXml(xml, "<generated>");  // it must load, plugins too
     std::cout << xml;
-  } else {
-    WriteFileAtomic(o.out, xml);
-    std::cerr << "wrote " << o.out << " (L = " << m.links << ", l0 = " << m.l0
-              << " m, added mass " << (m.added_mass ? "on" : "off")
-              << ", downwash " << (m.downwash ? "on" : "off") << ")\n";
+    return;
   }
+  AtomicFile file(o.out);
+  file.stream() << xml;
+  file.stream().flush();
+  Simulation::Load(file.temp_path());  // meshes resolve next to the file
+  file.Commit();
+  std::cerr << "wrote " << o.out << " (L = " << m.links << ", l0 = " << m.l0
+            << " m, added mass " << (m.added_mass ? "on" : "off")
+            << ", downwash " << (m.downwash ? "on" : "off") << ")\n";
 }
 
 }  // namespace
@@ -94,6 +132,8 @@ void AddModelCommand(CLI::App& app) {
   fish->add_option("--timestep", o->timestep, "Time step [s]")
       ->check(CLI::PositiveNumber);
   fish->add_option("--integrator", o->integrator, "RK4 (default) | Euler");
+  fish->add_flag("--no-meshes", o->no_meshes,
+                 "Primitive geoms instead of generated meshes/NAME_*.obj");
   fish->add_option("--out", o->out, "Output file (default stdout)");
   fish->callback([o] { RunFish(*o); });
 }

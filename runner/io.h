@@ -16,6 +16,8 @@ class AtomicFile {
   AtomicFile& operator=(const AtomicFile&) = delete;
 
   std::ofstream& stream() { return out_; }
+  // The temporary file the content goes to before Commit().
+  const std::string& temp_path() const { return tmp_; }
   void Commit();
 
  private:

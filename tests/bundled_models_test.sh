@@ -7,9 +7,11 @@ TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
 "$SOURCE/scripts/generate-models.sh" "$FINWING" "$TMP" 2>/dev/null
 status=0
-for f in "$TMP"/*.xml; do
-  if ! diff -u "$SOURCE/models/$(basename "$f")" "$f"; then
-    echo "models/$(basename "$f") differs from the generator's output"
+for f in "$TMP"/*.xml "$TMP"/meshes/*.obj; do
+  rel=${f#"$TMP"/}
+  if ! diff -q "$SOURCE/models/$rel" "$f" >/dev/null; then
+    diff -u "$SOURCE/models/$rel" "$f" | head -20
+    echo "models/$rel differs from the generator's output"
     status=1
   fi
 done
