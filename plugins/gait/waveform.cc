@@ -82,6 +82,17 @@ PathSample SquareWaveform::At(double t) const {
 
 double SquareWaveform::Period() const { return period_; }
 
+std::vector<double> SquareWaveform::Breakpoints() const {
+  // tau = 0 and tau = T/2 (see At) in t, reduced to [0, T).
+  std::vector<double> out;
+  for (double tau : {0.0, period_ / 2}) {
+    double t = std::fmod(tau - phase_ / omega_ - period_ / 4, period_);
+    if (t < 0) t += period_;
+    out.push_back(t);
+  }
+  return out;
+}
+
 std::unique_ptr<Waveform> SquareWaveform::Clone() const {
   return std::make_unique<SquareWaveform>(*this);
 }
@@ -116,21 +127,67 @@ std::unique_ptr<Waveform> FourierWaveform::Clone() const {
   return std::make_unique<FourierWaveform>(*this);
 }
 
-double StrokeAmplitude(const Waveform& w) {
+ShiftedWaveform::ShiftedWaveform(const Waveform& w, double shift)
+    : w_(w.Clone()), shift_(shift) {}
+
+PathSample ShiftedWaveform::At(double t) const { return w_->At(t + shift_); }
+
+double ShiftedWaveform::Period() const { return w_->Period(); }
+
+std::unique_ptr<Waveform> ShiftedWaveform::Clone() const {
+  return std::make_unique<ShiftedWaveform>(*w_, shift_);
+}
+
+std::vector<double> ShiftedWaveform::Breakpoints() const {
+  const double T = w_->Period();
+  std::vector<double> out = w_->Breakpoints();
+  for (double& t : out) {
+    t = std::fmod(t - shift_, T);
+    if (t < 0) t += T;
+  }
+  return out;
+}
+
+std::unique_ptr<Waveform> MakeSineInput(double b, double omega, double phi) {
+  // SineWaveform's acceleration is A Omega^2 cos(Omega t + psi).
+  return std::make_unique<SineWaveform>(0.0, b / (omega * omega), omega, phi);
+}
+
+std::unique_ptr<Waveform> MakeSquareInput(double b, double period,
+                                          double phi) {
+  // SquareWaveform switches to +B at t + psi / Omega + T / 4 = 0 (mod T) and
+  // has B = 32 A / T^2; (2.3) switches to +B at t + phi = 0.
+  const double omega = kTwoPi / period;
+  return std::make_unique<SquareWaveform>(0.0, b * period * period / 32.0,
+                                          omega, omega * (phi - period / 4));
+}
+
+double HalfRange(const Waveform& w, PathComponent component) {
+  auto get = [&w, component](double t) {
+    const PathSample s = w.At(t);
+    return component == PathComponent::kValue  ? s.value
+           : component == PathComponent::kRate ? s.rate
+                                               : s.accel;
+  };
   const double T = w.Period();
   const int n = 2048;
   const double dt = T / n;
   int i_max = 0, i_min = 0;
-  double v_max = w.At(0).value, v_min = v_max;
+  double v_max = get(0), v_min = v_max;
   for (int i = 1; i < n; ++i) {
-    const double v = w.At(i * dt).value;
+    const double v = get(i * dt);
     if (v > v_max) v_max = v, i_max = i;
     if (v < v_min) v_min = v, i_min = i;
   }
-  auto value = [&w](double t) { return w.At(t).value; };
-  v_max = Refine(value, (i_max - 1) * dt, (i_max + 1) * dt, +1.0);
-  v_min = Refine(value, (i_min - 1) * dt, (i_min + 1) * dt, -1.0);
+  // The refinement cannot lose a sampled extremum (a bracket across a jump
+  // of a square wave may miss it).
+  v_max = std::max(v_max, Refine(get, (i_max - 1) * dt, (i_max + 1) * dt, +1.0));
+  v_min = std::min(v_min, Refine(get, (i_min - 1) * dt, (i_min + 1) * dt, -1.0));
   return 0.5 * (v_max - v_min);
+}
+
+double StrokeAmplitude(const Waveform& w) {
+  return HalfRange(w, PathComponent::kValue);
 }
 
 }  // namespace finwing::gait

@@ -21,6 +21,10 @@ class Waveform {
   // The period T [s]; the path is T-periodic.
   virtual double Period() const = 0;
   virtual std::unique_ptr<Waveform> Clone() const = 0;
+  // Times in [0, Period()) where the acceleration (the input) or one of its
+  // derivatives jumps. Quadratures over a period split there so that every
+  // piece is smooth (Gauss rules then converge exponentially). Default none.
+  virtual std::vector<double> Breakpoints() const { return {}; }
 };
 
 // (3.63)-(3.65): q = mean - A cos(Omega t + psi), A the stroke amplitude
@@ -48,6 +52,8 @@ class SquareWaveform : public Waveform {
   PathSample At(double t) const override;
   double Period() const override;
   std::unique_ptr<Waveform> Clone() const override;
+  // The two switching times of the acceleration.
+  std::vector<double> Breakpoints() const override;
   // Acceleration amplitude B of (2.3).
   double accel_amplitude() const { return b_; }
 
@@ -73,8 +79,37 @@ class FourierWaveform : public Waveform {
   std::vector<double> a_, b_;
 };
 
-// Half the peak-to-peak excursion of the path, by dense sampling refined
-// with golden-section search around the extrema.
+// `w` shifted in time: At(t) = w.At(t + shift). A common shift of all
+// inputs changes kappa and lambda but not mu (Remark 1.9).
+class ShiftedWaveform : public Waveform {
+ public:
+  ShiftedWaveform(const Waveform& w, double shift);
+  PathSample At(double t) const override;
+  double Period() const override;
+  std::unique_ptr<Waveform> Clone() const override;
+  std::vector<double> Breakpoints() const override;
+
+ private:
+  std::unique_ptr<Waveform> w_;
+  double shift_;
+};
+
+// Zero-mean input waveforms v(t) (the acceleration of the path) in the
+// parameters of Chapter 2; the path mean is 0.
+// (2.1): v = B cos(Omega t + phi), B >= 0, phi [rad].
+std::unique_ptr<Waveform> MakeSineInput(double b, double omega, double phi);
+// (2.3): v = S_B(t + phi): +B while t + phi (mod T) is in [0, T/2), -B in
+// [T/2, T). B may be negative (a shift by T/2); phi is a time [s].
+std::unique_ptr<Waveform> MakeSquareInput(double b, double period,
+                                          double phi);
+
+// Which part of a path sample.
+enum class PathComponent { kValue, kRate, kAccel };
+
+// Half the peak-to-peak excursion of one component over a period, by dense
+// sampling refined with golden-section search around the extrema.
+double HalfRange(const Waveform& w, PathComponent component);
+// Half the peak-to-peak excursion of the path: HalfRange of the value.
 double StrokeAmplitude(const Waveform& w);
 
 }  // namespace finwing::gait
