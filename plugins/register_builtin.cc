@@ -5,6 +5,7 @@
 #include "plugins/foil/foil_plugin.h"
 #include "plugins/gait/gait_servo_plugin.h"
 #include "plugins/host/registry.h"
+#include "plugins/vibration/vibration_plugin.h"
 
 namespace finwing {
 
@@ -14,6 +15,7 @@ void RegisterBuiltinPlugins(Registry& registry) {
   registry.Add<AddedMassPlugin>("added_mass");
   registry.Add<DamperPlugin>("damper");
   registry.Add<GaitServoPlugin>("gait_servo");
+  registry.Add<VibrationPlugin>("vibration");
 }
 
 }  // namespace finwing

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "plugins/host/motor_joints.h"
 #include "plugins/host/plugin_set.h"
 
 namespace finwing {
@@ -10,51 +11,20 @@ namespace finwing {
 void GaitServoPlugin::Init(const mjModel* m, Config& config,
                            const PluginSet& /*plugins*/) {
   where_ = config.where();
-  joint_names_ = config.RequiredList(kJoints);
+  const auto motors = ResolveMotorJoints(m, config, kJoints, "servo");
+  for (const auto& mj : motors) {
+    joint_names_.push_back(mj.name);
+    joints_.push_back(mj.joint);
+    dofs_.push_back(mj.dof);
+    actuators_.push_back(mj.actuator);
+    gear_.push_back(mj.gear);
+    layout_.angular.push_back(mj.hinge);
+  }
   const std::string mapping =
       config.Choice(kMapping, "joint", {"joint", "body_relative"});
   body_relative_ = mapping == "body_relative";
   correction_rate_ = config.Number(kCorrectionRate, 0.1 / m->opt.timestep,
                                    Range::Positive(), "1/s");
-  for (const auto& name : joint_names_) {
-    const int j = mj_name2id(m, mjOBJ_JOINT, name.c_str());
-    if (j < 0) {
-      throw ConfigError(
-          config.KeyMessage(kJoints, "no <joint name=\"" + name + "\">"));
-    }
-    if (m->jnt_type[j] != mjJNT_HINGE && m->jnt_type[j] != mjJNT_SLIDE) {
-      throw ConfigError(config.KeyMessage(
-          kJoints, "joint '" + name + "' is not a hinge or a slide"));
-    }
-    if (std::find(joints_.begin(), joints_.end(), j) != joints_.end()) {
-      throw ConfigError(
-          config.KeyMessage(kJoints, "joint '" + name + "' is listed twice"));
-    }
-    int actuator = -1;
-    for (int a = 0; a < m->nu; ++a) {
-      if (m->actuator_trntype[a] == mjTRN_JOINT && m->actuator_trnid[2 * a] == j &&
-          m->actuator_gaintype[a] == mjGAIN_FIXED &&
-          m->actuator_biastype[a] == mjBIAS_NONE && m->actuator_dyntype[a] == mjDYN_NONE) {
-        actuator = a;
-      }
-    }
-    if (actuator < 0) {
-      throw ConfigError(config.KeyMessage(
-          kJoints, "joint '" + name + "' has no motor actuator; add <motor "
-                   "joint=\"" + name + "\"/> to <actuator>"));
-    }
-    if (m->actuator_ctrllimited[actuator]) {
-      throw ConfigError(config.KeyMessage(
-          kJoints, "the motor on joint '" + name +
-                       "' is ctrllimited; the servo needs unlimited torque"));
-    }
-    joints_.push_back(j);
-    dofs_.push_back(m->jnt_dofadr[j]);
-    actuators_.push_back(actuator);
-    gear_.push_back(m->actuator_gear[6 * actuator] *
-                    m->actuator_gainprm[mjNGAIN * actuator]);
-    layout_.angular.push_back(m->jnt_type[j] == mjJNT_HINGE);
-  }
   others_act_ = m->nu > static_cast<int>(actuators_.size());
   if (body_relative_) {
     for (size_t k = 0; k < joints_.size(); ++k) {

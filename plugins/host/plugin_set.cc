@@ -73,10 +73,8 @@ std::unique_ptr<PluginSet> PluginSet::FromModel(const mjModel* m,
     Config config(where, data);
     set->instances_.back()->Init(m, config, *set);
   }
-  if (!set->instances_.empty() && !set->medium_) {
-    throw ConfigError(source + ": the model has finwing plugins but no <text "
-                               "name=\"finwing:medium\" data=\"density=...\"/>");
-  }
+  // No medium is fine for plugins that need no fluid (the vibration
+  // controller); those that do ask for it in Init through medium(user).
   if (set->medium_ && !set->medium_->allow_mujoco_fluid &&
       (m->opt.density > 0 || m->opt.viscosity > 0)) {
     throw ConfigError(

@@ -1,0 +1,103 @@
+#include "plugins/vibration/vibration_plugin.h"
+
+#include <ostream>
+
+namespace finwing {
+namespace {
+
+std::vector<std::string> Keys(size_t m) {
+  std::vector<std::string> keys = gait::InputWaveformKeys(m);
+  keys.push_back(VibrationPlugin::kOmega);
+  return keys;
+}
+
+}  // namespace
+
+void VibrationPlugin::Init(const mjModel* m, Config& config,
+                           const PluginSet& /*plugins*/) {
+  joints_ = ResolveMotorJoints(m, config, kJoints, "vibration controller");
+  const size_t n = joints_.size();
+  kp_ = config.NumberList(kKp, std::vector<double>(n, 0.0), n,
+                          Range::NonNegative(), "N/m or N m/rad");
+  kd_ = config.NumberList(kKd, std::vector<double>(n, 0.0), n,
+                          Range::NonNegative(), "N s/m or N m s/rad");
+  target_ = config.NumberList(kTarget, std::vector<double>(n, 0.0), n,
+                              Range::Any(), "m or rad");
+  bias_ = config.NumberList(kBias, std::vector<double>(n, 0.0), n, Range::Any(),
+                            "N or N m");
+  input_keys_ = config.Values(Keys(n));
+  omega_ = config.RequiredNumber(kOmega, Range::Positive(), "1/s");
+  inputs_ = gait::ParseInputWaveforms(config, n);
+  std::vector<std::string> known = {kJoints, kKp, kKd, kTarget, kBias};
+  for (const auto& k : Keys(n)) known.push_back(k);
+  config.Finish(known);
+  Rebuild();
+}
+
+void VibrationPlugin::SetInputs(
+    const std::map<std::string, std::string>& overrides,
+    const std::string& where) {
+  std::map<std::string, std::string> merged = input_keys_;
+  // A new shape replaces the old shape's keys rather than mixing with them.
+  if (overrides.count(gait::kInputShape)) {
+    std::map<std::string, std::string> kept;
+    if (merged.count(kOmega)) kept[kOmega] = merged[kOmega];
+    merged = kept;
+  }
+  for (const auto& [k, v] : overrides) merged[k] = v;
+  Config config(where, merged);
+  const double omega = config.RequiredNumber(kOmega, Range::Positive(), "1/s");
+  gait::InputWaveforms inputs =
+      gait::ParseInputWaveforms(config, joints_.size());
+  config.Finish(Keys(joints_.size()));
+  omega_ = omega;
+  inputs_ = std::move(inputs);
+  input_keys_ = std::move(merged);
+  Rebuild();
+}
+
+void VibrationPlugin::Rebuild() {
+  waveforms_ = inputs_.Make();
+  forces_.assign(joints_.size(), 0.0);
+}
+
+std::vector<double> VibrationPlugin::VibrationalForces(double t) const {
+  std::vector<double> u(joints_.size(), 0.0);
+  for (size_t k = 0; k < joints_.size(); ++k) {
+    u[k] = omega_ * waveforms_[k]->At(omega_ * t).accel;
+  }
+  return u;
+}
+
+void VibrationPlugin::Compute(const mjModel* /*m*/, mjData* d, Capability) {
+  const std::vector<double> v =
+      vibration_on_ ? VibrationalForces(d->time)
+                    : std::vector<double>(joints_.size(), 0.0);
+  for (size_t k = 0; k < joints_.size(); ++k) {
+    const MotorJoint& j = joints_[k];
+    forces_[k] = bias_[k] - kp_[k] * (d->qpos[j.qpos] - target_[k]) -
+                 kd_[k] * d->qvel[j.dof] + v[k];
+    d->ctrl[j.actuator] = forces_[k] / j.gear;
+  }
+}
+
+void VibrationPlugin::Describe(std::ostream& os) const {
+  auto list = [&os](const char* label, const std::vector<double>& v) {
+    os << "  " << label;
+    for (size_t k = 0; k < v.size(); ++k) os << (k ? "," : "") << v[k];
+    os << "\n";
+  };
+  os << "  joints = ";
+  for (size_t k = 0; k < joints_.size(); ++k) {
+    os << (k ? "," : "") << joints_[k].name;
+  }
+  os << "\n";
+  list("kp     = ", kp_);
+  list("kd     = ", kd_);
+  list("target = ", target_);
+  list("bias   = ", bias_);
+  os << "  omega  = " << omega_ << " 1/s (period " << inputs_.period / omega_
+     << " s)\n  inputs = " << inputs_.ToString() << "\n";
+}
+
+}  // namespace finwing
