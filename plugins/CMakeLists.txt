@@ -10,6 +10,7 @@ add_library(finwing SHARED
   host/plugin_set.cc
   host/dispatch.cc
   host/kinematics.cc
+  host/motor_joints.cc
   host/simulation.cc
   foil/foil_plugin.cc
   downwash/downwash_plugin.cc
@@ -18,6 +19,8 @@ add_library(finwing SHARED
   gait/waveform.cc
   gait/gait.cc
   gait/gait_servo_plugin.cc
+  gait/input_waveforms.cc
+  vibration/vibration_plugin.cc
   register_builtin.cc
 )
 add_library(finwing::finwing ALIAS finwing)
@@ -29,3 +32,5 @@ target_link_libraries(finwing
   PRIVATE finwing_flags Threads::Threads)
 set_target_properties(finwing PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+
+add_subdirectory(averaging)

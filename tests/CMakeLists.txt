@@ -26,3 +26,11 @@ target_include_directories(host_callback_test PRIVATE ${PROJECT_SOURCE_DIR})
 set_target_properties(host_callback_test PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 gtest_discover_tests(host_callback_test DISCOVERY_TIMEOUT 60)
+
+# Input waveforms, symmetric products and averaging (Ch. 2, Sec. 3.2.3.5).
+finwing_test(averaging_waveform_test)
+target_link_libraries(averaging_waveform_test PRIVATE finwing_averaging)
+finwing_test(averaging_optimizer_test)
+target_link_libraries(averaging_optimizer_test PRIVATE finwing_averaging)
+finwing_test(averaging_symmetric_test)
+target_link_libraries(averaging_symmetric_test PRIVATE finwing_averaging)
