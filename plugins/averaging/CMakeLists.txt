@@ -10,6 +10,10 @@ add_library(finwing_averaging STATIC
   waveform_optimizer.cc
   symmetric_product.cc
   mujoco_system.cc
+  run_record.cc
+  cart_fin.cc
+  cart_fin_run.cc
+  vibration_run.cc
 )
 target_include_directories(finwing_averaging PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(finwing_averaging

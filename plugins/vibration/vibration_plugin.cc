@@ -61,6 +61,14 @@ void VibrationPlugin::Rebuild() {
   forces_.assign(joints_.size(), 0.0);
 }
 
+std::vector<double> VibrationPlugin::Breakpoints() const {
+  std::vector<double> out;
+  for (const auto& w : waveforms_) {
+    for (double b : w->Breakpoints()) out.push_back(b / omega_);
+  }
+  return out;
+}
+
 std::vector<double> VibrationPlugin::VibrationalForces(double t) const {
   std::vector<double> u(joints_.size(), 0.0);
   for (size_t k = 0; k < joints_.size(); ++k) {

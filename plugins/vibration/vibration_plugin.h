@@ -57,6 +57,11 @@ class VibrationPlugin : public Plugin {
   const std::vector<MotorJoint>& joints() const { return joints_; }
   const gait::InputWaveforms& inputs() const { return inputs_; }
   double omega() const { return omega_; }
+  // Times t in [0, T / omega) where a vibrational input jumps (square
+  // waves): the breakpoints of v_k at omega t.
+  std::vector<double> Breakpoints() const;
+  // The period of the vibrational inputs, T / omega [s].
+  double period() const { return inputs_.period / omega_; }
   // The vibrational part omega v_k(omega t) at time t.
   std::vector<double> VibrationalForces(double t) const;
   // Everything of the last evaluation, per joint [N or N m].
