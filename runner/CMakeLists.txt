@@ -23,13 +23,19 @@ add_library(finwing_runner STATIC
   progress.cc
   provenance.cc
   run_output.cc
+  plot.cc
+  averaging_json.cc
+  cmd_waveform.cc
+  cmd_averaging.cc
+  cmd_cart_fin.cc
 )
 target_include_directories(finwing_runner PUBLIC
   ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_compile_definitions(finwing_runner PRIVATE
   FINWING_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(finwing_runner
-  PUBLIC finwing finwing_models CLI11::CLI11 nlohmann_json::nlohmann_json
+  PUBLIC finwing finwing_models finwing_averaging CLI11::CLI11
+    nlohmann_json::nlohmann_json
   PRIVATE finwing_flags OpenSSL::Crypto)
 
 add_executable(finwing_cli main.cc)

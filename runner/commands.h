@@ -9,5 +9,8 @@ void AddValidateCommand(CLI::App& app);
 void AddBenchCommand(CLI::App& app);
 void AddModelCommand(CLI::App& app);
 void AddRunCommand(CLI::App& app);
+void AddWaveformCommand(CLI::App& app);
+void AddAveragingCommand(CLI::App& app);
+void AddCartFinCommand(CLI::App& app);
 
 }  // namespace finwing::cli

@@ -24,6 +24,9 @@ int main(int argc, char** argv) {
   finwing::cli::AddRunCommand(app);
   finwing::cli::AddValidateCommand(app);
   finwing::cli::AddBenchCommand(app);
+  finwing::cli::AddWaveformCommand(app);
+  finwing::cli::AddAveragingCommand(app);
+  finwing::cli::AddCartFinCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -256,11 +256,22 @@ class FamilyModel {
     w.period = period_;
     if (fourier()) {
       w.shape = gait::InputWaveforms::Shape::kFourier;
+      // The common time shift is free (Remark 1.9): shift every input so
+      // that the first harmonic of v_1 is b sin(Omega t), b > 0, as for the
+      // square waves (phi_1 = 0) and the sinusoids below. (a, b) of v_1 is
+      // turned by -theta, theta = Omega delta, onto (0, |(a, b)|).
+      const double a1 = x[A(0, 0)], b1 = x[B(0, 0)];
+      const double delta =
+          std::hypot(a1, b1) > 0 ? (std::atan2(b1, a1) - kPi / 2) / omega_ : 0;
       for (int i = 0; i < m_; ++i) {
         std::vector<double> a(l_), b(l_);
         for (int n = 0; n < l_; ++n) {
-          a[n] = omega_ * x[A(i, n)];
-          b[n] = omega_ * x[B(i, n)];
+          // v(t + delta): A' = A cos(n W delta) + B sin(n W delta),
+          // B' = B cos(n W delta) - A sin(n W delta).
+          const double th = (n + 1) * omega_ * delta;
+          const double ai = omega_ * x[A(i, n)], bi = omega_ * x[B(i, n)];
+          a[n] = ai * std::cos(th) + bi * std::sin(th);
+          b[n] = bi * std::cos(th) - ai * std::sin(th);
         }
         w.fourier_a.push_back(a);
         w.fourier_b.push_back(b);
@@ -273,7 +284,8 @@ class FamilyModel {
     const double span = sine ? 2 * kPi : period_;
     for (int i = 0; i < m_; ++i) {
       w.b.push_back(sine ? omega_ * x[i] : x[i]);
-      double p = std::fmod(Phase(x, i), span);
+      // Sinusoids: the common shift making v_1 = B_1 sin(Omega t) (above).
+      double p = std::fmod(Phase(x, i) - (sine ? kPi / 2 : 0.0), span);
       if (p < 0) p += span;
       if (p >= span) p = 0;
       w.phi.push_back(p);
