@@ -23,7 +23,7 @@
   <compiler angle="radian"/>
   <option timestep="0.0002" integrator="RK4" gravity="0 0 -9.81"/>
   <custom>
-    <text name="finwing:vibration:inputs" data="joints=cart,link1 kp=5,10 kd=2,0 target=0,-0.3490658503988659 bias=0,1 omega=30 shape=square v_period=6.283185307179586 b=0,0 phi=0,0"/>
+    <text name="finwing:vibration:inputs" data="joints=cart,link1 kp=5,10 kd=2,0 target=0,-0.3490658503988659 bias=0,1 omega=30 shape=square v_period=6.283185307179586 b=4.3360796079715387,1.202061873480873 phi=0,0"/>
   </custom>
   <worldbody>
     <light pos="0 0 5" dir="0 0 -1" directional="true"/>

@@ -41,3 +41,6 @@ target_link_libraries(finwing_runner
 add_executable(finwing_cli main.cc)
 set_target_properties(finwing_cli PROPERTIES OUTPUT_NAME finwing)
 target_link_libraries(finwing_cli PRIVATE finwing_runner finwing_flags)
+
+# The plotting scripts the subcommands call (runner/plot.cc looks here).
+install(DIRECTORY plots/ DESTINATION share/finwing/plots FILES_MATCHING PATTERN "*.py")

@@ -158,6 +158,27 @@ struct Candidate {
 };
 
 void AveragingCommand(const AveragingOptions& o) {
+  std::vector<Cost> costs;
+  for (const auto& name : o.costs) {
+    const auto cost = averaging::ParseCost(name);
+    if (!cost) {
+      throw ConfigError("--cost: expected amplitude, energy or impulse, got '" +
+                        name + "'");
+    }
+    costs.push_back(*cost);
+  }
+  std::vector<Family> families;
+  for (const auto& name : o.families) {
+    const auto family = averaging::ParseFamily(name);
+    if (!family) {
+      throw ConfigError("--families: expected square, sine or fourier<l> "
+                        "with l in [1, 50], got '" + name + "'");
+    }
+    families.push_back(*family);
+  }
+  if (!(o.period > 0) || !std::isfinite(o.period)) {
+    throw ConfigError("--period: expected T > 0");
+  }
   auto sim = Simulation::Load(o.model);
   const averaging::MujocoSystem system(*sim, o.inputs);
   const int m = system.inputs(), n = system.dof();
@@ -256,22 +277,13 @@ void AveragingCommand(const AveragingOptions& o) {
   options.period = o.period;
   std::vector<Candidate> candidates;
   nlohmann::json optimal = nlohmann::json::array();
-  for (const auto& cost_name : o.costs) {
-    const auto cost = averaging::ParseCost(cost_name);
-    if (!cost) {
-      throw ConfigError("--cost: expected amplitude, energy or impulse, got '" +
-                        cost_name + "'");
-    }
-    for (const auto& family_name : o.families) {
-      const auto family = averaging::ParseFamily(family_name);
-      if (!family) {
-        throw ConfigError("--families: expected square, sine or fourier<l>, "
-                          "got '" + family_name + "'");
-      }
+  for (const Cost cost : costs) {
+    const std::string cost_name = averaging::CostName(cost);
+    for (const Family& family : families) {
       Candidate c;
-      c.label = cost_name + "_" + family->Name();
+      c.label = cost_name + "_" + family.Name();
       try {
-        c.result = averaging::OptimizeWaveforms(e.conditions, *family, *cost, options);
+        c.result = averaging::OptimizeWaveforms(e.conditions, family, cost, options);
       } catch (const std::runtime_error& ex) {
         throw ConfigError(o.model + ": " + ex.what() + " at --at " + o.at);
       }

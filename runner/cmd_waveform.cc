@@ -183,14 +183,20 @@ void OptimizeCommand(const OptimizeOptions& o) {
     for (const Family& f : families) {
       try {
         results.push_back(averaging::OptimizeWaveforms(conditions, f, cost, options));
-      } catch (const std::invalid_argument& e) {
-        throw ConfigError(std::string("waveform optimize: ") + e.what());
+      } catch (const std::exception& e) {
+        throw ConfigError(std::string(o.mu.empty() ? "--conditions " + o.conditions
+                                                   : std::string("--mu")) +
+                          ": " + e.what());
       }
       top = std::max(top, results.back().cost_value);
       sets.emplace_back(f.Name(), results.back().inputs);
     }
     nlohmann::json block = nlohmann::json::array();
-    std::cout << name << " (Fig. " << FigureOf(cost) << " for one input, mu = 1):\n";
+    std::cout << name;
+    if (conditions.inputs == 1) {
+      std::cout << " (Fig. " << FigureOf(cost) << " with mu = 1)";
+    }
+    std::cout << ":\n";
     for (const auto& r : results) {
       nlohmann::json e = OptimalJson(r);
       e["normalized_cost"] = top > 0 ? r.cost_value / top : 0.0;

@@ -101,10 +101,11 @@ Eigen::VectorXd MujocoSystem::DriftAcceleration(
   for (size_t k = 0; k < vibration_.size(); ++k) {
     vibration_[k]->set_vibration_enabled(was_on[k]);
   }
+  // The state goes back; the derived quantities are recomputed by the next
+  // step or forward pass.
   std::memcpy(d->qpos, qpos.data(), sizeof(mjtNum) * n);
   std::memcpy(d->qvel, qvel.data(), sizeof(mjtNum) * n);
   d->time = time;
-  sim_.Forward(false);
   return a;
 }
 
