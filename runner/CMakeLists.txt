@@ -16,6 +16,8 @@ add_library(finwing_runner STATIC
   cmd_bench.cc
   cmd_model.cc
   cmd_run.cc
+  cmd_phase_sweep.cc
+  plot.cc
   cli_util.cc
   gait_run.cc
   io.cc
@@ -23,7 +25,6 @@ add_library(finwing_runner STATIC
   progress.cc
   provenance.cc
   run_output.cc
-  plot.cc
   averaging_json.cc
   cmd_waveform.cc
   cmd_averaging.cc
@@ -42,5 +43,7 @@ add_executable(finwing_cli main.cc)
 set_target_properties(finwing_cli PROPERTIES OUTPUT_NAME finwing)
 target_link_libraries(finwing_cli PRIVATE finwing_runner finwing_flags)
 
-# The plotting scripts the subcommands call (runner/plot.cc looks here).
-install(DIRECTORY plots/ DESTINATION share/finwing/plots FILES_MATCHING PATTERN "*.py")
+# The plotting scripts the subcommands call (runner/plot.cc looks in
+# share/finwing/plots next to the installed models).
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/scripts/plots/
+  DESTINATION share/finwing/plots FILES_MATCHING PATTERN "*.py")

@@ -314,6 +314,8 @@ void AveragingCommand(const AveragingOptions& o) {
     return;
   }
   EnsureOutputDir(o.out);
+  // Figures are drawn once every data file is written.
+  std::vector<std::pair<std::string, std::vector<std::string>>> plots;
   {
     std::vector<std::pair<std::string, gait::InputWaveforms>> sets;
     for (const auto& c : candidates) sets.emplace_back(c.label, c.result.inputs);
@@ -419,19 +421,19 @@ void AveragingCommand(const AveragingOptions& o) {
                   "stays within %.3g\n",
                   label.c_str(), c->result.family.Name().c_str(), omega,
                   o.last_periods, (mean - q).norm(), orbit);
-      if (!o.no_plot) {
-        RunPlot("two_link_simulation.py",
-                {csv, avg_csv, label + " (" + c->result.family.Name() + ")",
-                 o.out + "/fig_simulation_" + label + ".png"});
-      }
+      plots.push_back({"two_link_simulation.py",
+                       {csv, avg_csv, label + " (" + c->result.family.Name() + ")",
+                        o.out + "/fig_simulation_" + label + ".png"}});
     }
     j["simulation"] = sims;
   }
-  if (!o.no_plot) {
-    RunPlot("two_link_waveforms.py",
-            {o.out + "/optimal_waveforms.csv", o.out + "/fig_optimal_waveforms.png"});
-  }
+  plots.push_back({"two_link_waveforms.py",
+                   {o.out + "/optimal_waveforms.csv",
+                    o.out + "/fig_optimal_waveforms.png"}});
   WriteFileAtomic(o.out + "/averaging.json", j.dump(2) + "\n");
+  if (!o.no_plot) {
+    for (const auto& [script, args] : plots) RunPlot(script, args);
+  }
   std::cout << "wrote " << o.out << "/averaging.json, optimal_waveforms.csv"
             << (o.no_simulate ? "" : ", simulation_*.csv, averaged_*.csv")
             << (o.no_plot ? "" : ", fig_*.png") << "\n";

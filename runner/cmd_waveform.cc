@@ -175,6 +175,7 @@ void OptimizeCommand(const OptimizeOptions& o) {
   j["inputs"] = conditions.inputs;
   j["period"] = o.period;
   j["conditions"] = ConditionRowsJson(conditions, {});
+  std::vector<std::vector<std::string>> plots;  // drawn once the data exist
   for (Cost cost : costs) {
     const std::string name = averaging::CostName(cost);
     std::vector<averaging::OptimalWaveforms> results;
@@ -210,12 +211,13 @@ void OptimizeCommand(const OptimizeOptions& o) {
     const std::string costs_json = o.out + "/costs_" + name + ".json";
     WriteWaveformCsv(csv, sets, 1000);
     WriteFileAtomic(costs_json, block.dump(2) + "\n");
-    if (!o.no_plot) {
-      RunPlot("waveform_optimum.py", {costs_json, csv, name, FigureOf(cost),
-                                      o.out + "/fig_" + name + ".png"});
-    }
+    plots.push_back({costs_json, csv, name, FigureOf(cost),
+                     o.out + "/fig_" + name + ".png"});
   }
   WriteFileAtomic(o.out + "/optimize.json", j.dump(2) + "\n");
+  if (!o.no_plot) {
+    for (const auto& args : plots) RunPlot("waveform_optimum.py", args);
+  }
   std::cout << "wrote " << o.out << "/optimize.json, costs_<cost>.json, "
             << "waveforms_<cost>.csv" << (o.no_plot ? "" : ", fig_<cost>.png")
             << "\n";

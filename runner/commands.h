@@ -9,6 +9,7 @@ void AddValidateCommand(CLI::App& app);
 void AddBenchCommand(CLI::App& app);
 void AddModelCommand(CLI::App& app);
 void AddRunCommand(CLI::App& app);
+void AddPhaseSweepCommand(CLI::App& app);
 void AddWaveformCommand(CLI::App& app);
 void AddAveragingCommand(CLI::App& app);
 void AddCartFinCommand(CLI::App& app);

@@ -4,54 +4,50 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <iostream>
+#include <stdexcept>
+
+#include "runner/paths.h"
 
 namespace finwing::cli {
 namespace fs = std::filesystem;
 namespace {
 
-constexpr const char* kPython = "/usr/bin/python3";
-
-std::string ScriptPath(const std::string& script) {
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  for (const fs::path& dir :
-       {exe.parent_path() / "../../runner/plots",
-        exe.parent_path() / "../share/finwing/plots",
-        fs::path(FINWING_SOURCE_DIR) / "runner/plots"}) {
-    if (fs::is_regular_file(dir / script, ec)) {
-      return fs::weakly_canonical(dir / script, ec).string();
-    }
-  }
-  return "";
-}
-
-// Single-quoted for /bin/sh.
 std::string Quote(const std::string& s) {
   std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  for (char c : s) {
+    if (c == '\'') {
+      out += "'\\''";
+    } else {
+      out += c;
+    }
+  }
   return out + "'";
+}
+
+std::string PlotsDir() {
+  const fs::path models(ModelsDir());
+  for (const fs::path& candidate :
+       {models.parent_path() / "scripts/plots", models.parent_path() / "plots",
+        fs::path(FINWING_SOURCE_DIR) / "scripts/plots"}) {
+    std::error_code ec;
+    if (fs::is_directory(candidate, ec)) return candidate.string();
+  }
+  return (fs::path(FINWING_SOURCE_DIR) / "scripts/plots").string();
 }
 
 }  // namespace
 
-bool RunPlot(const std::string& script, const std::vector<std::string>& args) {
-  const std::string path = ScriptPath(script);
-  if (path.empty()) {
-    std::cerr << "finwing: warning: plotting script " << script
-              << " not found; the figure is not drawn (the data is written)\n";
-    return false;
-  }
-  std::string command = std::string(kPython) + " " + Quote(path);
+void RunPlot(const std::string& script, const std::vector<std::string>& args) {
+  const char* env = std::getenv("FINWING_PYTHON");
+  std::string command = Quote(env ? env : "/usr/bin/python3") + " " +
+                        Quote(PlotsDir() + "/" + script);
   for (const auto& a : args) command += " " + Quote(a);
   const int status = std::system(command.c_str());
   if (status != 0) {
-    std::cerr << "finwing: warning: " << script << " failed (" << kPython
-              << " with matplotlib is needed: apt-get install "
-                 "python3-matplotlib); the data is written\n";
-    return false;
+    throw std::runtime_error("plot " + script + " failed (exit status " +
+                             std::to_string(WEXITSTATUS(status)) +
+                             "); is python3-matplotlib installed?");
   }
-  return true;
 }
 
 }  // namespace finwing::cli

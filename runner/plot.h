@@ -1,6 +1,5 @@
-// PNG figures drawn by the plotting scripts in runner/plots/ with Debian's
-// /usr/bin/python3 and matplotlib. The data files are always written first;
-// a missing python3 or matplotlib costs only the figure (a warning).
+// PNG plots through Debian's python3-matplotlib: the plotting scripts live in
+// scripts/plots/ (share/finwing/plots when installed).
 #pragma once
 
 #include <string>
@@ -8,8 +7,8 @@
 
 namespace finwing::cli {
 
-// Runs runner/plots/`script` with `args`; true when it exited 0. Prints a
-// warning naming the script and the reason otherwise.
-bool RunPlot(const std::string& script, const std::vector<std::string>& args);
+// Runs scripts/plots/<script> with `args` under /usr/bin/python3 (or
+// $FINWING_PYTHON). Throws std::runtime_error if it fails.
+void RunPlot(const std::string& script, const std::vector<std::string>& args);
 
 }  // namespace finwing::cli

@@ -1,16 +1,37 @@
 #!/usr/bin/env bash
-# The main job on the bundled default model; outputs go to demo_out/.
+# The main job on the bundled default model (the tuna, text set): its
+# default gait, the Table 3.2 foil, and the benchmark. Outputs in demo_out/.
 set -euo pipefail
 BUILD=${1:-build}
 FINWING="$BUILD/bin/finwing"
 OUT=${FINWING_DEMO_OUT:-demo_out}
 mkdir -p "$OUT"
-"$FINWING" validate models/bench_three_foils.xml
+
+echo "== The tuna (models/tuna.xml) at 15 Hz, 30 deg, psi_f = 90 deg =="
+"$FINWING" run models/tuna.xml --gait omega_hz=15 amp_deg=30 phase_deg=90 \
+  --out "$OUT/tuna"
+/usr/bin/python3 - "$OUT/tuna/summary.json" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+print(f"  gait: {s['gait']}")
+print(f"  mean speed: {s['mean_speed_bl']:.3f} body lengths per second "
+      f"({s['mean_speed']:.3f} m/s), Strouhal {s['strouhal']:.3f}")
+PY
+
+echo "== The heaving and pitching foil of Table 3.2 (Fig. 3.10) =="
+"$FINWING" phase-sweep models/foil_heave_pitch.xml --phase-deg -180:180:13 \
+  --out "$OUT/foil_phase_sweep" | tail -n 3
+
+echo "== Plugin cost against bare MuJoCo (same tree, same run) =="
 "$FINWING" bench --repeats 3 --steps 5000
-# Ch. 2 and Sec. 3.2.3.5: optimal input waveforms (Fig. 2.1-2.3), the two-link
-# cart's equilibrium conditions and run (Fig. 2.5-2.6), the fin on a cart
-# (Fig. 3.12). docs/averaging.md.
+
+echo "== Input waveforms of least cost for mu = 1 (Fig. 2.1-2.3) =="
 "$FINWING" waveform optimize --mu 1 --out "$OUT/waveform"
+
+echo "== Two-link mechanism on a cart: (2.19), Fig. 2.5, Fig. 2.6 =="
 "$FINWING" averaging models/two_link_cart.xml --inputs cart,link1 \
-  --at cart=0,link1=-20deg,link2=40deg --absolute-angles --out "$OUT/two_link_cart"
-"$FINWING" cart-fin --out "$OUT/cart_fin"
+  --at cart=0,link1=-20deg,link2=40deg --absolute-angles --quiet \
+  --out "$OUT/two_link_cart"
+
+echo "== The fin on a cart against its averaged dynamics (Fig. 3.12) =="
+"$FINWING" cart-fin --quiet --out "$OUT/cart_fin"

@@ -23,15 +23,15 @@ void GaitServoPlugin::Init(const mjModel* m, Config& config,
   const std::string mapping =
       config.Choice(kMapping, "joint", {"joint", "body_relative"});
   body_relative_ = mapping == "body_relative";
-  correction_rate_ = config.Number(kCorrectionRate, 0.1 / m->opt.timestep,
+  correction_rate_ = config.Number(kCorrectionRate, 0.02 / m->opt.timestep,
                                    Range::Positive(), "1/s");
   others_act_ = m->nu > static_cast<int>(actuators_.size());
   if (body_relative_) {
     for (size_t k = 0; k < joints_.size(); ++k) {
       if (!layout_.angular[k]) {
-        throw ConfigError(config.KeyMessage(
-            kMapping, "body_relative needs hinges; '" + joint_names_[k] +
-                          "' is a slide"));
+        throw ConfigError(
+            config.KeyMessage(kMapping, "body_relative needs hinges; '" +
+                                            joint_names_[k] + "' is a slide"));
       }
       if (k > 0) {
         const int body = m->jnt_bodyid[joints_[k]];
@@ -139,7 +139,8 @@ void GaitServoPlugin::Compute(const mjModel* m, mjData* d, Capability) {
     rhs_[k] = a_cmd - x_[dofs_[k]];
   }
   torques_ = minv_pp_.ldlt().solve(rhs_);
-  for (size_t k = 0; k < n; ++k) d->ctrl[actuators_[k]] = torques_[k] / gear_[k];
+  for (size_t k = 0; k < n; ++k)
+    d->ctrl[actuators_[k]] = torques_[k] / gear_[k];
 }
 
 void GaitServoPlugin::Describe(std::ostream& os) const {

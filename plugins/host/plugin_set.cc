@@ -47,8 +47,7 @@ std::unique_ptr<PluginSet> PluginSet::FromModel(const mjModel* m,
     const std::string where = TextElement(source, name);
     const std::string rest = name.substr(prefix_len);
     const auto colon = rest.find(':');
-    if (colon == std::string::npos || colon == 0 ||
-        colon + 1 == rest.size()) {
+    if (colon == std::string::npos || colon == 0 || colon + 1 == rest.size()) {
       throw ConfigError(where +
                         ": expected the name finwing:CLASS:INSTANCE or "
                         "finwing:medium");
