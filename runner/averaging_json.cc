@@ -40,9 +40,10 @@ nlohmann::json OptimalJson(const averaging::OptimalWaveforms& w) {
           {"waveform_keys", w.inputs.ToString()},
           {"shape_parameters", ShapeJson(w.shape)},
           {"condition_residual", w.residual},
-          {"starts", {{"feasible", w.feasible_starts},
-                      {"total", w.total_starts},
-                      {"objective_evaluations", w.evaluations}}}};
+          {"starts",
+           {{"feasible", w.feasible_starts},
+            {"total", w.total_starts},
+            {"objective_evaluations", w.evaluations}}}};
 }
 
 std::string PairName(int i, int j) {
@@ -74,10 +75,12 @@ nlohmann::json ConditionRowsJson(const averaging::MuConditions& c,
 
 averaging::MuConditions ConditionsFromJson(const nlohmann::json& j,
                                            const std::string& where) {
-  const nlohmann::json& rows = j.is_object() && j.contains("rows") ? j["rows"] : j;
+  const nlohmann::json& rows =
+      j.is_object() && j.contains("rows") ? j["rows"] : j;
   if (!rows.is_array() || rows.empty()) {
-    throw ConfigError(where + ": expected a non-empty array \"rows\" of "
-                              "{\"mu11\": a, \"mu12\": b, ..., \"rhs\": d}");
+    throw ConfigError(where +
+                      ": expected a non-empty array \"rows\" of "
+                      "{\"mu11\": a, \"mu12\": b, ..., \"rhs\": d}");
   }
   // The inputs: the largest index in the mu keys.
   int m = 0;
@@ -126,7 +129,8 @@ void WriteWaveformCsv(
   for (const auto& [label, inputs] : sets) {
     waves.push_back(inputs.Make());
     period = inputs.period;
-    for (size_t i = 0; i < inputs.size(); ++i) os << "," << label << "_v" << i + 1;
+    for (size_t i = 0; i < inputs.size(); ++i)
+      os << "," << label << "_v" << i + 1;
   }
   os << "\n" << std::setprecision(10);
   for (int s = 0; s <= samples; ++s) {

@@ -66,8 +66,8 @@ bool FeasibleMu(const Eigen::Vector3d& mu) {
 }
 
 OneParameterFamily FamilyOfSolutions(const averaging::ReducedConditions& r) {
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(r.coef, Eigen::ComputeFullV |
-                                                    Eigen::ComputeThinU);
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(
+      r.coef, Eigen::ComputeFullV | Eigen::ComputeThinU);
   OneParameterFamily f;
   f.particular = svd.solve(r.rhs);
   f.direction = svd.matrixV().col(2);
@@ -122,7 +122,8 @@ nlohmann::json Bound(double v) {
 nlohmann::json MuPairs(const Eigen::VectorXd& v, int m) {
   nlohmann::json j;
   for (int i = 0; i < m; ++i) {
-    for (int k = i; k < m; ++k) j[PairName(i, k)] = v[averaging::PairIndex(i, k, m)];
+    for (int k = i; k < m; ++k)
+      j[PairName(i, k)] = v[averaging::PairIndex(i, k, m)];
   }
   return j;
 }
@@ -143,7 +144,8 @@ void PrintEquations(const averaging::MuConditions& c,
     std::printf("  %-12s", names[k].c_str());
     for (int i = 0; i < c.inputs; ++i) {
       for (int j = i; j < c.inputs; ++j) {
-        std::printf(" %+.6f %s", c.coef(k, averaging::PairIndex(i, j, c.inputs)),
+        std::printf(" %+.6f %s",
+                    c.coef(k, averaging::PairIndex(i, j, c.inputs)),
                     PairName(i, j).c_str());
       }
     }
@@ -171,8 +173,10 @@ void AveragingCommand(const AveragingOptions& o) {
   for (const auto& name : o.families) {
     const auto family = averaging::ParseFamily(name);
     if (!family) {
-      throw ConfigError("--families: expected square, sine or fourier<l> "
-                        "with l in [1, 50], got '" + name + "'");
+      throw ConfigError(
+          "--families: expected square, sine or fourier<l> "
+          "with l in [1, 50], got '" +
+          name + "'");
     }
     families.push_back(*family);
   }
@@ -186,8 +190,10 @@ void AveragingCommand(const AveragingOptions& o) {
   const Eigen::VectorXd q = system.ParseConfiguration(o.at, "--at");
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
   if (!(o.step > 0 && o.step < 0.1)) {
-    throw ConfigError("--step: expected a finite-difference step in (0, 0.1) "
-                      "(m or rad), got " + std::to_string(o.step));
+    throw ConfigError(
+        "--step: expected a finite-difference step in (0, 0.1) "
+        "(m or rad), got " +
+        std::to_string(o.step));
   }
   averaging::FiniteDifference fd;
   fd.step = o.step;
@@ -202,11 +208,13 @@ void AveragingCommand(const AveragingOptions& o) {
   j["inputs"] = o.inputs;
   for (int k = 0; k < n; ++k) j["at"][names[k]] = q[k];
   double worst = 0;
-  for (const auto& err : e.products.error) worst = std::max(worst, err.maxCoeff());
+  for (const auto& err : e.products.error)
+    worst = std::max(worst, err.maxCoeff());
   j["finite_difference"] = {
       {"step", fd.step},
-      {"scheme", "central differences along g_j / |g_j| with steps h and "
-                 "h/2 and one Richardson extrapolation, error O(h^4)"},
+      {"scheme",
+       "central differences along g_j / |g_j| with steps h and "
+       "h/2 and one Richardson extrapolation, error O(h^4)"},
       {"max_error_estimate", worst}};
   for (int i = 0; i < m; ++i) {
     j["input_vector_fields"]["g" + std::to_string(i + 1)] =
@@ -230,7 +238,8 @@ void AveragingCommand(const AveragingOptions& o) {
     mjData* d = sim->data();
     for (int k = 0; k < n; ++k) d->qpos[k] = q[k];
     sim->Forward(false);
-    const Eigen::MatrixXd a = averaging::AbsoluteAngleMap(sim->model(), d, &abs_names);
+    const Eigen::MatrixXd a =
+        averaging::AbsoluteAngleMap(sim->model(), d, &abs_names);
     const averaging::MuConditions t = Transformed(e.conditions, a);
     j["absolute_angles"] = {{"coordinates", abs_names},
                             {"map", MatrixJson(a)},
@@ -256,7 +265,8 @@ void AveragingCommand(const AveragingOptions& o) {
   if (m == 2 && reduced.rank == 2) {
     const OneParameterFamily f = FamilyOfSolutions(reduced);
     nlohmann::json feasible = nlohmann::json::array();
-    for (const auto& [lo, hi] : f.feasible) feasible.push_back({Bound(lo), Bound(hi)});
+    for (const auto& [lo, hi] : f.feasible)
+      feasible.push_back({Bound(lo), Bound(hi)});
     j["solutions"] = {{"form", "mu = particular + s direction"},
                       {"particular", MuPairs(f.particular, 2)},
                       {"direction", MuPairs(f.direction, 2)},
@@ -264,10 +274,11 @@ void AveragingCommand(const AveragingOptions& o) {
                       {"feasible_note",
                        "intervals of s (null: unbounded) where mu11, mu22 >= 0 "
                        "and mu12^2 <= mu11 mu22 (Theorem 1.10)"}};
-    std::printf("one-parameter family: mu = (%.6f, %.6f, %.6f) + s (%.6f, "
-                "%.6f, %.6f), feasible for s in",
-                f.particular[0], f.particular[1], f.particular[2],
-                f.direction[0], f.direction[1], f.direction[2]);
+    std::printf(
+        "one-parameter family: mu = (%.6f, %.6f, %.6f) + s (%.6f, "
+        "%.6f, %.6f), feasible for s in",
+        f.particular[0], f.particular[1], f.particular[2], f.direction[0],
+        f.direction[1], f.direction[2]);
     for (const auto& [lo, hi] : f.feasible) std::printf(" [%g, %g]", lo, hi);
     std::printf("%s\n", f.feasible.empty() ? " (none)" : "");
   }
@@ -283,7 +294,8 @@ void AveragingCommand(const AveragingOptions& o) {
       Candidate c;
       c.label = cost_name + "_" + family.Name();
       try {
-        c.result = averaging::OptimizeWaveforms(e.conditions, family, cost, options);
+        c.result =
+            averaging::OptimizeWaveforms(e.conditions, family, cost, options);
       } catch (const std::runtime_error& ex) {
         throw ConfigError(o.model + ": " + ex.what() + " at --at " + o.at);
       }
@@ -301,10 +313,11 @@ void AveragingCommand(const AveragingOptions& o) {
       r["averaged_jacobian_eigenvalues"] = eig;
       r["hyperbolically_stable"] = max_re < 0;
       optimal.push_back(r);
-      std::printf("  %-18s amplitude %.6f energy %.6f impulse %.6f  max Re "
-                  "lambda %.4f  %s\n",
-                  c.label.c_str(), c.result.amplitude, c.result.energy,
-                  c.result.impulse, max_re, c.result.inputs.ToString().c_str());
+      std::printf(
+          "  %-18s amplitude %.6f energy %.6f impulse %.6f  max Re "
+          "lambda %.4f  %s\n",
+          c.label.c_str(), c.result.amplitude, c.result.energy,
+          c.result.impulse, max_re, c.result.inputs.ToString().c_str());
       candidates.push_back(std::move(c));
     }
   }
@@ -318,7 +331,8 @@ void AveragingCommand(const AveragingOptions& o) {
   std::vector<std::pair<std::string, std::vector<std::string>>> plots;
   {
     std::vector<std::pair<std::string, gait::InputWaveforms>> sets;
-    for (const auto& c : candidates) sets.emplace_back(c.label, c.result.inputs);
+    for (const auto& c : candidates)
+      sets.emplace_back(c.label, c.result.inputs);
     WriteWaveformCsv(o.out + "/optimal_waveforms.csv", sets, 1000);
   }
   if (!o.no_simulate) {
@@ -327,7 +341,8 @@ void AveragingCommand(const AveragingOptions& o) {
     auto best = [&](Cost cost) -> const Candidate* {
       const Candidate* b = nullptr;
       for (const auto& c : candidates) {
-        const double v = cost == Cost::kAmplitude ? c.result.amplitude : c.result.energy;
+        const double v =
+            cost == Cost::kAmplitude ? c.result.amplitude : c.result.energy;
         const double bv = b ? (cost == Cost::kAmplitude ? b->result.amplitude
                                                         : b->result.energy)
                             : kInf;
@@ -337,16 +352,17 @@ void AveragingCommand(const AveragingOptions& o) {
     };
     auto vibration = sim->plugins().All<VibrationPlugin>();
     if (vibration.size() != 1) {
-      throw ConfigError(o.model + ": the simulation needs exactly one "
+      throw ConfigError(o.model +
+                        ": the simulation needs exactly one "
                         "vibration plugin (finwing:vibration:NAME), found " +
                         std::to_string(vibration.size()) +
                         "; use --no-simulate for the conditions alone");
     }
     const double omega = o.omega > 0 ? o.omega : vibration[0]->omega();
     if (!(o.duration > 0)) throw ConfigError("--duration: expected > 0 s");
-    const Eigen::VectorXd q0 = o.initial.empty()
-                                   ? system.DefaultConfiguration()
-                                   : system.ParseConfiguration(o.initial, "--initial");
+    const Eigen::VectorXd q0 =
+        o.initial.empty() ? system.DefaultConfiguration()
+                          : system.ParseConfiguration(o.initial, "--initial");
     nlohmann::json sims = nlohmann::json::array();
     for (Cost cost : {Cost::kAmplitude, Cost::kEnergy}) {
       const Candidate* c = best(cost);
@@ -359,8 +375,10 @@ void AveragingCommand(const AveragingOptions& o) {
       settings.q0 = q0;
       averaging::VibrationRun vr;
       {
-        ProgressBar progress("simulate " + label, o.duration, "sim s", !o.quiet);
-        vr = averaging::RunVibration(*sim, *vibration[0], c->result.inputs, settings);
+        ProgressBar progress("simulate " + label, o.duration, "sim s",
+                             !o.quiet);
+        vr = averaging::RunVibration(*sim, *vibration[0], c->result.inputs,
+                                     settings);
         progress.Finish();
       }
       if (!vr.aligned) {
@@ -370,11 +388,13 @@ void AveragingCommand(const AveragingOptions& o) {
       }
       const averaging::RunRecord& run = vr.record;
       const double fast_period = vr.period;
-      const double sample = run.t.size() > 1 ? run.t[1] - run.t[0] : fast_period;
+      const double sample =
+          run.t.size() > 1 ? run.t[1] - run.t[0] : fast_period;
       const averaging::AveragedTrajectory avg = averaging::IntegrateAveraged(
           system, c->result.shape.mu, c->result.shape.kappa, q0, zero,
           o.duration, o.averaged_step, sample, fd);
-      const Eigen::VectorXd mean = averaging::MeanOfLastPeriods(run, o.last_periods);
+      const Eigen::VectorXd mean =
+          averaging::MeanOfLastPeriods(run, o.last_periods);
       double orbit = 0;  // the largest distance to q on the last period
       for (size_t s = 0; s < run.t.size(); ++s) {
         if (run.t[s] >= o.duration - fast_period - 1e-9) {
@@ -416,14 +436,16 @@ void AveragingCommand(const AveragingOptions& o) {
                       {"orbit_max_distance_last_period", orbit},
                       {"csv", csv},
                       {"averaged_csv", avg_csv}});
-      std::printf("simulated %s (%s) at omega = %g 1/s: mean over the last %d "
-                  "periods is %.3g from the desired configuration; the orbit "
-                  "stays within %.3g\n",
-                  label.c_str(), c->result.family.Name().c_str(), omega,
-                  o.last_periods, (mean - q).norm(), orbit);
-      plots.push_back({"two_link_simulation.py",
-                       {csv, avg_csv, label + " (" + c->result.family.Name() + ")",
-                        o.out + "/fig_simulation_" + label + ".png"}});
+      std::printf(
+          "simulated %s (%s) at omega = %g 1/s: mean over the last %d "
+          "periods is %.3g from the desired configuration; the orbit "
+          "stays within %.3g\n",
+          label.c_str(), c->result.family.Name().c_str(), omega, o.last_periods,
+          (mean - q).norm(), orbit);
+      plots.push_back(
+          {"two_link_simulation.py",
+           {csv, avg_csv, label + " (" + c->result.family.Name() + ")",
+            o.out + "/fig_simulation_" + label + ".png"}});
     }
     j["simulation"] = sims;
   }
@@ -447,7 +469,8 @@ void AddAveragingCommand(CLI::App& app) {
       "Equilibrium conditions (2.18) of vibrational inputs from numerical "
       "symmetric products, optimal waveforms, and a run (Sec. 2.5)");
   auto o = std::make_shared<AveragingOptions>();
-  cmd->add_option("model", o->model, "MJCF model (hinges and slides)")->required();
+  cmd->add_option("model", o->model, "MJCF model (hinges and slides)")
+      ->required();
   cmd->add_option("--inputs", o->inputs, "Input joints J1,J2,...")
       ->required()
       ->delimiter(',');

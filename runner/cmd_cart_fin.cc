@@ -33,7 +33,8 @@ struct CartFinOptions {
 };
 
 void CartFinCommand(const CartFinOptions& o) {
-  const std::string model = o.model.empty() ? BundledModel("cart_fin.xml") : o.model;
+  const std::string model =
+      o.model.empty() ? BundledModel("cart_fin.xml") : o.model;
   auto sim = Simulation::Load(model);
   auto servos = sim->plugins().All<GaitServoPlugin>();
   std::map<std::string, std::string> gait = ParsePairs(o.gait, "--gait");
@@ -42,7 +43,8 @@ void CartFinCommand(const CartFinOptions& o) {
       throw ConfigError("--phase-deg: expected phi_theta in [-360, 360] deg");
     }
     if (gait.count("phase_deg")) {
-      throw ConfigError("--phase-deg: give it or --gait phase_deg=..., not both");
+      throw ConfigError(
+          "--phase-deg: give it or --gait phase_deg=..., not both");
     }
     // y = y0 cos(W t), theta = theta0 cos(W t + phi): the servo's paths are
     // mean - A cos(W t + psi), psi = phi + 180 deg.
@@ -70,8 +72,10 @@ void CartFinCommand(const CartFinOptions& o) {
     progress.Finish();
   }
   const mjModel* m = sim->model();
-  const int xq = m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, settings.cart.c_str())];
-  const int xv = m->jnt_dofadr[mj_name2id(m, mjOBJ_JOINT, settings.cart.c_str())];
+  const int xq =
+      m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, settings.cart.c_str())];
+  const int xv =
+      m->jnt_dofadr[mj_name2id(m, mjOBJ_JOINT, settings.cart.c_str())];
   auto write = [&](const std::string& path, size_t rows, auto t, auto x,
                    auto v) {
     AtomicFile f(path);
@@ -94,7 +98,8 @@ void CartFinCommand(const CartFinOptions& o) {
       [&](size_t k) { return r.averaged.v[k]; });
   {
     AtomicFile f(o.out + "/cart_fin_periods.csv");
-    f.stream() << "period_start,mean_xdot_actual,mean_xdot_averaged,difference\n";
+    f.stream()
+        << "period_start,mean_xdot_actual,mean_xdot_averaged,difference\n";
     f.stream().precision(10);
     for (size_t k = 0; k < r.period_start.size(); ++k) {
       f.stream() << r.period_start[k] << "," << r.mean_speed_actual[k] << ","
@@ -143,9 +148,9 @@ void CartFinCommand(const CartFinOptions& o) {
       r.mean_speed_averaged.back(), o.settle_periods * r.relaxation_time,
       late_max);
   if (!o.no_plot) {
-    RunPlot("cart_fin.py", {o.out + "/cart_fin_actual.csv",
-                            o.out + "/cart_fin_averaged.csv",
-                            o.out + "/fig_cart_fin.png"});
+    RunPlot("cart_fin.py",
+            {o.out + "/cart_fin_actual.csv", o.out + "/cart_fin_averaged.csv",
+             o.out + "/fig_cart_fin.png"});
   }
   std::cout << "wrote " << o.out
             << "/cart_fin.json, cart_fin_actual.csv, cart_fin_averaged.csv, "
@@ -156,9 +161,10 @@ void CartFinCommand(const CartFinOptions& o) {
 }  // namespace
 
 void AddCartFinCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand(
-      "cart-fin", "The fin on a cart (Sec. 3.2.3.5, Fig. 3.12): MuJoCo "
-                  "against the averaged dynamics");
+  auto* cmd =
+      app.add_subcommand("cart-fin",
+                         "The fin on a cart (Sec. 3.2.3.5, Fig. 3.12): MuJoCo "
+                         "against the averaged dynamics");
   auto o = std::make_shared<CartFinOptions>();
   cmd->add_option("model", o->model, "MJCF model (bundled cart_fin.xml)");
   cmd->add_option("--out", o->out, "Output folder")->required();

@@ -44,7 +44,8 @@ averaging::ShapeParameters ClosedForm(const gait::InputWaveforms& w) {
 }
 
 void ParamsCommand(const ParamsOptions& o) {
-  Config config("finwing waveform params", ParsePairs(o.keys, "waveform params"));
+  Config config("finwing waveform params",
+                ParsePairs(o.keys, "waveform params"));
   const gait::InputWaveforms inputs = gait::ParseInputWaveforms(config, 0);
   config.Finish(gait::InputWaveformKeys(inputs.size()));
   const auto waves = inputs.Make();
@@ -69,17 +70,18 @@ void ParamsCommand(const ParamsOptions& o) {
       inputs.shape == gait::InputWaveforms::Shape::kSine     ? "(2.2)"
       : inputs.shape == gait::InputWaveforms::Shape::kSquare ? "(2.4)"
                                                              : "(2.7)";
-  j["max_difference"] = std::max(
-      {(quad.kappa - closed.kappa).cwiseAbs().maxCoeff(),
-       (quad.lambda - closed.lambda).cwiseAbs().maxCoeff(),
-       (quad.mu - closed.mu).cwiseAbs().maxCoeff()});
+  j["max_difference"] =
+      std::max({(quad.kappa - closed.kappa).cwiseAbs().maxCoeff(),
+                (quad.lambda - closed.lambda).cwiseAbs().maxCoeff(),
+                (quad.mu - closed.mu).cwiseAbs().maxCoeff()});
   j["costs"] = {{"per_input", per_input},
                 {"amplitude", averaging::CostValue(Cost::kAmplitude, ptrs)},
                 {"energy", averaging::CostValue(Cost::kEnergy, ptrs)},
                 {"impulse", averaging::CostValue(Cost::kImpulse, ptrs)},
-                {"units", "amplitude (2.8) [input units], energy "
-                          "||v||^2_{T,2} (Thm. 2.4) [input units^2], "
-                          "impulse (2.11) [input units x T]"}};
+                {"units",
+                 "amplitude (2.8) [input units], energy "
+                 "||v||^2_{T,2} (Thm. 2.4) [input units^2], "
+                 "impulse (2.11) [input units x T]"}};
   const std::string text = j.dump(2) + "\n";
   if (o.out.empty()) {
     std::cout << text;
@@ -107,9 +109,10 @@ averaging::MuConditions TargetFromList(const std::vector<double>& v) {
   int m = 0;
   while (averaging::PairCount(m) < static_cast<int>(v.size())) ++m;
   if (averaging::PairCount(m) != static_cast<int>(v.size()) || m == 0) {
-    throw ConfigError("--mu: expected the upper triangle of a symmetric "
-                      "matrix, m (m + 1) / 2 values (1, 3, 6, ...), got " +
-                      std::to_string(v.size()));
+    throw ConfigError(
+        "--mu: expected the upper triangle of a symmetric "
+        "matrix, m (m + 1) / 2 values (1, 3, 6, ...), got " +
+        std::to_string(v.size()));
   }
   Eigen::MatrixXd target(m, m);
   for (int i = 0; i < m; ++i) {
@@ -154,16 +157,20 @@ void OptimizeCommand(const OptimizeOptions& o) {
   for (const auto& name : o.families) {
     const auto f = averaging::ParseFamily(name);
     if (!f) {
-      throw ConfigError("--families: expected square, sine or fourier<l> "
-                        "with l in [1, 50], got '" + name + "'");
+      throw ConfigError(
+          "--families: expected square, sine or fourier<l> "
+          "with l in [1, 50], got '" +
+          name + "'");
     }
     families.push_back(*f);
   }
   if (!(o.period > 0) || !std::isfinite(o.period)) {
-    throw ConfigError("--period: expected T > 0, got " + std::to_string(o.period));
+    throw ConfigError("--period: expected T > 0, got " +
+                      std::to_string(o.period));
   }
   if (o.starts < 0 || o.starts > 1000) {
-    throw ConfigError("--starts: expected 0 to 1000, got " + std::to_string(o.starts));
+    throw ConfigError("--starts: expected 0 to 1000, got " +
+                      std::to_string(o.starts));
   }
   EnsureOutputDir(o.out);
   averaging::OptimizerOptions options;
@@ -183,10 +190,12 @@ void OptimizeCommand(const OptimizeOptions& o) {
     double top = 0;
     for (const Family& f : families) {
       try {
-        results.push_back(averaging::OptimizeWaveforms(conditions, f, cost, options));
+        results.push_back(
+            averaging::OptimizeWaveforms(conditions, f, cost, options));
       } catch (const std::exception& e) {
-        throw ConfigError(std::string(o.mu.empty() ? "--conditions " + o.conditions
-                                                   : std::string("--mu")) +
+        throw ConfigError(std::string(o.mu.empty()
+                                          ? "--conditions " + o.conditions
+                                          : std::string("--mu")) +
                           ": " + e.what());
       }
       top = std::max(top, results.back().cost_value);
@@ -204,7 +213,8 @@ void OptimizeCommand(const OptimizeOptions& o) {
       block.push_back(e);
       std::printf("  %-9s cost %.10g  normalized %.6f  (%s)\n",
                   r.family.Name().c_str(), r.cost_value,
-                  top > 0 ? r.cost_value / top : 0.0, r.inputs.ToString().c_str());
+                  top > 0 ? r.cost_value / top : 0.0,
+                  r.inputs.ToString().c_str());
     }
     j["results"][name] = block;
     const std::string csv = o.out + "/waveforms_" + name + ".csv";
@@ -226,26 +236,30 @@ void OptimizeCommand(const OptimizeOptions& o) {
 }  // namespace
 
 void AddWaveformCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand(
-      "waveform", "Input waveforms of Ch. 2: shape parameters, costs, "
-                  "optimal waveforms");
+  auto* cmd =
+      app.add_subcommand("waveform",
+                         "Input waveforms of Ch. 2: shape parameters, costs, "
+                         "optimal waveforms");
   cmd->require_subcommand(1);
 
   auto* params = cmd->add_subcommand(
-      "params", "kappa, lambda, mu (Def. 1.7) by quadrature and in closed "
-                "form, and the costs (Sec. 2.2), of input waveforms");
+      "params",
+      "kappa, lambda, mu (Def. 1.7) by quadrature and in closed "
+      "form, and the costs (Sec. 2.2), of input waveforms");
   auto p = std::make_shared<ParamsOptions>();
-  params->add_option("keys", p->keys,
-                     "shape=sine|square|fourier v_period=T b=B1,B2,... "
-                     "phi=... (or phi_deg=, sine) | fourier_a1=... "
-                     "fourier_b1=... (A_i,n, B_i,n of (2.6))")
+  params
+      ->add_option("keys", p->keys,
+                   "shape=sine|square|fourier v_period=T b=B1,B2,... "
+                   "phi=... (or phi_deg=, sine) | fourier_a1=... "
+                   "fourier_b1=... (A_i,n, B_i,n of (2.6))")
       ->required();
   params->add_option("--out", p->out, "Write the JSON here (else stdout)");
   params->callback([p] { ParamsCommand(*p); });
 
   auto* opt = cmd->add_subcommand(
-      "optimize", "Waveforms of least cost within families for given mu "
-                  "(Fig. 2.1-2.3: --mu 1)");
+      "optimize",
+      "Waveforms of least cost within families for given mu "
+      "(Fig. 2.1-2.3: --mu 1)");
   auto o = std::make_shared<OptimizeOptions>();
   opt->add_option("--mu", o->mu,
                   "Target mu: upper triangle mu11,mu12,...,mu22,... (m inputs)")

@@ -65,7 +65,8 @@ TEST(CartFin, AveragedForceMatchesAFineMidpointRule) {
     double sum = 0;
     for (int k = 0; k < n; ++k) {
       const double t = (k + 0.5) * T / n;
-      sum += CartFinForce(c, speed, waves[0]->At(t).rate, waves[1]->At(t).value);
+      sum +=
+          CartFinForce(c, speed, waves[0]->At(t).rate, waves[1]->At(t).value);
     }
     EXPECT_NEAR(force(speed), sum / n, 1e-8) << "speed " << speed;
   }
@@ -94,18 +95,19 @@ TEST(CartFin, PeriodMeansApproachTheAveragedSpeed) {
   double late = 0, all = 0;
   int late_periods = 0;
   for (size_t k = 0; k < r.period_start.size(); ++k) {
-    const double diff = std::fabs(r.mean_speed_actual[k] - r.mean_speed_averaged[k]);
+    const double diff =
+        std::fabs(r.mean_speed_actual[k] - r.mean_speed_averaged[k]);
     all = std::max(all, diff);
     if (r.period_start[k] >= 10 * r.relaxation_time) {
       late = std::max(late, diff);
       ++late_periods;
     }
   }
-  std::printf("T = %.4f s, relaxation %.3f s, terminal %.6f m/s; period means "
-              "differ by <= %.2e (all), %.2e (after 10 relaxation times, %d "
-              "periods)\n",
-              r.period, r.relaxation_time, r.terminal_speed, all, late,
-              late_periods);
+  std::printf(
+      "T = %.4f s, relaxation %.3f s, terminal %.6f m/s; period means "
+      "differ by <= %.2e (all), %.2e (after 10 relaxation times, %d "
+      "periods)\n",
+      r.period, r.relaxation_time, r.terminal_speed, all, late, late_periods);
   EXPECT_GE(late_periods, 3);
   EXPECT_LT(late, 2e-3 * r.terminal_speed);
   EXPECT_LT(all, 1e-2 * r.terminal_speed);

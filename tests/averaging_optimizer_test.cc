@@ -18,7 +18,8 @@ std::map<std::string, OptimalWaveforms> OptimizeAll(Cost cost) {
   const MuConditions one = MuConditions::Target(Eigen::MatrixXd::Ones(1, 1));
   OptimizerOptions options;  // T = 2 pi
   std::map<std::string, OptimalWaveforms> out;
-  for (const char* name : {"square", "sine", "fourier1", "fourier3", "fourier5"}) {
+  for (const char* name :
+       {"square", "sine", "fourier1", "fourier3", "fourier5"}) {
     const OptimalWaveforms r =
         OptimizeWaveforms(one, *ParseFamily(name), cost, options);
     EXPECT_LT(r.residual, 1e-8) << name;
@@ -54,7 +55,7 @@ TEST(WaveformOptimizer, SinusoidsHaveTheLeastEnergyAndFourierSeriesTie) {
 
 TEST(WaveformOptimizer, ImpulseFallsAsTheFourierSeriesGrows) {
   const auto r = OptimizeAll(Cost::kImpulse);
-  EXPECT_NEAR(r.at("sine").impulse, 8.0, 1e-9);            // 4 B~
+  EXPECT_NEAR(r.at("sine").impulse, 8.0, 1e-9);                // 4 B~
   EXPECT_NEAR(r.at("square").impulse, std::sqrt(96.0), 1e-9);  // |B| T
   EXPECT_NEAR(r.at("fourier1").impulse, 8.0, 1e-6);
   EXPECT_LT(r.at("fourier3").impulse, r.at("fourier1").impulse - 0.1);

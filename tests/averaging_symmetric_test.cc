@@ -26,13 +26,15 @@ std::string CartPendulumXml() {
   <worldbody>
     <body name="cart">
       <joint name="x" type="slide" axis="1 0 0"/>
-      <inertial pos="0 0 0" mass=")" + std::to_string(kMc) +
+      <inertial pos="0 0 0" mass=")" +
+         std::to_string(kMc) +
          R"(" diaginertia="0.1 0.1 0.1"/>
       <body name="pole">
         <joint name="theta" type="hinge" axis="0 0 1"/>
-        <inertial pos=")" + std::to_string(kLen) + R"( 0 0" mass=")" +
-         std::to_string(kM) + R"(" diaginertia="1e-6 )" +
-         std::to_string(kIzz) + " " + std::to_string(kIzz) + R"("/>
+        <inertial pos=")" +
+         std::to_string(kLen) + R"( 0 0" mass=")" + std::to_string(kM) +
+         R"(" diaginertia="1e-6 )" + std::to_string(kIzz) + " " +
+         std::to_string(kIzz) + R"("/>
       </body>
     </body>
   </worldbody>
@@ -45,9 +47,9 @@ std::string CartPendulumXml() {
 // (-c cos th thd^2, 0). With g_1 = (d, c s)/D, g_2 = (c s, a)/D,
 // D = a d - c^2 s^2 (s = sin th), Gamma(v, w) = M^-1 (-c cos th v_th w_th, 0)
 // = -c cos th v_th w_th g_1, and every field depends on th only:
-//   <g_i : g_j> = g_i' (g_j)_th + g_j' (g_i)_th - 2 c cos th (g_i)_th (g_j)_th g_1,
-//   g_1' = (d, c s) 2 c^2 s cos th / D^2 + (0, c cos th) / D,
-//   g_2' = (c s, a) 2 c^2 s cos th / D^2 + (c cos th, 0) / D.
+//   <g_i : g_j> = g_i' (g_j)_th + g_j' (g_i)_th - 2 c cos th (g_i)_th (g_j)_th
+//   g_1, g_1' = (d, c s) 2 c^2 s cos th / D^2 + (0, c cos th) / D, g_2' = (c s,
+//   a) 2 c^2 s cos th / D^2 + (c cos th, 0) / D.
 Eigen::Vector2d ClosedForm(double th, int i, int j) {
   const double a = kMc + kM, c = kM * kLen, d = kM * kLen * kLen + kIzz;
   const double s = std::sin(th), co = std::cos(th);
@@ -55,10 +57,10 @@ Eigen::Vector2d ClosedForm(double th, int i, int j) {
   const Eigen::Vector2d g1 = Eigen::Vector2d(d, c * s) / den;
   const Eigen::Vector2d g2 = Eigen::Vector2d(c * s, a) / den;
   const double k = 2 * c * c * s * co / (den * den);
-  const Eigen::Vector2d dg1 = Eigen::Vector2d(d, c * s) * k +
-                              Eigen::Vector2d(0, c * co) / den;
-  const Eigen::Vector2d dg2 = Eigen::Vector2d(c * s, a) * k +
-                              Eigen::Vector2d(c * co, 0) / den;
+  const Eigen::Vector2d dg1 =
+      Eigen::Vector2d(d, c * s) * k + Eigen::Vector2d(0, c * co) / den;
+  const Eigen::Vector2d dg2 =
+      Eigen::Vector2d(c * s, a) * k + Eigen::Vector2d(c * co, 0) / den;
   const Eigen::Vector2d gi = i == 0 ? g1 : g2, gj = j == 0 ? g1 : g2;
   const Eigen::Vector2d dgi = i == 0 ? dg1 : dg2, dgj = j == 0 ? dg1 : dg2;
   return dgi * gj[1] + dgj * gi[1] - 2 * c * co * gi[1] * gj[1] * g1;
@@ -105,7 +107,8 @@ TEST(SymmetricProduct, WithoutTheChristoffelTermItWouldFail) {
 // h = (L cos th thd^2, 0).
 class CentreOfMassCoordinates : public MechanicalSystem {
  public:
-  explicit CentreOfMassCoordinates(const MechanicalSystem& base) : base_(base) {}
+  explicit CentreOfMassCoordinates(const MechanicalSystem& base)
+      : base_(base) {}
   static Eigen::VectorXd ToQ(const Eigen::VectorXd& p) {
     return Eigen::Vector2d(p[0] - kLen * std::cos(p[1]), p[1]);
   }
@@ -215,8 +218,8 @@ TEST(SymmetricProduct, RelativeAndAbsoluteLinkAnglesAgree) {
   const MujocoSystem relative(*sim, {"cart", "link1"});
   const TextTwoLinkCart absolute;
   for (const Eigen::Vector3d& qa :
-       {Eigen::Vector3d(0, -M_PI / 9, M_PI / 9), Eigen::Vector3d(0.3, 0.5, -1.2),
-        Eigen::Vector3d(-1, 2.0, 2.5)}) {
+       {Eigen::Vector3d(0, -M_PI / 9, M_PI / 9),
+        Eigen::Vector3d(0.3, 0.5, -1.2), Eigen::Vector3d(-1, 2.0, 2.5)}) {
     // q_rel = (x, th1, th2 - th1); vectors map by A = d q_abs / d q_rel.
     const Eigen::Vector3d qr(qa[0], qa[1], qa[2] - qa[1]);
     Eigen::Matrix3d a;

@@ -25,15 +25,16 @@ std::string ModelPath(const std::string& file) {
 }
 
 std::string TwoLinkWith(const std::string& data) {
-  std::string xml = "<mujoco><custom><text name=\"finwing:vibration:v\" data=\"" +
-                    data + "\"/></custom><worldbody><body name=\"cart\">"
-                    "<joint name=\"cart\" type=\"slide\" axis=\"1 0 0\"/>"
-                    "<geom size=\"0.1\" mass=\"1\"/><body name=\"link\">"
-                    "<joint name=\"link\" type=\"hinge\" axis=\"0 0 1\"/>"
-                    "<geom type=\"capsule\" fromto=\"0 0 0 1 0 0\" size=\"0.02\" "
-                    "mass=\"1\"/></body></body></worldbody><actuator>"
-                    "<motor joint=\"cart\" gear=\"2\"/><motor joint=\"link\"/>"
-                    "</actuator></mujoco>";
+  std::string xml =
+      "<mujoco><custom><text name=\"finwing:vibration:v\" data=\"" + data +
+      "\"/></custom><worldbody><body name=\"cart\">"
+      "<joint name=\"cart\" type=\"slide\" axis=\"1 0 0\"/>"
+      "<geom size=\"0.1\" mass=\"1\"/><body name=\"link\">"
+      "<joint name=\"link\" type=\"hinge\" axis=\"0 0 1\"/>"
+      "<geom type=\"capsule\" fromto=\"0 0 0 1 0 0\" size=\"0.02\" "
+      "mass=\"1\"/></body></body></worldbody><actuator>"
+      "<motor joint=\"cart\" gear=\"2\"/><motor joint=\"link\"/>"
+      "</actuator></mujoco>";
   return xml;
 }
 
@@ -105,8 +106,9 @@ Settled RunAt(double omega, double duration) {
   EXPECT_LT(w.residual, 1e-8);
   const Eigen::MatrixXd jac =
       AveragedJacobian(system, w.shape.mu, qd, Eigen::Vector3d::Zero());
-  EXPECT_LT(Eigen::EigenSolver<Eigen::MatrixXd>(jac).eigenvalues().real().maxCoeff(),
-            -0.1)
+  EXPECT_LT(
+      Eigen::EigenSolver<Eigen::MatrixXd>(jac).eigenvalues().real().maxCoeff(),
+      -0.1)
       << "the averaged equilibrium is not hyperbolically stable";
   VibrationRunSettings s;
   s.omega = omega;
@@ -131,8 +133,9 @@ TEST(TwoLinkCart, SettlesWithinADistanceShrinkingLikeOneOverOmega) {
   // The slowest averaged mode decays at 0.35 1/s; 20 s is seven time
   // constants.
   const Settled slow = RunAt(20, 20), fast = RunAt(40, 20);
-  std::printf("omega 20: mean %.3e orbit %.3e; omega 40: mean %.3e orbit %.3e\n",
-              slow.mean_distance, slow.orbit, fast.mean_distance, fast.orbit);
+  std::printf(
+      "omega 20: mean %.3e orbit %.3e; omega 40: mean %.3e orbit %.3e\n",
+      slow.mean_distance, slow.orbit, fast.mean_distance, fast.orbit);
   EXPECT_TRUE(slow.aligned);
   EXPECT_TRUE(fast.aligned);
   // Within O(1/omega): at most 2 / omega here, and halving at least when

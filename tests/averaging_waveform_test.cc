@@ -24,8 +24,8 @@ std::vector<const gait::Waveform*> Ptrs(
 }
 
 // |a - b| <= tol (1 + |b|), entry by entry.
-void ExpectClose(const ShapeParameters& a, const ShapeParameters& b,
-                 double tol, const std::string& what) {
+void ExpectClose(const ShapeParameters& a, const ShapeParameters& b, double tol,
+                 const std::string& what) {
   ASSERT_EQ(a.kappa.size(), b.kappa.size());
   for (int i = 0; i < a.kappa.size(); ++i) {
     EXPECT_NEAR(a.kappa[i], b.kappa[i], tol * (1 + std::fabs(b.kappa[i])))
@@ -89,7 +89,8 @@ TEST(ShapeParameters, FourierClosedFormMatchesQuadrature) {
         a[i].push_back(n(rng));
         b[i].push_back(n(rng));
       }
-      w.push_back(std::make_unique<gait::FourierWaveform>(0.0, omega, a[i], b[i]));
+      w.push_back(
+          std::make_unique<gait::FourierWaveform>(0.0, omega, a[i], b[i]));
     }
     ExpectClose(QuadratureShapeParameters(Ptrs(w)),
                 FourierShapeParameters(a, b, omega), 1e-10, "fourier");
@@ -155,7 +156,8 @@ TEST(ShapeParameters, Theorem110HoldsOnRandomWaveforms) {
     for (int i = 0; i < 3; ++i) {
       EXPECT_GE(mu(i, i), 0.0);
       for (int j = 0; j < 3; ++j) {
-        EXPECT_LE(mu(i, j) * mu(i, j), mu(i, i) * mu(j, j) * (1 + 1e-12) + 1e-300)
+        EXPECT_LE(mu(i, j) * mu(i, j),
+                  mu(i, i) * mu(j, j) * (1 + 1e-12) + 1e-300)
             << "trial " << trial << " pair " << i << j;
       }
     }
@@ -174,8 +176,7 @@ TEST(InputCosts, MatchClosedForms) {
   EXPECT_NEAR(Impulse(*square), 1.3 * period, 1e-11);
   // Remark 2.5: ||v||^2_{T,2} = (1/2) sum (A_n^2 + B_n^2).
   const gait::FourierWaveform f(0.0, omega, {0.3, -1.1, 0.2}, {0.9, 0.0, 0.5});
-  EXPECT_NEAR(MeanSquare(f),
-              0.5 * (0.09 + 1.21 + 0.04 + 0.81 + 0.25), 1e-12);
+  EXPECT_NEAR(MeanSquare(f), 0.5 * (0.09 + 1.21 + 0.04 + 0.81 + 0.25), 1e-12);
   // v = cos(Omega t) + cos(3 Omega t) = 2 cos x cos 2x (x = Omega t) changes
   // sign at x = pi/4 + k pi/2 and pi/2 + k pi; with the antiderivative
   // sin x + sin(3x)/3, int_0^2pi |v| dx = (16 sqrt 2 - 8) / 3.

@@ -94,8 +94,8 @@ CartTrajectory IntegrateAveragedCart(const AveragedCartForce& force,
     if (k == steps) break;
     const double k1 = a(v), k2 = a(v + 0.5 * h * k1), k3 = a(v + 0.5 * h * k2),
                  k4 = a(v + h * k3);
-    x += h / 6 * (v + 2 * (v + 0.5 * h * k1) + 2 * (v + 0.5 * h * k2) +
-                  (v + h * k3));
+    x += h / 6 *
+         (v + 2 * (v + 0.5 * h * k1) + 2 * (v + 0.5 * h * k2) + (v + h * k3));
     v += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
   }
   return out;

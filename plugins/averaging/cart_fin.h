@@ -47,7 +47,7 @@ class AveragedCartForce {
   CartFin c_;
   std::unique_ptr<gait::Waveform> heave_, pitch_;
   double period_ = 0;
-  std::vector<double> breaks_;  // the paths' own breakpoints
+  std::vector<double> breaks_;               // the paths' own breakpoints
   std::vector<double> grid_, ydot_, theta_;  // samples for the sign search
 };
 

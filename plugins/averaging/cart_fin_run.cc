@@ -13,10 +13,9 @@ int JointDof(const mjModel* m, const std::string& name, const char* role,
              int type, const std::string& where) {
   const int j = mj_name2id(m, mjOBJ_JOINT, name.c_str());
   if (j < 0 || m->jnt_type[j] != type) {
-    throw ConfigError(where + ": the " + role + " joint '" + name +
-                      "' is not a " +
-                      (type == mjJNT_SLIDE ? "slide" : "hinge") +
-                      " of the model");
+    throw ConfigError(
+        where + ": the " + role + " joint '" + name + "' is not a " +
+        (type == mjJNT_SLIDE ? "slide" : "hinge") + " of the model");
   }
   return m->jnt_dofadr[j];
 }
@@ -33,7 +32,8 @@ CartFinResult RunCartFin(Simulation& sim, const CartFinSettings& s) {
   const auto servos = sim.plugins().All<GaitServoPlugin>();
   const auto foils = sim.plugins().All<FoilPlugin>();
   if (servos.size() != 1 || foils.size() != 1) {
-    throw ConfigError(where + ": the fin on a cart needs one gait_servo and "
+    throw ConfigError(where +
+                      ": the fin on a cart needs one gait_servo and "
                       "one foil plugin, found " +
                       std::to_string(servos.size()) + " and " +
                       std::to_string(foils.size()));
@@ -69,10 +69,10 @@ CartFinResult RunCartFin(Simulation& sim, const CartFinSettings& s) {
   const auto waves = servo.gait().Waveforms();
   const AveragedCartForce force(r.cart, *waves[heave], *waves[pitch]);
   r.static_force = force(0.0);
-  r.terminal_speed = r.static_force == 0
-                         ? 0.0
-                         : TerminalSpeed(force, 0.0,
-                                         r.static_force > 0 ? 100.0 : -100.0);
+  r.terminal_speed =
+      r.static_force == 0
+          ? 0.0
+          : TerminalSpeed(force, 0.0, r.static_force > 0 ? 100.0 : -100.0);
   if (std::isfinite(r.terminal_speed)) {
     const double h = 1e-6 * (1 + std::fabs(r.terminal_speed));
     const double slope =
@@ -97,8 +97,8 @@ CartFinResult RunCartFin(Simulation& sim, const CartFinSettings& s) {
   for (size_t k = 0; k < periods && k + 1 < r.averaged.x.size(); ++k) {
     r.period_start.push_back(r.actual.period_start[k]);
     r.mean_speed_actual.push_back(r.actual.mean_qd[k][x_dof]);
-    r.mean_speed_averaged.push_back(
-        (r.averaged.x[k + 1] - r.averaged.x[k]) / r.period);
+    r.mean_speed_averaged.push_back((r.averaged.x[k + 1] - r.averaged.x[k]) /
+                                    r.period);
   }
   return r;
 }

@@ -31,7 +31,7 @@ struct CartFinResult {
   double terminal_speed = 0;  // F(U) = 0 [m/s], NaN if none in +-100 m/s
   // m / |dF/du| at U: the time scale on which the speed settles [s].
   double relaxation_time = 0;
-  RunRecord actual;           // q = (x, ...) samples and period means
+  RunRecord actual;  // q = (x, ...) samples and period means
   CartTrajectory averaged;
   // Period means of the cart speed, actual and averaged, on the same
   // periods [k T, (k + 1) T] (from the displacements over each period).

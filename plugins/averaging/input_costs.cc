@@ -65,7 +65,8 @@ std::vector<double> SignChanges(const gait::Waveform& v, int samples) {
     if (values[i] == 0) roots.push_back(grid[i]);  // a zero on the grid
   }
   for (size_t i = 0; i + 1 < grid.size(); ++i) {
-    const double a = grid[i], b = grid[i + 1], fa = values[i], fb = values[i + 1];
+    const double a = grid[i], b = grid[i + 1], fa = values[i],
+                 fb = values[i + 1];
     if (!(b > a) || fa == 0 || fb == 0 || (fa < 0) == (fb < 0)) continue;
     // A bracket across a jump (at a breakpoint, already a root) converges to
     // the jump: a duplicate that the quadratures merge.
@@ -82,9 +83,9 @@ std::vector<double> SignChanges(const gait::Waveform& v, int samples) {
 double Impulse(const gait::Waveform& v) {
   const double T = v.Period();
   const double a = Amplitude(v);
-  const Integral i = IntegratePeriod(
-      [&v](double t) { return std::fabs(Accel(v, t)); }, T, SignChanges(v),
-      1e-13, a * T);
+  const Integral i =
+      IntegratePeriod([&v](double t) { return std::fabs(Accel(v, t)); }, T,
+                      SignChanges(v), 1e-13, a * T);
   return i.value;
 }
 

@@ -28,8 +28,8 @@ class MechanicalSystem {
   // F_i(q), a covector.
   virtual Eigen::VectorXd InputForce(int i, const Eigen::VectorXd& q) const = 0;
   // The acceleration of Y_0 (1.9): qdd with the vibrational inputs off.
-  virtual Eigen::VectorXd DriftAcceleration(const Eigen::VectorXd& q,
-                                            const Eigen::VectorXd& qd) const = 0;
+  virtual Eigen::VectorXd DriftAcceleration(
+      const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const = 0;
 };
 
 }  // namespace finwing::averaging

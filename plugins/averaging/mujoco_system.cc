@@ -20,7 +20,8 @@ MujocoSystem::MujocoSystem(Simulation& sim,
     }
   }
   if (sim.plugins().Has(kMassMatrix)) {
-    throw ConfigError(where + ": a plugin adds to the mass matrix (added "
+    throw ConfigError(where +
+                      ": a plugin adds to the mass matrix (added "
                       "mass); symmetric products take the Christoffel terms "
                       "from mj_rne, which knows only the rigid bodies");
   }

@@ -56,7 +56,8 @@ double CommonPeriod(const std::vector<const gait::Waveform*>& inputs) {
     if (std::fabs(w->Period() - T) > 1e-12 * T) {
       throw std::invalid_argument(
           "the input waveforms have different periods (" + std::to_string(T) +
-          " and " + std::to_string(w->Period()) + " s); the shape parameters "
+          " and " + std::to_string(w->Period()) +
+          " s); the shape parameters "
           "of Definition 1.7 need one common period T");
     }
   }

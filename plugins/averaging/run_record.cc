@@ -13,8 +13,12 @@ RunRecord RecordRun(Simulation& sim, double duration, double sample,
   const mjModel* m = sim.model();
   mjData* d = sim.data();
   const int nq = m->nq, nv = m->nv;
-  auto state_q = [&] { return Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(d->qpos, nq)); };
-  auto state_v = [&] { return Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(d->qvel, nv)); };
+  auto state_q = [&] {
+    return Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(d->qpos, nq));
+  };
+  auto state_v = [&] {
+    return Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(d->qvel, nv));
+  };
   RunRecord r;
   const double t0 = d->time, dt = sim.timestep();
   const long steps = std::lround(duration / dt);
@@ -24,7 +28,8 @@ RunRecord RecordRun(Simulation& sim, double duration, double sample,
         "the period must be a whole number of time steps (StepForPeriod)");
   }
   const long per_sample = std::max(1L, std::lround(sample / dt));
-  Eigen::VectorXd sum_q = Eigen::VectorXd::Zero(nq), sum_v = Eigen::VectorXd::Zero(nv);
+  Eigen::VectorXd sum_q = Eigen::VectorXd::Zero(nq),
+                  sum_v = Eigen::VectorXd::Zero(nv);
   Eigen::VectorXd q = state_q(), v = state_v();
   for (long k = 0; k <= steps; ++k) {
     if (k % per_sample == 0 || k == steps) {
@@ -53,7 +58,8 @@ RunRecord RecordRun(Simulation& sim, double duration, double sample,
 
 double StepForPeriod(double period, double max_step,
                      const std::vector<double>& breakpoints, bool* aligned) {
-  const long n0 = std::max(1L, std::lround(std::ceil(period / max_step - 1e-9)));
+  const long n0 =
+      std::max(1L, std::lround(std::ceil(period / max_step - 1e-9)));
   // The smallest whole count of steps from n0 on (up to 4 n0) that puts every
   // breakpoint on a step boundary: RK4 stages across a jump of a square-wave
   // input cost O(h) per switch, enough to make a lightly damped mode wander.

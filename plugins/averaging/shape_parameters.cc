@@ -87,8 +87,8 @@ ShapeParameters SineShapeParameters(const std::vector<double>& b,
   for (int i = 0; i < m; ++i) {
     s.kappa[i] = -(b[i] / omega) * std::sin(phi[i]);
     for (int j = 0; j < m; ++j) {
-      s.mu(i, j) = 0.25 * (b[i] / omega) * (b[j] / omega) *
-                   std::cos(phi[i] - phi[j]);
+      s.mu(i, j) =
+          0.25 * (b[i] / omega) * (b[j] / omega) * std::cos(phi[i] - phi[j]);
     }
   }
   FillLambda(s);

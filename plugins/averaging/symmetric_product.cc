@@ -44,8 +44,8 @@ Eigen::MatrixXd InputVectorFields(const MechanicalSystem& system,
 Eigen::VectorXd Christoffel(const MechanicalSystem& system,
                             const Eigen::VectorXd& q, const Eigen::VectorXd& v,
                             const Eigen::VectorXd& w) {
-  const Eigen::VectorXd cs =
-      0.25 * (system.QuadraticForce(q, v + w) - system.QuadraticForce(q, v - w));
+  const Eigen::VectorXd cs = 0.25 * (system.QuadraticForce(q, v + w) -
+                                     system.QuadraticForce(q, v - w));
   return system.MassMatrix(q).ldlt().solve(cs);
 }
 
@@ -172,10 +172,13 @@ Eigen::MatrixXd AveragedJacobian(const MechanicalSystem& system,
   const int n = system.dof();
   Eigen::MatrixXd jac(2 * n, 2 * n);
   for (int k = 0; k < 2 * n; ++k) {
-    Eigen::VectorXd dq = Eigen::VectorXd::Zero(n), dv = Eigen::VectorXd::Zero(n);
+    Eigen::VectorXd dq = Eigen::VectorXd::Zero(n),
+                    dv = Eigen::VectorXd::Zero(n);
     (k < n ? dq[k] : dv[k - n]) = h;
-    const Eigen::VectorXd ap = AveragedAcceleration(system, mu, q + dq, qd + dv, fd);
-    const Eigen::VectorXd am = AveragedAcceleration(system, mu, q - dq, qd - dv, fd);
+    const Eigen::VectorXd ap =
+        AveragedAcceleration(system, mu, q + dq, qd + dv, fd);
+    const Eigen::VectorXd am =
+        AveragedAcceleration(system, mu, q - dq, qd - dv, fd);
     // d(qd)/dx: the identity on the velocity block.
     jac.col(k).head(n).setZero();
     if (k >= n) jac(k - n, k) = 1;

@@ -10,11 +10,11 @@ VibrationRun RunVibration(Simulation& sim, VibrationPlugin& plugin,
                           const VibrationRunSettings& s) {
   const mjModel* m = sim.model();
   if (!(s.omega > 0) || !(s.duration > 0) || !(s.max_step > 0)) {
-    throw ConfigError(sim.source() + ": the vibration run needs omega, "
+    throw ConfigError(sim.source() +
+                      ": the vibration run needs omega, "
                       "duration and max_step > 0");
   }
-  if (s.q0.size() != m->nq ||
-      (s.qd0.size() != 0 && s.qd0.size() != m->nv)) {
+  if (s.q0.size() != m->nq || (s.qd0.size() != 0 && s.qd0.size() != m->nv)) {
     throw ConfigError(sim.source() + ": the initial state needs " +
                       std::to_string(m->nq) + " positions and " +
                       std::to_string(m->nv) + " velocities");
@@ -24,14 +24,16 @@ VibrationRun RunVibration(Simulation& sim, VibrationPlugin& plugin,
   plugin.SetInputs(keys, sim.source() + ": vibration run");
   VibrationRun out;
   out.period = plugin.period();
-  out.timestep = StepForPeriod(out.period, std::min(s.max_step, out.period / 100),
-                               plugin.Breakpoints(), &out.aligned);
+  out.timestep =
+      StepForPeriod(out.period, std::min(s.max_step, out.period / 100),
+                    plugin.Breakpoints(), &out.aligned);
   sim.set_timestep(out.timestep);
   sim.Reset();
   mjData* d = sim.data();
   for (int k = 0; k < m->nq; ++k) d->qpos[k] = s.q0[k];
   for (int k = 0; k < s.qd0.size(); ++k) d->qvel[k] = s.qd0[k];
-  const double sample = s.sample > 0 ? s.sample : std::min(0.01, out.period / 20);
+  const double sample =
+      s.sample > 0 ? s.sample : std::min(0.01, out.period / 20);
   out.record = RecordRun(sim, s.duration, sample, out.period);
   return out;
 }

@@ -17,15 +17,15 @@ struct VibrationRunSettings {
   double omega = 0;  // [1/s] of u = omega v(omega t)
   double duration = 20;
   double max_step = 2e-4;
-  double sample = 0;  // 0: min(0.01 s, period / 20)
+  double sample = 0;        // 0: min(0.01 s, period / 20)
   Eigen::VectorXd q0, qd0;  // initial state (size nv; empty: zero velocity)
 };
 
 struct VibrationRun {
   RunRecord record;
-  double period = 0;      // T / omega
+  double period = 0;  // T / omega
   double timestep = 0;
-  bool aligned = false;   // the switches fall on step boundaries
+  bool aligned = false;  // the switches fall on step boundaries
 };
 
 // Throws ConfigError for bad settings.

@@ -30,7 +30,10 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 class FamilyModel {
  public:
   FamilyModel(const Family& family, Cost cost, int m, double period)
-      : family_(family), cost_(cost), m_(m), period_(period),
+      : family_(family),
+        cost_(cost),
+        m_(m),
+        period_(period),
         omega_(2 * kPi / period) {
     if (fourier()) {
       l_ = family.terms;
@@ -184,7 +187,7 @@ class FamilyModel {
     for (int i = 0; i < m_; ++i) {
       double hi = -kInf, lo = kInf;
       for (int k = 0; k < grid_; ++k) {
-        hi = std::max(hi, c[2 * (i * grid_ + k)]);   // v - 0
+        hi = std::max(hi, c[2 * (i * grid_ + k)]);       // v - 0
         lo = std::min(lo, -c[2 * (i * grid_ + k) + 1]);  // -(0 - v)
       }
       x[Hi(i)] = hi;
@@ -201,8 +204,7 @@ class FamilyModel {
   // Starting points: for Fourier series the first harmonic alone, the series
   // of a square wave and of a train of alternating pulses (the optima of
   // Fig. 2.1-2.3 are near these), then random ones.
-  std::vector<std::vector<double>> Starts(std::mt19937& rng,
-                                          int random) const {
+  std::vector<std::vector<double>> Starts(std::mt19937& rng, int random) const {
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     std::normal_distribution<double> normal(0.0, 1.0);
     std::vector<std::vector<double>> out;
@@ -318,7 +320,8 @@ class FamilyModel {
       const auto edges = PanelEdges(period_, SignChanges(v, 64 * l_ + 256), 1);
       for (size_t p = 0; p + 1 < edges.size(); ++p) {
         const double a = edges[p], b = edges[p + 1];
-        const int sub = 1 + static_cast<int>(std::ceil(4 * l_ * (b - a) / period_));
+        const int sub =
+            1 + static_cast<int>(std::ceil(4 * l_ * (b - a) / period_));
         for (int s = 0; s < sub; ++s) {
           const GaussRule r =
               GaussOn(a + (b - a) * s / sub, a + (b - a) * (s + 1) / sub);
@@ -387,7 +390,10 @@ double Residual(const MuConditions& c, const Eigen::VectorXd& mu) {
   double scale = 1e-300, worst = 0;
   for (int k = 0; k < c.coef.rows(); ++k) {
     scale = std::max({scale, std::fabs(c.rhs[k]),
-                      c.coef.row(k).cwiseAbs().cwiseProduct(mu.cwiseAbs().transpose()).maxCoeff()});
+                      c.coef.row(k)
+                          .cwiseAbs()
+                          .cwiseProduct(mu.cwiseAbs().transpose())
+                          .maxCoeff()});
     worst = std::max(worst, std::fabs(c.coef.row(k).dot(mu) - c.rhs[k]));
   }
   return worst / scale;
@@ -467,8 +473,8 @@ ReducedConditions Reduce(const MuConditions& c, double rank_tol,
     const double n = std::hypot(a.row(k).norm(), d[k]);
     if (n > 0) a.row(k) /= n, d[k] /= n;
   }
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(a, Eigen::ComputeFullU |
-                                               Eigen::ComputeFullV);
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(
+      a, Eigen::ComputeFullU | Eigen::ComputeFullV);
   ReducedConditions r;
   r.singular_values = svd.singularValues();
   const double top = r.singular_values.size() ? r.singular_values[0] : 0;
@@ -477,15 +483,16 @@ ReducedConditions Reduce(const MuConditions& c, double rank_tol,
     ++r.rank;
   }
   if (r.rank == 0) {
-    throw std::invalid_argument("the mu conditions have no nonzero coefficient");
+    throw std::invalid_argument(
+        "the mu conditions have no nonzero coefficient");
   }
   const Eigen::MatrixXd u = svd.matrixU().leftCols(r.rank);
   const Eigen::VectorXd outside = d - u * (u.transpose() * d);
   if (outside.norm() > consistency_tol * std::max(d.norm(), 1e-300)) {
     throw std::invalid_argument(
         "the mu conditions are inconsistent: the right-hand side is off the "
-        "range of the coefficients by " + std::to_string(outside.norm()) +
-        " (relative)");
+        "range of the coefficients by " +
+        std::to_string(outside.norm()) + " (relative)");
   }
   r.coef = u.transpose() * a;
   r.rhs = u.transpose() * d;
@@ -519,8 +526,8 @@ OptimalWaveforms OptimizeWaveforms(const MuConditions& conditions,
     Eigen::VectorXd mu;
     model.Mu(x.data(), mu, nullptr);
     const Eigen::VectorXd cm = reduced.coef * mu;
-    const double s2 = cm.squaredNorm() > 0 ? cm.dot(reduced.rhs) / cm.squaredNorm()
-                                           : 0.0;
+    const double s2 =
+        cm.squaredNorm() > 0 ? cm.dot(reduced.rhs) / cm.squaredNorm() : 0.0;
     if (s2 > 0 && std::isfinite(s2)) model.ScaleAmplitudes(std::sqrt(s2), x);
     model.FitEpigraph(x);
     nlopt::opt opt(nlopt::LD_SLSQP, model.dim());
@@ -545,7 +552,8 @@ OptimalWaveforms OptimizeWaveforms(const MuConditions& conditions,
     } catch (const std::runtime_error&) {
       continue;  // a failed start
     }
-    if (!std::all_of(x.begin(), x.end(), [](double v) { return std::isfinite(v); })) {
+    if (!std::all_of(x.begin(), x.end(),
+                     [](double v) { return std::isfinite(v); })) {
       continue;
     }
     model.Mu(x.data(), mu, nullptr);
@@ -555,10 +563,11 @@ OptimalWaveforms OptimizeWaveforms(const MuConditions& conditions,
     if (f < best_f) best_f = f, best = x;
   }
   if (best.empty()) {
-    throw std::runtime_error(
-        "no " + family.Name() + " waveforms satisfy the mu conditions (" +
-        std::to_string(starts.size()) + " starts); by Theorem 1.10 they need "
-        "mu_ii >= 0 and mu_ij^2 <= mu_ii mu_jj");
+    throw std::runtime_error("no " + family.Name() +
+                             " waveforms satisfy the mu conditions (" +
+                             std::to_string(starts.size()) +
+                             " starts); by Theorem 1.10 they need "
+                             "mu_ii >= 0 and mu_ij^2 <= mu_ii mu_jj");
   }
   OptimalWaveforms out;
   out.family = family;

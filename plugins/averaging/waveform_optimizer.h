@@ -20,7 +20,7 @@ namespace finwing::averaging {
 struct Family {
   enum class Kind { kSquare, kSine, kFourier };
   Kind kind = Kind::kSine;
-  int terms = 0;  // l, Fourier only
+  int terms = 0;             // l, Fourier only
   std::string Name() const;  // "square", "sine", "fourier3"
 };
 // "square", "sine" or "fourier<l>" with l in [1, 50].

@@ -89,7 +89,8 @@ std::map<std::string, std::string> InputWaveforms::ToKeys() const {
 
 std::string InputWaveforms::ToString() const {
   std::string out;
-  for (const auto& [k, v] : ToKeys()) out += (out.empty() ? "" : " ") + k + "=" + v;
+  for (const auto& [k, v] : ToKeys())
+    out += (out.empty() ? "" : " ") + k + "=" + v;
   return out;
 }
 
@@ -115,8 +116,9 @@ InputWaveforms ParseInputWaveforms(Config& config, size_t m) {
     for (const char* key : {kInputB, kInputPhi, kInputPhiDeg}) {
       if (config.Has(key)) {
         throw ConfigError(config.KeyMessage(
-            key, "applies to shape=sine and shape=square; shape=fourier "
-                 "takes fourier_a<i>, fourier_b<i>"));
+            key,
+            "applies to shape=sine and shape=square; shape=fourier "
+            "takes fourier_a<i>, fourier_b<i>"));
       }
     }
     const size_t given = FourierInputsGiven(config);
@@ -129,10 +131,10 @@ InputWaveforms ParseInputWaveforms(Config& config, size_t m) {
     }
     size_t l = 0;
     for (size_t i = 0; i < given; ++i) {
-      w.fourier_a.push_back(config.NumberList(FourierKey(kInputFourierA, i),
-                                              {}, 0, Range::Any(), "1/s^2"));
-      w.fourier_b.push_back(config.NumberList(FourierKey(kInputFourierB, i),
-                                              {}, 0, Range::Any(), "1/s^2"));
+      w.fourier_a.push_back(config.NumberList(FourierKey(kInputFourierA, i), {},
+                                              0, Range::Any(), "1/s^2"));
+      w.fourier_b.push_back(config.NumberList(FourierKey(kInputFourierB, i), {},
+                                              0, Range::Any(), "1/s^2"));
       l = std::max({l, w.fourier_a[i].size(), w.fourier_b[i].size()});
     }
     for (size_t i = 0; i < given; ++i) {
@@ -146,9 +148,9 @@ InputWaveforms ParseInputWaveforms(Config& config, size_t m) {
   w.b = config.NumberList(kInputB, {}, m, b_range, "input units");
   if (w.b.empty()) {
     throw ConfigError(config.KeyMessage(
-        kInputB, "required: one level B_i per input" +
-                     (m > 0 ? " (" + std::to_string(m) + " values)"
-                            : std::string())));
+        kInputB,
+        "required: one level B_i per input" +
+            (m > 0 ? " (" + std::to_string(m) + " values)" : std::string())));
   }
   const size_t n = w.b.size();
   if (config.Has(kInputPhi) && config.Has(kInputPhiDeg)) {
@@ -158,8 +160,9 @@ InputWaveforms ParseInputWaveforms(Config& config, size_t m) {
   if (config.Has(kInputPhiDeg)) {
     if (!sine) {
       throw ConfigError(config.KeyMessage(
-          kInputPhiDeg, "applies to shape=sine; the phase of (2.3) is a time "
-                        "shift: use 'phi' in [0, v_period)"));
+          kInputPhiDeg,
+          "applies to shape=sine; the phase of (2.3) is a time "
+          "shift: use 'phi' in [0, v_period)"));
     }
     w.phi = config.NumberList(kInputPhiDeg, {}, n, Range::Any(), "deg");
     for (double& p : w.phi) p *= std::numbers::pi / 180.0;

@@ -155,8 +155,7 @@ std::unique_ptr<Waveform> MakeSineInput(double b, double omega, double phi) {
   return std::make_unique<SineWaveform>(0.0, b / (omega * omega), omega, phi);
 }
 
-std::unique_ptr<Waveform> MakeSquareInput(double b, double period,
-                                          double phi) {
+std::unique_ptr<Waveform> MakeSquareInput(double b, double period, double phi) {
   // SquareWaveform switches to +B at t + psi / Omega + T / 4 = 0 (mod T) and
   // has B = 32 A / T^2; (2.3) switches to +B at t + phi = 0.
   const double omega = kTwoPi / period;
@@ -183,8 +182,10 @@ double HalfRange(const Waveform& w, PathComponent component) {
   }
   // The refinement cannot lose a sampled extremum (a bracket across a jump
   // of a square wave may miss it).
-  v_max = std::max(v_max, Refine(get, (i_max - 1) * dt, (i_max + 1) * dt, +1.0));
-  v_min = std::min(v_min, Refine(get, (i_min - 1) * dt, (i_min + 1) * dt, -1.0));
+  v_max =
+      std::max(v_max, Refine(get, (i_max - 1) * dt, (i_max + 1) * dt, +1.0));
+  v_min =
+      std::min(v_min, Refine(get, (i_min - 1) * dt, (i_min + 1) * dt, -1.0));
   return 0.5 * (v_max - v_min);
 }
 

@@ -100,8 +100,7 @@ class ShiftedWaveform : public Waveform {
 std::unique_ptr<Waveform> MakeSineInput(double b, double omega, double phi);
 // (2.3): v = S_B(t + phi): +B while t + phi (mod T) is in [0, T/2), -B in
 // [T/2, T). B may be negative (a shift by T/2); phi is a time [s].
-std::unique_ptr<Waveform> MakeSquareInput(double b, double period,
-                                          double phi);
+std::unique_ptr<Waveform> MakeSquareInput(double b, double period, double phi);
 
 // Which part of a path sample.
 enum class PathComponent { kValue, kRate, kAccel };

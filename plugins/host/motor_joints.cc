@@ -34,14 +34,16 @@ std::vector<MotorJoint> ResolveMotorJoints(const mjModel* m, Config& config,
       }
     }
     if (actuator < 0) {
-      throw ConfigError(config.KeyMessage(
-          key, "joint '" + name + "' has no motor actuator; add <motor "
-                   "joint=\"" + name + "\"/> to <actuator>"));
+      throw ConfigError(
+          config.KeyMessage(key, "joint '" + name +
+                                     "' has no motor actuator; add <motor "
+                                     "joint=\"" +
+                                     name + "\"/> to <actuator>"));
     }
     if (m->actuator_ctrllimited[actuator]) {
       throw ConfigError(config.KeyMessage(
-          key, "the motor on joint '" + name + "' is ctrllimited; the " +
-                   user + " needs unlimited torque"));
+          key, "the motor on joint '" + name + "' is ctrllimited; the " + user +
+                   " needs unlimited torque"));
     }
     MotorJoint mj;
     mj.name = name;

@@ -78,9 +78,9 @@ std::vector<double> VibrationPlugin::VibrationalForces(double t) const {
 }
 
 void VibrationPlugin::Compute(const mjModel* /*m*/, mjData* d, Capability) {
-  const std::vector<double> v =
-      vibration_on_ ? VibrationalForces(d->time)
-                    : std::vector<double>(joints_.size(), 0.0);
+  const std::vector<double> v = vibration_on_
+                                    ? VibrationalForces(d->time)
+                                    : std::vector<double>(joints_.size(), 0.0);
   for (size_t k = 0; k < joints_.size(); ++k) {
     const MotorJoint& j = joints_[k];
     forces_[k] = bias_[k] - kp_[k] * (d->qpos[j.qpos] - target_[k]) -

@@ -38,7 +38,8 @@ class VibrationPlugin : public Plugin {
   static constexpr const char* kOmega = "omega";
   // The input-waveform keys (shape, v_period, b, phi, ...) follow.
 
-  void Init(const mjModel* m, Config& config, const PluginSet& plugins) override;
+  void Init(const mjModel* m, Config& config,
+            const PluginSet& plugins) override;
   unsigned Capabilities() const override { return kControl; }
   // Before the gait servo, which counts other actuators as given forces.
   int Stage() const override { return -1; }
