@@ -5,6 +5,7 @@
 // 2.7, Fig. 2.5); and a MuJoCo run with them against the averaged dynamics
 // (Fig. 2.6).
 #include <cmath>
+#include <cstdarg>
 #include <cstdio>
 #include <iostream>
 #include <limits>
@@ -137,19 +138,30 @@ averaging::MuConditions Transformed(const averaging::MuConditions& c,
   return t;
 }
 
+// Human-readable progress: stdout with --out, stderr without (stdout then
+// carries only the JSON).
+FILE* info_stream = stdout;
+
+void Info(const char* format, ...) __attribute__((format(printf, 1, 2)));
+void Info(const char* format, ...) {
+  va_list args;
+  va_start(args, format);
+  std::vfprintf(info_stream, format, args);
+  va_end(args);
+}
+
 void PrintEquations(const averaging::MuConditions& c,
                     const std::vector<std::string>& names, const char* title) {
-  std::cout << title << "\n";
+  Info("%s\n", title);
   for (int k = 0; k < c.coef.rows(); ++k) {
-    std::printf("  %-12s", names[k].c_str());
+    Info("  %-12s", names[k].c_str());
     for (int i = 0; i < c.inputs; ++i) {
       for (int j = i; j < c.inputs; ++j) {
-        std::printf(" %+.6f %s",
-                    c.coef(k, averaging::PairIndex(i, j, c.inputs)),
-                    PairName(i, j).c_str());
+        Info(" %+.6f %s", c.coef(k, averaging::PairIndex(i, j, c.inputs)),
+             PairName(i, j).c_str());
       }
     }
-    std::printf(" = %+.6f\n", c.rhs[k]);
+    Info(" = %+.6f\n", c.rhs[k]);
   }
 }
 
@@ -183,6 +195,7 @@ void AveragingCommand(const AveragingOptions& o) {
   if (!(o.period > 0) || !std::isfinite(o.period)) {
     throw ConfigError("--period: expected T > 0");
   }
+  info_stream = o.out.empty() ? stderr : stdout;
   auto sim = Simulation::Load(o.model);
   const averaging::MujocoSystem system(*sim, o.inputs);
   const int m = system.inputs(), n = system.dof();
@@ -256,12 +269,11 @@ void AveragingCommand(const AveragingOptions& o) {
   }
   j["independent_rows"] = reduced.rank;
   j["singular_values"] = VectorJson(reduced.singular_values);
-  std::cout << "independent rows: " << reduced.rank << " of " << n
-            << " (singular values";
+  Info("independent rows: %d of %d (singular values", reduced.rank, n);
   for (int k = 0; k < reduced.singular_values.size(); ++k) {
-    std::cout << " " << reduced.singular_values[k];
+    Info(" %g", reduced.singular_values[k]);
   }
-  std::cout << ")\n";
+  Info(")\n");
   if (m == 2 && reduced.rank == 2) {
     const OneParameterFamily f = FamilyOfSolutions(reduced);
     nlohmann::json feasible = nlohmann::json::array();
@@ -274,13 +286,13 @@ void AveragingCommand(const AveragingOptions& o) {
                       {"feasible_note",
                        "intervals of s (null: unbounded) where mu11, mu22 >= 0 "
                        "and mu12^2 <= mu11 mu22 (Theorem 1.10)"}};
-    std::printf(
+    Info(
         "one-parameter family: mu = (%.6f, %.6f, %.6f) + s (%.6f, "
         "%.6f, %.6f), feasible for s in",
         f.particular[0], f.particular[1], f.particular[2], f.direction[0],
         f.direction[1], f.direction[2]);
-    for (const auto& [lo, hi] : f.feasible) std::printf(" [%g, %g]", lo, hi);
-    std::printf("%s\n", f.feasible.empty() ? " (none)" : "");
+    for (const auto& [lo, hi] : f.feasible) Info(" [%g, %g]", lo, hi);
+    Info("%s\n", f.feasible.empty() ? " (none)" : "");
   }
 
   // Optimal waveforms and the stability of the averaged equilibrium.
@@ -313,7 +325,7 @@ void AveragingCommand(const AveragingOptions& o) {
       r["averaged_jacobian_eigenvalues"] = eig;
       r["hyperbolically_stable"] = max_re < 0;
       optimal.push_back(r);
-      std::printf(
+      Info(
           "  %-18s amplitude %.6f energy %.6f impulse %.6f  max Re "
           "lambda %.4f  %s\n",
           c.label.c_str(), c.result.amplitude, c.result.energy,
@@ -436,7 +448,7 @@ void AveragingCommand(const AveragingOptions& o) {
                       {"orbit_max_distance_last_period", orbit},
                       {"csv", csv},
                       {"averaged_csv", avg_csv}});
-      std::printf(
+      Info(
           "simulated %s (%s) at omega = %g 1/s: mean over the last %d "
           "periods is %.3g from the desired configuration; the orbit "
           "stays within %.3g\n",
