@@ -195,6 +195,18 @@ void AveragingCommand(const AveragingOptions& o) {
   if (!(o.period > 0) || !std::isfinite(o.period)) {
     throw ConfigError("--period: expected T > 0");
   }
+  if (o.omega < 0 || !std::isfinite(o.omega)) {
+    throw ConfigError("--omega: expected omega > 0 1/s (or 0: the model's)");
+  }
+  if (!(o.duration > 0) || !std::isfinite(o.duration)) {
+    throw ConfigError("--duration: expected > 0 s");
+  }
+  if (!(o.max_step > 0) || !(o.averaged_step > 0)) {
+    throw ConfigError("--max-step, --averaged-step: expected > 0 s");
+  }
+  if (o.last_periods < 1) {
+    throw ConfigError("--last-periods: expected a whole number >= 1");
+  }
   info_stream = o.out.empty() ? stderr : stdout;
   auto sim = Simulation::Load(o.model);
   const averaging::MujocoSystem system(*sim, o.inputs);
@@ -371,7 +383,6 @@ void AveragingCommand(const AveragingOptions& o) {
                         "; use --no-simulate for the conditions alone");
     }
     const double omega = o.omega > 0 ? o.omega : vibration[0]->omega();
-    if (!(o.duration > 0)) throw ConfigError("--duration: expected > 0 s");
     const Eigen::VectorXd q0 =
         o.initial.empty() ? system.DefaultConfiguration()
                           : system.ParseConfiguration(o.initial, "--initial");
