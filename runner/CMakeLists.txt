@@ -31,6 +31,10 @@ add_library(finwing_runner STATIC
   progress.cc
   provenance.cc
   run_output.cc
+  averaging_json.cc
+  cmd_waveform.cc
+  cmd_averaging.cc
+  cmd_cart_fin.cc
 )
 target_include_directories(finwing_runner PUBLIC
   ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
@@ -38,7 +42,7 @@ target_compile_definitions(finwing_runner PRIVATE
   FINWING_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(finwing_runner
   PUBLIC finwing finwing_models finwing_render finwing_assets finwing_analytic
-    CLI11::CLI11 nlohmann_json::nlohmann_json
+    finwing_averaging CLI11::CLI11 nlohmann_json::nlohmann_json
   PRIVATE finwing_flags OpenSSL::Crypto)
 
 add_subdirectory(sweep)
@@ -47,3 +51,8 @@ add_executable(finwing_cli main.cc)
 set_target_properties(finwing_cli PROPERTIES OUTPUT_NAME finwing)
 target_link_libraries(finwing_cli PRIVATE finwing_runner finwing_sweep
   finwing_flags)
+
+# The plotting scripts the subcommands call (runner/plot.cc looks in
+# share/finwing/plots next to the installed models).
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/scripts/plots/
+  DESTINATION share/finwing/plots FILES_MATCHING PATTERN "*.py")

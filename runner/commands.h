@@ -17,5 +17,8 @@ void AddOptimizeCommand(CLI::App& app);
 void AddPlotCommand(CLI::App& app);
 void AddRenderCommand(CLI::App& app);
 void AddAssetsCommand(CLI::App& app);
+void AddWaveformCommand(CLI::App& app);
+void AddAveragingCommand(CLI::App& app);
+void AddCartFinCommand(CLI::App& app);
 
 }  // namespace finwing::cli

@@ -31,6 +31,9 @@ int main(int argc, char** argv) {
   finwing::cli::AddPlotCommand(app);
   finwing::cli::AddRenderCommand(app);
   finwing::cli::AddAssetsCommand(app);
+  finwing::cli::AddWaveformCommand(app);
+  finwing::cli::AddAveragingCommand(app);
+  finwing::cli::AddCartFinCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

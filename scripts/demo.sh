@@ -44,3 +44,14 @@ echo "== Off-screen rendering (docs/rendering.md) =="
 
 echo "== The plugin model against the independent analytic model (Sec. 3.2) =="
 "$FINWING" compare models/tuna.xml --timing --out "$OUT/compare"
+
+echo "== Input waveforms of least cost for mu = 1 (Fig. 2.1-2.3) =="
+"$FINWING" waveform optimize --mu 1 --out "$OUT/waveform"
+
+echo "== Two-link mechanism on a cart: (2.19), Fig. 2.5, Fig. 2.6 =="
+"$FINWING" averaging models/two_link_cart.xml --inputs cart,link1 \
+  --at cart=0,link1=-20deg,link2=40deg --absolute-angles --quiet \
+  --out "$OUT/two_link_cart"
+
+echo "== The fin on a cart against its averaged dynamics (Fig. 3.12) =="
+"$FINWING" cart-fin --quiet --out "$OUT/cart_fin"
