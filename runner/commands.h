@@ -10,5 +10,9 @@ void AddBenchCommand(CLI::App& app);
 void AddModelCommand(CLI::App& app);
 void AddRunCommand(CLI::App& app);
 void AddPhaseSweepCommand(CLI::App& app);
+void AddSweepCommand(CLI::App& app);
+void AddMergeCommand(CLI::App& app);
+void AddOptimizeCommand(CLI::App& app);
+void AddPlotCommand(CLI::App& app);
 
 }  // namespace finwing::cli

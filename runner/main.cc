@@ -24,6 +24,10 @@ int main(int argc, char** argv) {
   finwing::cli::AddPhaseSweepCommand(app);
   finwing::cli::AddValidateCommand(app);
   finwing::cli::AddBenchCommand(app);
+  finwing::cli::AddSweepCommand(app);
+  finwing::cli::AddMergeCommand(app);
+  finwing::cli::AddOptimizeCommand(app);
+  finwing::cli::AddPlotCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

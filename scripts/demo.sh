@@ -24,3 +24,8 @@ echo "== The heaving and pitching foil of Table 3.2 (Fig. 3.10) =="
 
 echo "== Plugin cost against bare MuJoCo (same tree, same run) =="
 "$FINWING" bench --repeats 3 --steps 5000
+# Gait sweep, optimization and figures of Ch. 4 on the quick experiment.
+"$FINWING" sweep experiments/quick.toml --out "$OUT/quick" --quiet
+"$FINWING" optimize "$OUT/quick" --out "$OUT/quick_optimal" \
+  --gamma 0,1,5,10,20,50,75,100 --speeds 1,2,5,10,15 --adaptive
+"$FINWING" plot "$OUT/quick_optimal"
