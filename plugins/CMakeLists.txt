@@ -15,8 +15,10 @@ add_library(finwing SHARED
   downwash/downwash_plugin.cc
   added_mass/added_mass_plugin.cc
   damper/damper_plugin.cc
+  balance/balance_plugin.cc
   gait/waveform.cc
   gait/gait.cc
+  gait/crank_rocker.cc
   gait/gait_servo_plugin.cc
   register_builtin.cc
 )

@@ -1,5 +1,6 @@
 // One line per built-in plugin class.
 #include "plugins/added_mass/added_mass_plugin.h"
+#include "plugins/balance/balance_plugin.h"
 #include "plugins/damper/damper_plugin.h"
 #include "plugins/downwash/downwash_plugin.h"
 #include "plugins/foil/foil_plugin.h"
@@ -14,6 +15,7 @@ void RegisterBuiltinPlugins(Registry& registry) {
   registry.Add<AddedMassPlugin>("added_mass");
   registry.Add<DamperPlugin>("damper");
   registry.Add<GaitServoPlugin>("gait_servo");
+  registry.Add<BalancePlugin>("balance");
 }
 
 }  // namespace finwing

@@ -20,7 +20,8 @@ void DownwashPlugin::Init(const mjModel* /*m*/, Config& config,
   const std::string form = config.Choice(kForm, "kutta", {"kutta", "eq331"});
   form_ = form == "eq331" ? laws::DownwashForm::kEquation331
                           : laws::DownwashForm::kKuttaBiotSavart;
-  config.Finish({kFoils, kCGamma, kVortexSpan, kForm});
+  if (config.Has(kReceivers)) receiver_names_ = config.RequiredList(kReceivers);
+  config.Finish({kFoils, kCGamma, kVortexSpan, kForm, kReceivers});
 }
 
 void DownwashPlugin::Link(PluginSet& plugins) {
@@ -42,6 +43,16 @@ void DownwashPlugin::Link(PluginSet& plugins) {
     for (auto* f : foils_) vortex_span_.push_back(f->section().span);
   }
   gamma_.assign(foils_.size(), Eigen::Vector3d::Zero());
+  receives_.assign(foils_.size(), receiver_names_.empty());
+  for (const auto& name : receiver_names_) {
+    size_t k = 0;
+    while (k < names_.size() && names_[k] != name) ++k;
+    if (k == names_.size()) {
+      throw ConfigError(where_ + ": key '" + kReceivers + "': '" + name +
+                        "' is not one of the foils in '" + kFoils + "'");
+    }
+    receives_[k] = true;
+  }
 }
 
 void DownwashPlugin::Compute(const mjModel* m, mjData* d, Capability) {
@@ -51,7 +62,7 @@ void DownwashPlugin::Compute(const mjModel* m, mjData* d, Capability) {
     foil->UpdateKinematics(m, d, evaluation);
     Eigen::Vector3d w_qc = Eigen::Vector3d::Zero();
     Eigen::Vector3d w_mid = Eigen::Vector3d::Zero();
-    for (size_t j = 0; j < i; ++j) {
+    for (size_t j = 0; receives_[i] && j < i; ++j) {
       const Eigen::Vector3d& p_j = foils_[j]->state().p_qc;
       w_qc += laws::InducedVelocity(foil->state().p_qc - p_j, gamma_[j],
                                     c_gamma_[j], vortex_span_[j], form_);
@@ -70,7 +81,8 @@ void DownwashPlugin::Describe(std::ostream& os) const {
      << "\n";
   for (size_t i = 0; i < names_.size(); ++i) {
     os << "  foil " << i << " = " << names_[i] << ": c_gamma = " << c_gamma_[i]
-       << ", vortex_span = " << vortex_span_[i] << " m\n";
+       << ", vortex_span = " << vortex_span_[i] << " m"
+       << (receives_[i] ? "" : ", sheds only") << "\n";
   }
 }
 

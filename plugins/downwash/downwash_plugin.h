@@ -28,6 +28,11 @@ class DownwashPlugin : public Plugin {
   // Strength: kutta ((3.19)+(3.20), 1/(4 pi), default) | eq331 ((3.31), twice
   // as strong). See docs/physics.md.
   static constexpr const char* kForm = "form";
+  // Foils that feel the downwash (a subset of `foils`); default all. The
+  // others still shed theirs. Strip-theory blade elements of one wing stand
+  // side by side, not one behind the other, so they shed onto a tail but not
+  // onto each other.
+  static constexpr const char* kReceivers = "receivers";
 
   void Init(const mjModel* m, Config& config,
             const PluginSet& plugins) override;
@@ -46,7 +51,9 @@ class DownwashPlugin : public Plugin {
   std::vector<double> vortex_span_;
   bool span_given_ = false;
   laws::DownwashForm form_ = laws::DownwashForm::kKuttaBiotSavart;
+  std::vector<std::string> receiver_names_;
   std::vector<FoilPlugin*> foils_;
+  std::vector<bool> receives_;
   std::vector<Eigen::Vector3d> gamma_;
   std::string where_;
   const PluginSet* plugins_ = nullptr;

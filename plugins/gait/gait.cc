@@ -46,8 +46,9 @@ std::vector<double> PerCoordinate(Config& config, const GaitLayout& layout,
 }  // namespace
 
 std::vector<std::string> GaitKeys() {
-  return {kShape,   kOmegaHz, kOmegaRad, kAmpDeg,     kAmp,       kPhaseDeg,
-          kWaveDeg, kMeanDeg, kMean,     kFourierCos, kFourierSin};
+  return {kShape,      kOmegaHz, kOmegaRad, kAmpDeg,  kAmp,
+          kPhaseDeg,   kWaveDeg, kMeanDeg,  kMean,    kFourierCos,
+          kFourierSin, kCrankM,  kCouplerM, kRockerM, kGroundM};
 }
 
 double Gait::period() const { return kTwoPi / omega; }
@@ -57,10 +58,35 @@ Gait ParseGait(Config& config, const GaitLayout& layout) {
   const size_t n = layout.angular.size();
   Gait g;
   const std::string shape =
-      config.Choice(kShape, "sine", {"sine", "square", "fourier"});
+      config.Choice(kShape, "sine", {"sine", "square", "fourier", "rocker"});
   g.shape = shape == "square"    ? Gait::Shape::kSquare
             : shape == "fourier" ? Gait::Shape::kFourier
+            : shape == "rocker"  ? Gait::Shape::kRocker
                                  : Gait::Shape::kSine;
+  if (g.shape == Gait::Shape::kRocker) {
+    if (config.Has(kAmpDeg) || config.Has(kAmp)) {
+      throw ConfigError(config.KeyMessage(
+          config.Has(kAmpDeg) ? kAmpDeg : kAmp,
+          "shape=rocker takes its stroke from the linkage lengths (crank_m, "
+          "coupler_m, rocker_m, ground_m); leave the amplitude out"));
+    }
+    const Range length = Range::Positive();
+    g.rocker.crank = config.RequiredNumber(kCrankM, length, "m");
+    g.rocker.coupler = config.RequiredNumber(kCouplerM, length, "m");
+    g.rocker.rocker = config.RequiredNumber(kRockerM, length, "m");
+    g.rocker.ground = config.RequiredNumber(kGroundM, length, "m");
+    const std::string problem = CrankRockerProblem(g.rocker);
+    if (!problem.empty()) {
+      throw ConfigError(config.KeyMessage(kCrankM, problem));
+    }
+  } else {
+    for (const char* key : {kCrankM, kCouplerM, kRockerM, kGroundM}) {
+      if (config.Has(key)) {
+        throw ConfigError(
+            config.KeyMessage(key, "applies only with shape=rocker"));
+      }
+    }
+  }
   if (config.Has(kOmegaHz) && config.Has(kOmegaRad)) {
     throw ConfigError(config.KeyMessage(
         kOmegaRad, "give either 'omega_hz' or 'omega_rad_s', not both"));
@@ -72,8 +98,13 @@ Gait ParseGait(Config& config, const GaitLayout& layout) {
   } else {
     g.omega = kTwoPi * config.RequiredNumber(kOmegaHz, rate, "Hz");
   }
-  g.amplitude = PerCoordinate(config, layout, kAmpDeg, kAmp, 0.0,
-                              Range::Closed(0, 180), Range::NonNegative());
+  if (g.shape == Gait::Shape::kRocker) {
+    const RockerStroke stroke = FindStroke(g.rocker);
+    g.amplitude.assign(n, 0.5 * (stroke.max - stroke.min));
+  } else {
+    g.amplitude = PerCoordinate(config, layout, kAmpDeg, kAmp, 0.0,
+                                Range::Closed(0, 180), Range::NonNegative());
+  }
   g.mean = PerCoordinate(config, layout, kMeanDeg, kMean, 0.0,
                          Range::Closed(-180, 180), Range::Any());
   g.phase.assign(n, 0.0);
@@ -152,6 +183,10 @@ std::vector<std::unique_ptr<Waveform>> Gait::Waveforms() const {
         out.push_back(std::make_unique<SquareWaveform>(mean[k], amplitude[k],
                                                        omega, phase[k]));
         break;
+      case Shape::kRocker:
+        out.push_back(std::make_unique<CrankRockerWaveform>(rocker, mean[k],
+                                                            omega, phase[k]));
+        break;
       case Shape::kFourier: {
         // Unit-amplitude shape, then scaled; the phase delays time by
         // phase / omega.
@@ -189,11 +224,18 @@ std::string Gait::ToString(const GaitLayout& layout) const {
   os << kShape << "="
      << (shape == Shape::kSquare    ? "square"
          : shape == Shape::kFourier ? "fourier"
+         : shape == Shape::kRocker  ? "rocker"
                                     : "sine")
      << " " << kOmegaHz << "=" << omega_hz() << " ";
   const bool deg = AllAngular(layout);
-  os << (deg ? kAmpDeg : kAmp) << "=";
-  list(amplitude, deg ? 1 / kDeg : 1.0);
+  if (shape == Shape::kRocker) {
+    os << kCrankM << "=" << rocker.crank << " " << kCouplerM << "="
+       << rocker.coupler << " " << kRockerM << "=" << rocker.rocker << " "
+       << kGroundM << "=" << rocker.ground;
+  } else {
+    os << (deg ? kAmpDeg : kAmp) << "=";
+    list(amplitude, deg ? 1 / kDeg : 1.0);
+  }
   os << " " << kPhaseDeg << "=";
   list(phase, 1 / kDeg);
   os << " " << (deg ? kMeanDeg : kMean) << "=";

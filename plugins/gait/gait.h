@@ -7,14 +7,15 @@
 #include <string>
 #include <vector>
 
+#include "plugins/gait/crank_rocker.h"
 #include "plugins/gait/waveform.h"
 #include "plugins/host/config.h"
 
 namespace finwing::gait {
 
 // Gait keys. Angles in degrees and rates in hertz at this edge only.
-inline constexpr const char* kShape = "shape";       // sine | square | fourier
-inline constexpr const char* kOmegaHz = "omega_hz";  // Omega / 2 pi [Hz]
+inline constexpr const char* kShape = "shape";  // sine|square|fourier|rocker
+inline constexpr const char* kOmegaHz = "omega_hz";      // Omega / 2 pi [Hz]
 inline constexpr const char* kOmegaRad = "omega_rad_s";  // Omega [rad/s]
 // Stroke amplitude phi_0 / Omega per coordinate (half peak-to-peak), [0, 180]
 // deg; or `amp` in SI units of each joint (rad or m).
@@ -33,6 +34,13 @@ inline constexpr const char* kMean = "mean";
 // rescaled so the stroke amplitude is amp.
 inline constexpr const char* kFourierCos = "fourier_cos";
 inline constexpr const char* kFourierSin = "fourier_sin";
+// Crank-rocker shape (shape=rocker, plugins/gait/crank_rocker.h): the linkage
+// lengths [m], all required; the stroke follows from them (no amp), mean_deg
+// is the mid-stroke angle and phase_deg the crank's phase.
+inline constexpr const char* kCrankM = "crank_m";
+inline constexpr const char* kCouplerM = "coupler_m";
+inline constexpr const char* kRockerM = "rocker_m";
+inline constexpr const char* kGroundM = "ground_m";
 
 std::vector<std::string> GaitKeys();
 
@@ -45,7 +53,7 @@ struct GaitLayout {
 };
 
 struct Gait {
-  enum class Shape { kSine, kSquare, kFourier };
+  enum class Shape { kSine, kSquare, kFourier, kRocker };
   Shape shape = Shape::kSine;
   double omega = 0;                 // [rad/s]
   std::vector<double> amplitude;    // SI per coordinate
@@ -53,6 +61,7 @@ struct Gait {
   std::vector<double> mean;         // SI per coordinate
   std::vector<double> fourier_cos;  // harmonic shape, before scaling
   std::vector<double> fourier_sin;
+  CrankRockerLengths rocker;  // shape=rocker
 
   double period() const;
   double omega_hz() const;
