@@ -3,6 +3,8 @@ find_package(tomlplusplus REQUIRED)
 add_library(finwing_models STATIC
   generator/morphology.cc
   generator/fish_generator.cc
+  generator/planform.cc
+  generator/ornithopter_generator.cc
 )
 target_include_directories(finwing_models PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(finwing_models

@@ -15,6 +15,7 @@ add_library(finwing_runner STATIC
   cmd_validate.cc
   cmd_bench.cc
   cmd_model.cc
+  cmd_model_ornithopter.cc
   cmd_run.cc
   cmd_phase_sweep.cc
   plot.cc
@@ -35,8 +36,9 @@ target_link_libraries(finwing_runner
   PRIVATE finwing_flags OpenSSL::Crypto)
 
 add_subdirectory(sweep)
+add_subdirectory(tunnel)
 
 add_executable(finwing_cli main.cc)
 set_target_properties(finwing_cli PROPERTIES OUTPUT_NAME finwing)
 target_link_libraries(finwing_cli PRIVATE finwing_runner finwing_sweep
-  finwing_flags)
+  finwing_tunnel finwing_flags)

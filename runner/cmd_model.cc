@@ -96,6 +96,7 @@ void AddModelCommand(CLI::App& app) {
   fish->add_option("--integrator", o->integrator, "RK4 (default) | Euler");
   fish->add_option("--out", o->out, "Output file (default stdout)");
   fish->callback([o] { RunFish(*o); });
+  AddOrnithopterModelCommand(*model);
 }
 
 }  // namespace finwing::cli

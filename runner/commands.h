@@ -14,5 +14,9 @@ void AddSweepCommand(CLI::App& app);
 void AddMergeCommand(CLI::App& app);
 void AddOptimizeCommand(CLI::App& app);
 void AddPlotCommand(CLI::App& app);
+// `finwing model ornithopter`, under the `model` command.
+void AddOrnithopterModelCommand(CLI::App& model);
+void AddTunnelCommand(CLI::App& app);
+void AddTrimCommand(CLI::App& app);
 
 }  // namespace finwing::cli

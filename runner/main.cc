@@ -28,6 +28,8 @@ int main(int argc, char** argv) {
   finwing::cli::AddMergeCommand(app);
   finwing::cli::AddOptimizeCommand(app);
   finwing::cli::AddPlotCommand(app);
+  finwing::cli::AddTunnelCommand(app);
+  finwing::cli::AddTrimCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

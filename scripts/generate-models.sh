@@ -13,3 +13,4 @@ OUT=${2:-models}
 "$FINWING" model fish --preset anguilliform --name anguilliform \
   --gait omega_hz=4 amp_deg=12 phase_deg=30 wave_deg=60 \
   --out "$OUT/anguilliform.xml"
+"$FINWING" model ornithopter --out "$OUT/ornithopter.xml"

@@ -64,3 +64,21 @@ endforeach()
 add_dependencies(sweep_cli_test finwing_cli)
 set_tests_properties(sweep_cli_test PROPERTIES TIMEOUT 1200)
 set_tests_properties(sweep_steady_test PROPERTIES TIMEOUT 3000 LABELS long)
+
+# The ornithopter in the wind tunnel (issue 8).
+finwing_test(crank_rocker_test)
+foreach(name ornithopter_test tunnel_test)
+  finwing_test(${name})
+  target_link_libraries(${name} PRIVATE finwing_tunnel)
+endforeach()
+add_executable(tunnel_cli_test tunnel_cli_test.cc)
+target_link_libraries(tunnel_cli_test PRIVATE finwing_flags GTest::gtest
+  GTest::gtest_main)
+target_include_directories(tunnel_cli_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(tunnel_cli_test PRIVATE
+  FINWING_BIN="$<TARGET_FILE:finwing_cli>"
+  FINWING_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+set_target_properties(tunnel_cli_test PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+add_dependencies(tunnel_cli_test finwing_cli)
+add_test(NAME tunnel_cli_test COMMAND tunnel_cli_test)

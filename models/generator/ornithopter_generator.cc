@@ -1,0 +1,348 @@
+#include "models/generator/ornithopter_generator.h"
+
+#include <charconv>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "plugins/host/config.h"
+
+namespace finwing::ornithopter {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+std::string Num(double v) {
+  char buf[64];
+  auto r = std::to_chars(buf, buf + sizeof(buf), v);
+  return std::string(buf, r.ptr);
+}
+
+void Require(bool ok, const std::string& option, const std::string& what) {
+  if (!ok) throw ConfigError(option + ": " + what);
+}
+
+void Positive(double v, const std::string& option, const std::string& unit) {
+  Require(v > 0 && std::isfinite(v), option,
+          "expected a positive number" + (unit.empty() ? "" : " in " + unit) +
+              ", got " + Num(v));
+}
+
+// A thin plate of mass m, chord c (x) and width w (y) about its centre.
+std::string PlateInertia(double m, double c, double w) {
+  const double t = 1e-4;  // membrane thickness, keeps the inertia positive
+  return Num(m * (w * w + t * t) / 12) + " " + Num(m * (c * c + t * t) / 12) +
+         " " + Num(m * (c * c + w * w) / 12);
+}
+
+std::string FoilData(const OrnithopterDesign& d, const std::string& site,
+                     double chord, double span) {
+  std::ostringstream os;
+  os << "site=" << site << " chord=" << Num(chord) << " span=" << Num(span)
+     << " law=" << d.law;
+  if (d.law != "dickinson") os << " cl=" << Num(d.cl) << " cd=" << Num(d.cd);
+  if (d.law == "flat_plate") os << " cd0=" << Num(d.cd0);
+  if (d.cd_linear > 0) os << " cd_linear=" << Num(d.cd_linear);
+  return os.str();
+}
+
+std::string GaitData(const OrnithopterDesign& d) {
+  std::ostringstream os;
+  const double mean = 0.5 * (d.flap_up_deg - d.flap_down_deg);
+  os << "joints=" << FlapJoint('l') << "," << FlapJoint('r')
+     << " mapping=joint shape=" << d.drive << " omega_hz=" << Num(d.freq_hz);
+  if (d.drive == "rocker") {
+    os << " crank_m=" << Num(d.rocker.crank)
+       << " coupler_m=" << Num(d.rocker.coupler)
+       << " rocker_m=" << Num(d.rocker.rocker)
+       << " ground_m=" << Num(d.rocker.ground);
+  } else {
+    os << " amp_deg=" << Num(0.5 * (d.flap_up_deg + d.flap_down_deg));
+  }
+  os << " mean_deg=" << Num(mean) << " phase_deg=0";
+  return os.str();
+}
+
+}  // namespace
+
+double TwistStiffness(double gj, double half_span, const BladeElement& e) {
+  const double y = e.mid();
+  return gj * e.width() / (half_span * y - 0.5 * y * y);
+}
+
+namespace {
+
+// One wing: the flapping body on the spar and its blade elements.
+void Wing(std::ostream& os, const OrnithopterDesign& d, char side,
+          const std::vector<BladeElement>& elements, double wing_area) {
+  const double sy = side == 'l' ? 1.0 : -1.0;  // span direction along y
+  const double half = 0.5 * d.span;
+  const double spar = d.wing_mass * d.spar_fraction;
+  const double membrane = d.wing_mass - spar;
+  std::string in = "        ";
+  os << in << "<body name=\"wing_" << side << "\">\n";
+  in += "  ";
+  // The flapping hinge along the fuselage x axis; positive = wing up.
+  os << in << "<joint name=\"" << FlapJoint(side) << "\" type=\"hinge\" axis=\""
+     << Num(sy) << " 0 0\"/>\n";
+  const double r = 0.001;  // spar radius
+  os << in << "<inertial pos=\"0 " << Num(sy * half / 2) << " 0\" mass=\""
+     << Num(spar) << "\" diaginertia=\"" << Num(spar * half * half / 12) << " "
+     << Num(spar * r * r / 2) << " " << Num(spar * half * half / 12)
+     << "\"/>\n";
+  os << in << "<geom type=\"capsule\" fromto=\"0 0 0 0 " << Num(sy * half)
+     << " 0\" size=\"" << Num(r) << "\" rgba=\"0.2 0.2 0.2 1\"/>\n";
+  for (size_t i = 0; i < elements.size(); ++i) {
+    const BladeElement& e = elements[i];
+    const std::string name = ElementName(side, static_cast<int>(i) + 1);
+    os << in << "<body name=\"" << name << "\" pos=\"0 " << Num(sy * e.mid())
+       << " 0\">\n";
+    in += "  ";
+    if (!d.rigid) {
+      // The strip twists about the spar on its own spring and damper;
+      // axis -y makes positive twist nose up on both wings.
+      const double k = TwistStiffness(d.twist_gj, half, e);
+      os << in << "<joint name=\"twist_" << side << i + 1
+         << "\" type=\"hinge\" axis=\"0 -1 0\" stiffness=\"" << Num(k)
+         << "\" damping=\"" << Num(d.twist_beta * k) << "\"/>\n";
+    }
+    const double m = membrane * e.area() / wing_area;
+    os << in << "<inertial pos=\"" << Num(-e.chord / 2) << " 0 0\" mass=\""
+       << Num(m) << "\" diaginertia=\"" << PlateInertia(m, e.chord, e.width())
+       << "\"/>\n";
+    os << in << "<geom type=\"box\" pos=\"" << Num(-e.chord / 2)
+       << " 0 0\" size=\"" << Num(e.chord / 2) << " " << Num(e.width() / 2)
+       << " 0.0003\" rgba=\"0.85 0.55 0.2 0.8\"/>\n";
+    // Foil frame: x = chord axis b1 (trailing -> leading edge), z = span
+    // axis (root -> tip), y = the normal (plugins/foil/foil_plugin.h).
+    os << in << "<site name=\"" << name << "_qc\" pos=\"" << Num(-e.chord / 4)
+       << " 0 0\" zaxis=\"0 " << Num(sy) << " 0\"/>\n";
+    in.resize(in.size() - 2);
+    os << in << "</body>\n";
+  }
+  in.resize(in.size() - 2);
+  os << in << "</body>\n";
+}
+
+}  // namespace
+
+std::string ElementName(char side, int i) {
+  return std::string("w") + side + std::to_string(i);
+}
+
+std::string FlapJoint(char side) { return std::string("flap_") + side; }
+
+Planform OrnithopterDesign::planform() const {
+  return ScaledToMac(span, chord_stations, chord_shape, mac);
+}
+
+std::array<double, 4> FuselageQuat(double alpha) {
+  // R_z(pi) R_y(-alpha): quaternion (0, 0, 0, 1) * (cos a/2, 0, -sin a/2, 0).
+  return {0.0, std::sin(alpha / 2), 0.0, std::cos(alpha / 2)};
+}
+
+void Validate(const OrnithopterDesign& d) {
+  Positive(d.span, "--span", "m");
+  Positive(d.mac, "--mac", "m");
+  Positive(d.mass, "--mass", "kg");
+  Require(d.flap_up_deg >= 0 && d.flap_up_deg <= 90, "--flap-up-deg",
+          "expected [0, 90] deg, got " + Num(d.flap_up_deg));
+  Require(d.flap_down_deg >= 0 && d.flap_down_deg <= 90, "--flap-down-deg",
+          "expected [0, 90] deg, got " + Num(d.flap_down_deg));
+  const std::string problem =
+      PlanformProblem(Planform{d.span, d.chord_stations, d.chord_shape},
+                      "--chord-stations/--chord-shape");
+  Require(problem.empty(), "--chord-shape", problem);
+  Require(
+      d.elements >= 1 && d.elements <= 100, "--elements",
+      "expected a whole number in [1, 100], got " + std::to_string(d.elements));
+  Require(d.law == "dickinson" || d.law == "allen" || d.law == "flat_plate",
+          "--law",
+          "expected dickinson, allen or flat_plate, got '" + d.law + "'");
+  for (auto [v, option] :
+       {std::pair{d.cl, "--cl"}, {d.cd, "--cd"}, {d.cd0, "--cd0"}}) {
+    Require(v >= 0 && v <= 100, option,
+            "expected a coefficient in [0, 100], got " + Num(v));
+  }
+  Require(d.cd_linear >= 0 && std::isfinite(d.cd_linear), "--cd-linear",
+          "expected [0, inf) m/s, got " + Num(d.cd_linear));
+  Positive(d.wing_mass, "--wing-mass", "kg");
+  Require(d.spar_fraction > 0 && d.spar_fraction < 1, "--spar-fraction",
+          "expected (0, 1), got " + Num(d.spar_fraction));
+  Positive(d.tail_mass, "--tail-mass", "kg");
+  Require(d.mass > 2 * d.wing_mass + (d.tail ? d.tail_mass : 0), "--mass",
+          "the wings and the tail weigh more than the ornithopter (" +
+              Num(d.mass) + " kg)");
+  if (!d.rigid) {
+    Positive(d.twist_gj, "--twist-gj", "N m^2/rad");
+    Require(d.twist_beta >= 0 && std::isfinite(d.twist_beta), "--twist-beta",
+            "expected [0, inf) s, got " + Num(d.twist_beta));
+  }
+  if (d.tail) {
+    Positive(d.tail_span, "--tail-span", "m");
+    Positive(d.tail_chord, "--tail-chord", "m");
+    const double root_te = -d.planform().chords.front();
+    Require(d.tail_le_x < root_te, "--tail-le-x",
+            "the tail's leading edge must lie behind the wing root's trailing "
+            "edge (x < " +
+                Num(root_te) + " m), got " + Num(d.tail_le_x));
+    Require(d.tail_elements >= 1 && d.tail_elements <= 20, "--tail-elements",
+            "expected a whole number in [1, 20], got " +
+                std::to_string(d.tail_elements));
+  }
+  Require(d.drive == "sine" || d.drive == "rocker", "--drive",
+          "expected sine or rocker, got '" + d.drive + "'");
+  if (d.drive == "rocker") {
+    const std::string why = gait::CrankRockerProblem(d.rocker);
+    Require(why.empty(), "--crank/--coupler/--rocker-arm/--ground", why);
+  }
+  Require(d.freq_hz > 0 && d.freq_hz <= 1000, "--freq-hz",
+          "expected (0, 1000] Hz, got " + Num(d.freq_hz));
+  Require(d.alpha_range_deg[0] < d.alpha_range_deg[1] &&
+              d.alpha_range_deg[0] >= -90 && d.alpha_range_deg[1] <= 90,
+          "--alpha-range-deg", "expected min,max with -90 <= min < max <= 90");
+  Require(d.alpha_deg >= d.alpha_range_deg[0] &&
+              d.alpha_deg <= d.alpha_range_deg[1],
+          "--alpha-deg",
+          "expected an angle within the sting's range [" +
+              Num(d.alpha_range_deg[0]) + ", " + Num(d.alpha_range_deg[1]) +
+              "] deg, got " + Num(d.alpha_deg));
+  Positive(d.re, "--re", "");
+  Positive(d.density, "--density", "kg/m^3");
+  Positive(d.viscosity, "--viscosity", "m^2/s");
+  Positive(d.timestep, "--timestep", "s");
+}
+
+std::string OrnithopterMjcf(const OrnithopterDesign& d) {
+  Validate(d);
+  const Planform p = d.planform();
+  const std::vector<BladeElement> elements = BladeElements(p, d.elements);
+  const double wing_area = p.Area() / 2;
+  const double fuselage_mass =
+      d.mass - 2 * d.wing_mass - (d.tail ? d.tail_mass : 0);
+  std::ostringstream os;
+  os << "<!-- " << (d.comment.empty() ? "finwing ornithopter" : d.comment)
+     << "\n     Generated by `finwing model ornithopter`; change the options, "
+        "not this file.\n"
+     << "     Ornithopter of Ch. 5 in a wind tunnel (docs/ornithopter.md). "
+        "Span "
+     << Num(d.span) << " m, MAC " << Num(p.MeanAerodynamicChord())
+     << " m,\n     planform area " << Num(p.Area()) << " m^2 (AR "
+     << Num(p.AspectRatio()) << "), chords";
+  for (size_t k = 0; k < p.chords.size(); ++k) {
+    os << " " << Num(p.chords[k]) << " m at eta " << Num(p.stations[k])
+       << (k + 1 < p.chords.size() ? "," : "");
+  }
+  os << ";\n     " << d.elements << " blade elements per wing ("
+     << (d.rigid ? "rigid" : "passive twist") << "), law " << d.law << ", tail "
+     << (d.tail ? "on" : "off") << ", drive " << d.drive
+     << ". World = tunnel: x downstream, z up. -->\n";
+  os << "<mujoco model=\"" << d.name << "\">\n"
+     << "  <compiler angle=\"radian\" autolimits=\"true\"/>\n"
+     << "  <!-- Gravity off: the balance is tared with the model in place "
+        "(Sec. 5.1.2). -->\n"
+     << "  <option timestep=\"" << Num(d.timestep)
+     << "\" integrator=\"RK4\" gravity=\"0 0 0\" density=\"0\" "
+        "viscosity=\"0\"/>\n"
+     << "  <visual>\n    <global offwidth=\"1920\" offheight=\"1080\"/>\n"
+     << "  </visual>\n";
+  os << "  <custom>\n"
+     << "    <text name=\"finwing:medium\" data=\"density=" << Num(d.density)
+     << " velocity=" << Num(d.speed()) << ",0,0 viscosity=" << Num(d.viscosity)
+     << "\"/>\n";
+  std::string foils;
+  for (char side : {'l', 'r'}) {
+    for (size_t i = 0; i < elements.size(); ++i) {
+      const std::string name = ElementName(side, static_cast<int>(i) + 1);
+      os << "    <text name=\"finwing:foil:" << name << "\" data=\""
+         << FoilData(d, name + "_qc", elements[i].chord, elements[i].width())
+         << "\"/>\n";
+      foils += (foils.empty() ? "" : ",") + name;
+    }
+  }
+  std::string tail_foils;
+  if (d.tail) {
+    const double w = d.tail_span / d.tail_elements;
+    for (int k = 0; k < d.tail_elements; ++k) {
+      const std::string name = "tail" + std::to_string(k + 1);
+      os << "    <text name=\"finwing:foil:" << name << "\" data=\""
+         << FoilData(d, name + "_qc", d.tail_chord, w) << "\"/>\n";
+      tail_foils += (tail_foils.empty() ? "" : ",") + name;
+    }
+    os << "    <text name=\"finwing:downwash:wake\" data=\"foils=" << foils
+       << "," << tail_foils << " receivers=" << tail_foils << "\"/>\n";
+  }
+  os << "    <text name=\"finwing:gait_servo:" << kServo << "\" data=\""
+     << GaitData(d) << "\"/>\n";
+  os << "    <text name=\"finwing:balance:" << kBalance
+     << "\" data=\"site=" << kBalanceSite << " model_body=" << kFuselageBody
+     << " area=" << Num(p.Area()) << " chord=" << Num(d.mac)
+     << " alpha_range_deg=" << Num(d.alpha_range_deg[0]) << ","
+     << Num(d.alpha_range_deg[1]) << "\"/>\n";
+  os << "  </custom>\n";
+  os << "  <default>\n"
+     << "    <geom contype=\"0\" conaffinity=\"0\" group=\"1\"/>\n"
+     << "    <site size=\"0.002\" group=\"3\"/>\n"
+     << "  </default>\n";
+  const auto q = FuselageQuat(d.alpha_deg * kDeg);
+  const double fl = 0.26;  // fuselage length [m]
+  os << "  <worldbody>\n"
+     << "    <light pos=\"0 0 2\" dir=\"0 0 -1\" directional=\"true\"/>\n"
+     << "    <!-- The sting, welded to the strut (the world) through the "
+        "balance. -->\n"
+     << "    <body name=\"" << kStingBody << "\">\n"
+     << "      <site name=\"" << kBalanceSite << "\"/>\n"
+     << "      <geom type=\"cylinder\" fromto=\"0 0 0 0 0 -0.2\" "
+        "size=\"0.003\" rgba=\"0.6 0.6 0.6 1\"/>\n"
+     << "      <body name=\"" << kFuselageBody << "\" quat=\"" << Num(q[0])
+     << " " << Num(q[1]) << " " << Num(q[2]) << " " << Num(q[3]) << "\">\n"
+     << "        <inertial pos=\"-0.03 0 -0.01\" mass=\"" << Num(fuselage_mass)
+     << "\" diaginertia=\"" << Num(fuselage_mass * 2.5e-5 / 2) << " "
+     << Num(fuselage_mass * fl * fl / 12) << " "
+     << Num(fuselage_mass * fl * fl / 12) << "\"/>\n"
+     << "        <geom type=\"capsule\" fromto=\"0.06 0 -0.01 "
+     << Num(0.06 - fl)
+     << " 0 -0.01\" size=\"0.004\" rgba=\"0.35 0.45 0.6 "
+        "1\"/>\n";
+  Wing(os, d, 'l', elements, wing_area);
+  Wing(os, d, 'r', elements, wing_area);
+  if (d.tail) {
+    const double w = d.tail_span / d.tail_elements;
+    os << "        <body name=\"tail\" pos=\"" << Num(d.tail_le_x)
+       << " 0 0\">\n"
+       << "          <inertial pos=\"" << Num(-d.tail_chord / 2)
+       << " 0 0\" mass=\"" << Num(d.tail_mass) << "\" diaginertia=\""
+       << PlateInertia(d.tail_mass, d.tail_chord, d.tail_span) << "\"/>\n"
+       << "          <geom type=\"box\" pos=\"" << Num(-d.tail_chord / 2)
+       << " 0 0\" size=\"" << Num(d.tail_chord / 2) << " "
+       << Num(d.tail_span / 2) << " 0.0005\" rgba=\"0.85 0.55 0.2 0.8\"/>\n";
+    for (int k = 0; k < d.tail_elements; ++k) {
+      const double y = -d.tail_span / 2 + (k + 0.5) * w;
+      os << "          <site name=\"tail" << k + 1 << "_qc\" pos=\""
+         << Num(-d.tail_chord / 4) << " " << Num(y)
+         << " 0\" zaxis=\"0 1 "
+            "0\"/>\n";
+    }
+    os << "        </body>\n";
+  }
+  os << "      </body>\n    </body>\n  </worldbody>\n";
+  os << "  <actuator>\n";
+  for (char side : {'l', 'r'}) {
+    os << "    <motor name=\"" << FlapJoint(side) << "\" joint=\""
+       << FlapJoint(side) << "\"/>\n";
+  }
+  os << "  </actuator>\n  <sensor>\n"
+     << "    <force name=\"balance_force\" site=\"" << kBalanceSite << "\"/>\n"
+     << "    <torque name=\"balance_torque\" site=\"" << kBalanceSite
+     << "\"/>\n";
+  for (char side : {'l', 'r'}) {
+    os << "    <jointpos name=\"" << FlapJoint(side) << "_angle\" joint=\""
+       << FlapJoint(side) << "\"/>\n"
+       << "    <actuatorfrc name=\"" << FlapJoint(side)
+       << "_torque\" actuator=\"" << FlapJoint(side) << "\"/>\n";
+  }
+  os << "  </sensor>\n</mujoco>\n";
+  return os.str();
+}
+
+}  // namespace finwing::ornithopter

@@ -1,0 +1,63 @@
+// `finwing tunnel`: the wind-tunnel campaign of Sec. 5.2 on the resumable
+// parallel grid runner (runner/sweep/grid_runner.h). The grid is angle of
+// attack x Reynolds number x flapping frequency; each point is one
+// RunTunnelPoint. Outputs in the run folder:
+//   journal.tsv, grid.csv  the engine's files (resume after a kill)
+//   tunnel.csv             one row per point: alpha_deg, re, u, freq_hz, k,
+//                          CL, CD, their spread over periods, and the rest
+//   fits.json              the linear model (5.1) per alpha and Re with
+//                          3-sigma intervals (Fig. 5.8), and the test setup
+//   tunnel.json            provenance, timings, the definitions used
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "runner/sweep/grid.h"
+#include "runner/sweep/grid_runner.h"
+#include "runner/tunnel/tunnel_model.h"
+#include "runner/tunnel/tunnel_run.h"
+
+namespace finwing::tunnel {
+
+struct TunnelOptions {
+  std::string model;
+  std::string alpha_deg = "0:50:11";
+  std::string re = "6600,13000,21000";  // Table 5.2
+  std::string freq_hz = "0,7,12,15";    // Table 5.2 and no flapping
+  std::string out;
+  int threads = 0;  // 0: all cores
+  TunnelSettings settings;
+  bool progress = true;
+};
+
+// Result columns of a point, in order.
+const std::vector<std::string>& TunnelColumns();
+
+// The grid (axes alpha_deg, re, freq_hz) from the option texts, checked
+// against the model: Re > 0, alpha inside the sting's range, 0 <= f <= 1000
+// Hz. Throws ConfigError naming the option.
+sweep::Grid TunnelGrid(const TunnelOptions& o, const TunnelModel& model);
+
+class TunnelEvaluator : public sweep::PointEvaluator {
+ public:
+  TunnelEvaluator(const TunnelModel& model, const TunnelSettings& settings)
+      : model_(model), settings_(settings) {}
+  sweep::PointResult Evaluate(size_t index,
+                              const std::vector<double>& point) override;
+
+ private:
+  const TunnelModel& model_;
+  TunnelSettings settings_;
+};
+
+struct TunnelReport {
+  sweep::GridRunReport run;
+  size_t ok = 0;  // points with status ok
+};
+
+// Runs (or resumes) the campaign and writes every output but the plots.
+// Throws ConfigError for bad input before anything is written.
+TunnelReport RunTunnel(const TunnelOptions& o);
+
+}  // namespace finwing::tunnel
