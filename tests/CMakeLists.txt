@@ -41,6 +41,11 @@ set_target_properties(host_callback_test PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 gtest_discover_tests(host_callback_test DISCOVERY_TIMEOUT 60)
 
+add_test(NAME InstallAndFindPackage
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR}
+          ${PROJECT_SOURCE_DIR})
+add_test(NAME BundledModelsLoadInStockMujoco
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stock_mujoco_test.sh ${PROJECT_SOURCE_DIR})
 # Gait sweeps and optimization (issue 6).
 foreach(name sweep_axis_test sweep_engine_test sweep_optimize_test)
   finwing_test(${name})
