@@ -29,3 +29,8 @@ echo "== Plugin cost against bare MuJoCo (same tree, same run) =="
 "$FINWING" optimize "$OUT/quick" --out "$OUT/quick_optimal" \
   --gamma 0,1,5,10,20,50,75,100 --speeds 1,2,5,10,15 --adaptive
 "$FINWING" plot "$OUT/quick_optimal"
+
+echo "== The ornithopter in the wind tunnel (Ch. 5, docs/ornithopter.md) =="
+"$FINWING" tunnel models/ornithopter.xml --alpha-deg 0:50:11 \
+  --re 6600,13000,21000 --freq-hz 0,7,12,15 --out "$OUT/tunnel" --quiet
+"$FINWING" trim "$OUT/tunnel" --speed 3
