@@ -67,7 +67,10 @@ void WriteTunnelCsv(const std::string& path, const sweep::Grid& grid,
     const auto p = grid.Point(index);
     const auto& v = row.result.values;
     text += Num(p[0]) + "," + Num(p[1]) + "," + Num(v[0]) + "," + Num(p[2]);
-    for (size_t i = 1; i < v.size(); ++i) text += "," + Num(v[i]);
+    for (size_t i = 1; i < v.size(); ++i) {
+      text += ',';
+      text += Num(v[i]);
+    }
     std::string reason = row.result.reason;
     for (char& ch : reason) {
       if (ch == ',' || ch == '\n' || ch == '"') ch = ';';
@@ -172,7 +175,10 @@ TunnelReport RunTunnel(const TunnelOptions& o) {
     plan += "\n" + a.name + ":";
     for (double v : a.values) plan += " " + Num(v);
   }
-  for (const auto& c : TunnelColumns()) plan += "\n" + c;
+  for (const auto& c : TunnelColumns()) {
+    plan += '\n';
+    plan += c;
+  }
   const std::string fingerprint = cli::Sha256Hex(plan);
   sweep::GridRunOptions run;
   run.out_dir = o.out;
