@@ -63,7 +63,7 @@ std::string GivenOptions(const CLI::App& cmd) {
     }
     text += " " + opt->get_name();
     const auto results = opt->results();
-    if (opt->get_type_size() == 0) continue;  // a flag
+    if (opt->get_expected_max() == 0) continue;  // a flag
     std::string joined;
     for (const auto& r : results) joined += (joined.empty() ? "" : ",") + r;
     text += " " + joined;
