@@ -1,5 +1,6 @@
 // One line per built-in plugin class.
 #include "plugins/added_mass/added_mass_plugin.h"
+#include "plugins/balance/balance_plugin.h"
 #include "plugins/damper/damper_plugin.h"
 #include "plugins/downwash/downwash_plugin.h"
 #include "plugins/foil/foil_plugin.h"
@@ -16,6 +17,7 @@ void RegisterBuiltinPlugins(Registry& registry) {
   registry.Add<DamperPlugin>("damper");
   registry.Add<GaitServoPlugin>("gait_servo");
   registry.Add<VibrationPlugin>("vibration");
+  registry.Add<BalancePlugin>("balance");
 }
 
 }  // namespace finwing

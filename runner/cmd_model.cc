@@ -136,6 +136,7 @@ void AddModelCommand(CLI::App& app) {
                  "Primitive geoms instead of generated meshes/NAME_*.obj");
   fish->add_option("--out", o->out, "Output file (default stdout)");
   fish->callback([o] { RunFish(*o); });
+  AddOrnithopterModelCommand(*model);
 }
 
 }  // namespace finwing::cli

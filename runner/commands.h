@@ -20,5 +20,9 @@ void AddAssetsCommand(CLI::App& app);
 void AddWaveformCommand(CLI::App& app);
 void AddAveragingCommand(CLI::App& app);
 void AddCartFinCommand(CLI::App& app);
+// `finwing model ornithopter`, under the `model` command.
+void AddOrnithopterModelCommand(CLI::App& model);
+void AddTunnelCommand(CLI::App& app);
+void AddTrimCommand(CLI::App& app);
 
 }  // namespace finwing::cli

@@ -34,6 +34,8 @@ int main(int argc, char** argv) {
   finwing::cli::AddWaveformCommand(app);
   finwing::cli::AddAveragingCommand(app);
   finwing::cli::AddCartFinCommand(app);
+  finwing::cli::AddTunnelCommand(app);
+  finwing::cli::AddTrimCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -55,3 +55,8 @@ echo "== Two-link mechanism on a cart: (2.19), Fig. 2.5, Fig. 2.6 =="
 
 echo "== The fin on a cart against its averaged dynamics (Fig. 3.12) =="
 "$FINWING" cart-fin --quiet --out "$OUT/cart_fin"
+
+echo "== The ornithopter in the wind tunnel (Ch. 5, docs/ornithopter.md) =="
+"$FINWING" tunnel models/ornithopter.xml --alpha-deg 0:50:11 \
+  --re 6600,13000,21000 --freq-hz 0,7,12,15 --out "$OUT/tunnel" --quiet
+"$FINWING" trim "$OUT/tunnel" --speed 3
