@@ -10,6 +10,10 @@
     <global offwidth="1920" offheight="1080"/>
     <quality offsamples="8"/>
   </visual>
+  <asset>
+    <mesh name="body_mesh" file="meshes/anguilliform_body.obj"/>
+    <mesh name="fin_mesh" file="meshes/anguilliform_fin.obj"/>
+  </asset>
   <custom>
     <text name="finwing:medium" data="density=1000 velocity=0,0,0 viscosity=1e-06"/>
     <text name="finwing:morphology" data="links=4 l0=1 beta_b=0.2 beta=0.2,0.2,0.2,0.2 beta_f=0.5,0.5,0.5,0.5 mass_body=1.5 mass_peduncle=0.9,0.8,0.7,0.6 mass_fin=0.9,0.8,0.7,0.6 cl=1,1,1,1,2 cd=2,2,2,2,2 cd_linear=2,2,2,2,2 c_gamma=1,1,1,1,1 span=1,1,1,1,1 vortex_span=inf,inf,inf,inf,inf bd_body=0 bd_peduncle=0,0,0,0 bd_fin=0,0,0,0 density=1000 velocity=0,0,0 viscosity=1e-06 added_mass=true downwash=true downwash_form=kutta added_mass_form=ellipse"/>
@@ -34,7 +38,7 @@
       <joint name="y" type="slide" axis="0 1 0"/>
       <joint name="theta" type="hinge" axis="0 0 1"/>
       <inertial pos="-0.1 0 0" mass="1.5" diaginertia="0.0025000000000000005 0.0025000000000000005 0.005000000000000001"/>
-      <geom type="ellipsoid" pos="-0.1 0 0" size="0.1 0.016 0.024" rgba="0.35 0.45 0.6 1"/>
+      <geom type="mesh" mesh="body_mesh" rgba="0.35 0.45 0.6 1"/>
       <site name="nose" pos="0 0 0"/>
       <site name="body_qc" pos="-0.05 0 0"/>
       <body name="ped1" pos="-0.2 0 0">
@@ -71,7 +75,7 @@
                     <body name="fin4" pos="-0.1 0 0">
                       <joint name="fin4"/>
                       <inertial pos="-0.05 0 0" mass="0.6" diaginertia="0.00025 0.00025 5e-04"/>
-                      <geom type="box" pos="-0.05 0 0" size="0.05 0.004 0.06" rgba="0.85 0.55 0.2 1"/>
+                      <geom type="mesh" mesh="fin_mesh" rgba="0.85 0.55 0.2 1"/>
                       <site name="fin4_qc" pos="-0.025 0 0"/>
                       <site name="tail" pos="-0.1 0 0"/>
                     </body>

@@ -10,6 +10,10 @@
     <global offwidth="1920" offheight="1080"/>
     <quality offsamples="8"/>
   </visual>
+  <asset>
+    <mesh name="body_mesh" file="meshes/tuna_body.obj"/>
+    <mesh name="fin_mesh" file="meshes/tuna_fin.obj"/>
+  </asset>
   <custom>
     <text name="finwing:medium" data="density=1000 velocity=0,0,0 viscosity=1e-06"/>
     <text name="finwing:morphology" data="links=1 l0=1 beta_b=0.8 beta=0.2 beta_f=0.5 mass_body=5 mass_peduncle=0.75 mass_fin=1 cl=1,6 cd=2,2 cd_linear=2,2 c_gamma=1,1 span=1,1 vortex_span=inf,inf bd_body=0 bd_peduncle=0 bd_fin=0 density=1000 velocity=0,0,0 viscosity=1e-06 added_mass=true downwash=true downwash_form=kutta added_mass_form=ellipse"/>
@@ -31,7 +35,7 @@
       <joint name="y" type="slide" axis="0 1 0"/>
       <joint name="theta" type="hinge" axis="0 0 1"/>
       <inertial pos="-0.4 0 0" mass="5" diaginertia="0.13333333333333333 0.13333333333333333 0.26666666666666666"/>
-      <geom type="ellipsoid" pos="-0.4 0 0" size="0.4 0.064 0.096" rgba="0.35 0.45 0.6 1"/>
+      <geom type="mesh" mesh="body_mesh" rgba="0.35 0.45 0.6 1"/>
       <site name="nose" pos="0 0 0"/>
       <site name="body_qc" pos="-0.2 0 0"/>
       <body name="ped1" pos="-0.8 0 0">
@@ -41,7 +45,7 @@
         <body name="fin1" pos="-0.1 0 0">
           <joint name="fin1"/>
           <inertial pos="-0.05 0 0" mass="1" diaginertia="0.00041666666666666675 0.00041666666666666675 0.0008333333333333335"/>
-          <geom type="box" pos="-0.05 0 0" size="0.05 0.004 0.06" rgba="0.85 0.55 0.2 1"/>
+          <geom type="mesh" mesh="fin_mesh" rgba="0.85 0.55 0.2 1"/>
           <site name="fin1_qc" pos="-0.025 0 0"/>
           <site name="tail" pos="-0.1 0 0"/>
         </body>

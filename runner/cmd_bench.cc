@@ -3,6 +3,7 @@
 // run, interleaved, medians of several blocks.
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <functional>
 #include <iomanip>
 #include <iostream>
@@ -71,7 +72,8 @@ Result RunCase(const BenchCase& c, int steps, int repeats) {
   const std::string path = BundledModel(c.model);
   std::string xml = ReadFile(path);
   if (c.strip_servo) xml = WithoutServo(xml);
-  auto sim = Simulation::FromXml(xml, path);
+  auto sim = Simulation::FromXml(
+      xml, path, std::filesystem::path(path).parent_path().string());
   mjModel* bare_m = mj_copyModel(nullptr, sim->model());
   mjData* bare_d = mj_makeData(bare_m);
   const double dt = bare_m->opt.timestep;

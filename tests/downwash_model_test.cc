@@ -17,6 +17,12 @@ std::string Tuna() {
   return cli::ReadFile(std::string(FINWING_MODELS_DIR) + "/tuna.xml");
 }
 
+// The tuna's text (edited), its meshes read from the models directory.
+std::unique_ptr<Simulation> LoadTuna(const std::string& xml,
+                                     const std::string& label) {
+  return Simulation::FromXml(xml, label, FINWING_MODELS_DIR);
+}
+
 std::string Replace(std::string s, const std::string& from,
                     const std::string& to) {
   const auto at = s.find(from);
@@ -35,7 +41,7 @@ void SetState(Simulation& sim) {
 
 TEST(DownwashModel, FinFeelsTheBodysVortexAsComputedByHand) {
   // Same model with form=eq331 to check (3.31) literally.
-  auto sim = Simulation::FromXml(
+  auto sim = LoadTuna(
       Replace(Tuna(), "form=kutta\"/>", "form=eq331\"/>"), "tuna331.xml");
   SetState(*sim);
   const auto* body = sim->plugins().Find<FoilPlugin>("body");
@@ -58,8 +64,8 @@ TEST(DownwashModel, FinFeelsTheBodysVortexAsComputedByHand) {
 }
 
 TEST(DownwashModel, DefaultFormIsHalfOfEquation331) {
-  auto kutta = Simulation::FromXml(Tuna(), "tuna.xml");
-  auto eq331 = Simulation::FromXml(
+  auto kutta = LoadTuna(Tuna(), "tuna.xml");
+  auto eq331 = LoadTuna(
       Replace(Tuna(), "form=kutta\"/>", "form=eq331\"/>"), "tuna331.xml");
   SetState(*kutta);
   SetState(*eq331);
@@ -72,13 +78,13 @@ TEST(DownwashModel, DefaultFormIsHalfOfEquation331) {
 
 TEST(DownwashModel, ZeroCirculationCoefficientEqualsNoDownwash) {
   const std::string xml = Tuna();
-  auto off = Simulation::FromXml(
+  auto off = LoadTuna(
       Replace(xml, "c_gamma=1,1 vortex", "c_gamma=0,0 vortex"), "off.xml");
   const auto start = xml.find("<text name=\"finwing:downwash:downwash\"");
   const auto end = xml.find("/>", start) + 2;
   auto none =
-      Simulation::FromXml(xml.substr(0, start) + xml.substr(end), "none.xml");
-  auto on = Simulation::FromXml(xml, "on.xml");
+      LoadTuna(xml.substr(0, start) + xml.substr(end), "none.xml");
+  auto on = LoadTuna(xml, "on.xml");
   SetState(*off);
   SetState(*none);
   SetState(*on);

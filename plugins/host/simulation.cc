@@ -59,7 +59,8 @@ std::unique_ptr<Simulation> Simulation::Load(const std::string& path) {
 }
 
 std::unique_ptr<Simulation> Simulation::FromXml(const std::string& xml,
-                                                const std::string& label) {
+                                                const std::string& label,
+                                                const std::string& base_dir) {
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
   const char* kName = "finwing_model.xml";
@@ -68,9 +69,12 @@ std::unique_ptr<Simulation> Simulation::FromXml(const std::string& xml,
   }
   const int index = mj_findFileVFS(vfs.get(), kName);
   std::memcpy(vfs->filedata[index], xml.data(), xml.size());
+  // MuJoCo finds the text in the VFS by its base name and reads the files it
+  // references from the directory of the name it was given.
+  const std::string path = base_dir.empty() ? kName : base_dir + "/" + kName;
   mjModel* m = nullptr;
   try {
-    m = LoadModel(kName, vfs.get(), label);
+    m = LoadModel(path, vfs.get(), label);
   } catch (...) {
     mj_deleteVFS(vfs.get());
     throw;

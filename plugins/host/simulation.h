@@ -37,9 +37,12 @@ class Simulation {
  public:
   // Loads an MJCF file. Throws ConfigError naming the file on any problem.
   static std::unique_ptr<Simulation> Load(const std::string& path);
-  // Loads MJCF text; `label` stands for the file name in messages.
+  // Loads MJCF text; `label` stands for the file name in messages. Files
+  // the text references (meshes) are read relative to `base_dir`, as they
+  // would be relative to the directory of an MJCF file.
   static std::unique_ptr<Simulation> FromXml(const std::string& xml,
-                                             const std::string& label);
+                                             const std::string& label,
+                                             const std::string& base_dir = "");
   // Copies `m` (the caller keeps it); used to run many copies of one model.
   static std::unique_ptr<Simulation> FromModel(const mjModel* m,
                                                const std::string& source);
