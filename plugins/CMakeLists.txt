@@ -11,6 +11,7 @@ add_library(finwing SHARED
   host/dispatch.cc
   host/kinematics.cc
   host/simulation.cc
+  host/diagnosis.cc
   foil/foil_plugin.cc
   downwash/downwash_plugin.cc
   added_mass/added_mass_plugin.cc

@@ -18,6 +18,7 @@ finwing_test(laws_downwash_test)
 finwing_test(foil_model_test)
 finwing_test(host_bad_input_test)
 finwing_test(host_threads_test)
+finwing_test(host_numerical_safety_test)
 
 add_executable(host_callback_test host_callback_test.cc)
 target_link_libraries(host_callback_test PRIVATE finwing finwing_flags

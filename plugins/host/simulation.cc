@@ -1,9 +1,13 @@
 #include "plugins/host/simulation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <iterator>
 #include <sstream>
+
+#include "plugins/host/diagnosis.h"
 
 namespace finwing {
 namespace {
@@ -168,11 +172,13 @@ void Simulation::Step() {
                               " s: MuJoCo error: " + e.what(),
                           d_->time);
   }
+  CheckWarnings("step");
   CheckFinite("step");
 }
 
 void Simulation::StepEuler() {
   Forward(true);
+  CheckWarnings("forward");
   CheckFinite("forward");
   mj_Euler(m_, d_);
 }
@@ -185,6 +191,7 @@ void Simulation::StepRK4() {
   const mjtNum t0 = d->time;
 
   Forward(true);
+  CheckWarnings("forward");
   CheckFinite("forward");
   auto store_state = [&](std::vector<mjtNum>& x) {
     std::memcpy(x.data(), d->qpos, sizeof(mjtNum) * nq);
@@ -243,24 +250,24 @@ void Simulation::StepRK4() {
 
 void Simulation::CheckFinite(const char* stage) const {
   auto bad = [](mjtNum v) { return !std::isfinite(v) || std::fabs(v) > 1e12; };
+  // In the order a bad value spreads: position -> velocity -> acceleration,
+  // so that the message names where it started.
   const char* what = nullptr;
   int index = -1;
-  for (int i = 0; i < m_->nv && !what; ++i) {
-    if (bad(d_->qvel[i])) what = "velocity", index = i;
-    if (bad(d_->qacc[i])) what = "acceleration", index = i;
-  }
   for (int i = 0; i < m_->nq && !what; ++i) {
     if (bad(d_->qpos[i])) what = "position", index = -1 - i;
+  }
+  for (int i = 0; i < m_->nv && !what; ++i) {
+    if (bad(d_->qvel[i])) what = "velocity", index = i;
+  }
+  for (int i = 0; i < m_->nv && !what; ++i) {
+    if (bad(d_->qacc[i])) what = "acceleration", index = i;
   }
   if (!what) return;
   std::ostringstream os;
   os << source() << ": t = " << d_->time << " s (" << stage << "): the "
-     << what << " of ";
-  if (index >= 0) {
-    os << "joint '" << DofName(m_, index) << "'";
-  } else {
-    os << "qpos[" << (-1 - index) << "]";
-  }
+     << what << " of "
+     << (index >= 0 ? DescribeDof(m_, index) : DescribeQpos(m_, -1 - index));
   os << " is not finite or exceeds 1e12. Likely cause: the time step "
      << m_->opt.timestep << " s is too large for the fastest motion ";
   if (plugins_->Has(kMassMatrix)) {
@@ -272,8 +279,22 @@ void Simulation::CheckFinite(const char* stage) const {
   throw SimulationError(os.str(), d_->time);
 }
 
+void Simulation::CheckWarnings(const char* stage) {
+  for (int i = 0; i < mjNWARNING; ++i) {
+    const mjWarningStat& w = d_->warning[i];
+    if (w.number == warnings_seen_[i]) continue;
+    warnings_seen_[i] = w.number;
+    std::ostringstream os;
+    os << source() << ": t = " << d_->time << " s (" << stage
+       << "): MuJoCo warning: " << DescribeWarning(m_, i, w.lastinfo)
+       << " (time step " << m_->opt.timestep << " s).";
+    throw SimulationError(os.str(), d_->time);
+  }
+}
+
 void Simulation::Reset() {
   mj_resetData(m_, d_);
+  std::fill(std::begin(warnings_seen_), std::end(warnings_seen_), 0);
   plugins_->Reset(m_, d_);
 }
 

@@ -64,9 +64,9 @@ class Simulation {
   // The hooked forward pass (mj_forward with the plugin hooks).
   void Forward(bool sensors = true);
   // One time step with the chosen integrator. Throws SimulationError when the
-  // state stops being finite.
+  // state stops being finite or MuJoCo raises a warning (mjData.warning).
   void Step();
-  // mj_resetData plus the plugins' reset.
+  // mj_resetData plus the plugins' reset (clears the warnings too).
   void Reset();
 
   // Passive evaluations that bypassed the hooked pipeline (see Attachment).
@@ -78,12 +78,16 @@ class Simulation {
   void StepEuler();
   void StepRK4();
   void CheckFinite(const char* stage) const;
+  // Throws SimulationError for a warning raised since the last check.
+  void CheckWarnings(const char* stage);
 
   mjModel* m_ = nullptr;
   mjData* d_ = nullptr;
   std::unique_ptr<PluginSet> plugins_;
   std::unique_ptr<Attachment> attachment_;
   Integrator integrator_ = Integrator::kRK4;
+  // mjData.warning[i].number when CheckWarnings last looked.
+  int warnings_seen_[mjNWARNING] = {};
   // RK4 scratch: stage states X (qpos, qvel, act), rates F (qacc, act_dot).
   std::vector<mjtNum> rk_x_[4];
   std::vector<mjtNum> rk_f_[4];
