@@ -28,3 +28,21 @@ bench: build
 
 clean:
 	rm -rf $(BUILD)
+
+# Quality gates (docs/quality.md): the sanitizer build (clang-14, ASan +
+# UBSan, preset 'asan' in build-asan) and every test under it; the fuzzers
+# for FUZZ_SECONDS each.
+FUZZ_SECONDS ?= 60
+
+.PHONY: asan-build asan fuzz
+
+asan-build: deps
+	@cmake --preset asan >/dev/null
+	@cmake --build --preset asan -j$(JOBS)
+
+asan: asan-build
+	@ctest --preset asan -j$(JOBS)
+
+fuzz: asan-build
+	@tests/fuzz/run_fuzzers.sh build-asan $(FUZZ_SECONDS)
+

@@ -12,7 +12,7 @@ PACKAGES=(
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev ffmpeg
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-matplotlib python3-numpy
-  clang-14 libclang-rt-14-dev clang-tidy-14 clang-format-14 cppcheck
+  clang-14 libclang-rt-14-dev clang-tidy-14 clang-format-14 cppcheck llvm-14
 )
 
 missing=()

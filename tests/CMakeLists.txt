@@ -19,6 +19,7 @@ finwing_test(foil_model_test)
 finwing_test(host_bad_input_test)
 finwing_test(host_threads_test)
 finwing_test(host_numerical_safety_test)
+finwing_test(fuzz_findings_test)
 
 add_executable(host_callback_test host_callback_test.cc)
 target_link_libraries(host_callback_test PRIVATE finwing finwing_flags
@@ -27,3 +28,7 @@ target_include_directories(host_callback_test PRIVATE ${PROJECT_SOURCE_DIR})
 set_target_properties(host_callback_test PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 gtest_discover_tests(host_callback_test DISCOVERY_TIMEOUT 60)
+
+if(FINWING_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -63,6 +63,9 @@ std::unique_ptr<Simulation> Simulation::Load(const std::string& path) {
 
 std::unique_ptr<Simulation> Simulation::FromXml(const std::string& xml,
                                                 const std::string& label) {
+  // Before any MuJoCo call: its default error handler exits the process.
+  InstallMujocoHandlers();
+  if (xml.empty()) throw ConfigError(label + ": the model text is empty");
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
   const char* kName = "finwing_model.xml";

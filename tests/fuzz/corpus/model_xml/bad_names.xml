@@ -1,0 +1,1 @@
+<mujoco><custom><text name="finwing:foil" data="x=1"/><text name="finwing:medium" data="density=nan"/></custom><worldbody><body><joint/><geom size="1"/></body></worldbody></mujoco>
