@@ -85,21 +85,22 @@ void AddBenchCommand(CLI::App& app) {
     int repeats = 7;
   };
   auto opt = std::make_shared<Options>();
-  std::string names;
-  for (const auto& c : Cases()) names += (names.empty() ? "" : ", ") + c.name;
-  cmd->add_option("--case", opt->cases, "Cases to run (default all): " + names);
+  std::vector<std::string> names;
+  for (const auto& c : Cases()) names.push_back(c.name);
+  cmd->add_option("--case", opt->cases, "Cases to run (default all)")
+      ->check(CLI::IsMember(names));
   cmd->add_option("--steps", opt->steps, "Steps per timed block")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 1000000000));
   cmd->add_option("--repeats", opt->repeats, "Timed blocks per case (median)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 1000000));
   cmd->callback([opt] {
     std::cout << std::left << std::setw(14) << "case" << std::right
               << std::setw(12) << "bare us" << std::setw(12) << "finwing us"
-              << std::setw(9) << "ratio" << "  what\n";
+              << std::setw(9) << "ratio"
+              << "  what\n";
     for (const auto& c : Cases()) {
-      if (!opt->cases.empty() &&
-          std::find(opt->cases.begin(), opt->cases.end(), c.name) ==
-              opt->cases.end()) {
+      if (!opt->cases.empty() && std::find(opt->cases.begin(), opt->cases.end(),
+                                           c.name) == opt->cases.end()) {
         continue;
       }
       const Result r = RunCase(c, opt->steps, opt->repeats);

@@ -11,15 +11,29 @@
 #include "runner/version.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{
-      "finwing: quasi-steady fins and wings on MuJoCo " +
-      std::string(finwing::kVersion) + " (MuJoCo " + mj_versionString() +
-      ")"};
+  CLI::App app{"finwing: quasi-steady fins and wings on MuJoCo " +
+               std::string(finwing::kVersion) + " (MuJoCo " +
+               mj_versionString() + ")"};
   app.set_version_flag("--version", std::string(finwing::kVersion) + " (" +
                                         finwing::kGitRevision + ")");
   app.require_subcommand(1);
   finwing::cli::AddValidateCommand(app);
   finwing::cli::AddBenchCommand(app);
+  // CLI11 answers an unknown subcommand with "A subcommand is required";
+  // name the word instead.
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string known;
+    bool found = false;
+    for (const CLI::App* sub : app.get_subcommands({})) {
+      known += (known.empty() ? "" : ", ") + sub->get_name();
+      found = found || sub->get_name() == argv[1];
+    }
+    if (!found) {
+      std::cerr << "finwing: unknown subcommand '" << argv[1]
+                << "' (known: " << known << ")\n";
+      return static_cast<int>(CLI::ExitCodes::ExtrasError);
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -32,3 +32,20 @@ gtest_discover_tests(host_callback_test DISCOVERY_TIMEOUT 60)
 if(FINWING_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+# Debian's python3 (scripts/install-deps.sh installs it) before any on PATH:
+# a version manager's shim can take seconds to start each time.
+if(EXISTS /usr/bin/python3 AND NOT Python3_EXECUTABLE)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+# The bad-input catalogue (tests/bad_inputs/run_catalogue.py): every
+# subcommand over every case; and the model the cases are broken copies of.
+add_test(NAME bad_inputs.catalogue
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/run_catalogue.py
+    --finwing $<TARGET_FILE:finwing_cli>)
+add_test(NAME bad_inputs.good_model_validates
+  COMMAND finwing_cli validate ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/good/two_foils.xml)
+set_tests_properties(bad_inputs.catalogue bad_inputs.good_model_validates
+  PROPERTIES ENVIRONMENT "FINWING_MODELS=${PROJECT_SOURCE_DIR}/models")
