@@ -49,3 +49,40 @@ add_test(NAME bad_inputs.good_model_validates
   COMMAND finwing_cli validate ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/good/two_foils.xml)
 set_tests_properties(bad_inputs.catalogue bad_inputs.good_model_validates
   PROPERTIES ENVIRONMENT "FINWING_MODELS=${PROJECT_SOURCE_DIR}/models")
+
+# Determinism and resume (tests/determinism): one ctest per line of
+# commands.txt; and the checker's own tests on a small resumable job, which
+# it must pass and whose two deliberate bugs it must catch.
+set(determinism ${CMAKE_CURRENT_SOURCE_DIR}/determinism)
+file(STRINGS ${determinism}/commands.txt determinism_lines REGEX "^[^#]")
+foreach(line IN LISTS determinism_lines)
+  if(NOT line MATCHES "^([A-Za-z0-9_.-]+): (.+)$")
+    message(FATAL_ERROR "tests/determinism/commands.txt: bad line '${line}'")
+  endif()
+  set(name ${CMAKE_MATCH_1})
+  string(REPLACE "{source}" "${PROJECT_SOURCE_DIR}" check "${CMAKE_MATCH_2}")
+  string(REPLACE "{finwing}" "$<TARGET_FILE:finwing_cli>" check "${check}")
+  separate_arguments(check UNIX_COMMAND "${check}")
+  add_test(NAME determinism.${name}
+    COMMAND Python3::Interpreter ${determinism}/check_command.py ${check})
+  set_tests_properties(determinism.${name} PROPERTIES
+    ENVIRONMENT "FINWING_MODELS=${PROJECT_SOURCE_DIR}/models")
+endforeach()
+set(writer ${Python3_EXECUTABLE} ${determinism}/resumable_writer.py
+  --out {out} --threads {threads})
+add_test(NAME determinism.checker.threads_pass
+  COMMAND Python3::Interpreter ${determinism}/check_command.py threads -- ${writer})
+add_test(NAME determinism.checker.resume_pass
+  COMMAND Python3::Interpreter ${determinism}/check_command.py resume
+    --kill-when points.csv:25 -- ${writer})
+add_test(NAME determinism.checker.catches_completion_order
+  COMMAND Python3::Interpreter ${determinism}/check_command.py threads --
+    ${writer} --bug completion-order)
+add_test(NAME determinism.checker.catches_duplicates_on_resume
+  COMMAND Python3::Interpreter ${determinism}/check_command.py resume
+    --kill-when points.csv:25 -- ${writer} --bug restart)
+set_tests_properties(determinism.checker.catches_completion_order PROPERTIES
+  PASS_REGULAR_EXPRESSION "FAIL: points.csv: 1-thread and 2-thread differ")
+set_tests_properties(determinism.checker.catches_duplicates_on_resume
+  PROPERTIES PASS_REGULAR_EXPRESSION
+  "FAIL: points.csv: uninterrupted and killed-and-resumed differ")

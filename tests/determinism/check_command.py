@@ -1,0 +1,172 @@
+#!/usr/bin/env python3
+"""Checks a long-running command's two promises: same bytes whatever the
+thread count, and a run killed part-way then restarted ends with the same
+bytes as an uninterrupted one (nothing lost, nothing duplicated).
+
+    check_command.py threads [--threads-list 1,2,3] -- COMMAND...
+    check_command.py resume --kill-when FILE:LINES [--threads N] -- COMMAND...
+
+In COMMAND (the program and its arguments) {out} is the output
+folder (a fresh one per run) and {threads} the thread count. `threads` runs
+it once per count of --threads-list (default 1,2,3) and compares every file
+of the output folders. `resume` runs it once uninterrupted; then again into
+a second folder, sends SIGKILL to its process group once FILE (relative to
+the output folder) holds LINES lines, runs it again into that folder to the
+end, and compares the two folders. The command must exit 0 on every full
+run; a run that finished before it could be killed fails the check (make it
+longer or lower LINES).
+"""
+
+import argparse
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+TIMEOUT_S = 900
+POLL_S = 0.01
+
+
+def command_line(command, out, threads):
+    return [w.replace("{out}", str(out)).replace("{threads}", str(threads))
+            for w in command]
+
+
+def run_to_end(command, out, threads):
+    cmd = command_line(command, out, threads)
+    result = subprocess.run(cmd, capture_output=True, text=True,
+                            errors="replace", timeout=TIMEOUT_S,
+                            stdin=subprocess.DEVNULL)
+    if result.returncode != 0:
+        raise CheckFailed(f"`{' '.join(cmd)}` exited {result.returncode}:\n"
+                          f"{result.stderr[-3000:]}")
+
+
+def snapshot(folder):
+    """{relative path: bytes} of every file below folder."""
+    files = {}
+    for path in sorted(Path(folder).rglob("*")):
+        if path.is_file():
+            files[str(path.relative_to(folder))] = path.read_bytes()
+    return files
+
+
+def first_difference(a, b):
+    for n, (x, y) in enumerate(zip(a.splitlines(), b.splitlines()), 1):
+        if x != y:
+            return f"line {n}: {x[:200]!r} vs {y[:200]!r}"
+    return f"lengths {len(a)} vs {len(b)} bytes"
+
+
+def compare(label_a, a, label_b, b):
+    problems = []
+    for name in sorted(set(a) | set(b)):
+        if name not in a or name not in b:
+            where = label_b if name not in b else label_a
+            problems.append(f"{name}: missing from the {where} run")
+        elif a[name] != b[name]:
+            problems.append(f"{name}: {label_a} and {label_b} differ at "
+                            f"{first_difference(a[name], b[name])}")
+    if not a:
+        problems.append(f"the {label_a} run wrote no files")
+    if problems:
+        raise CheckFailed("\n".join(problems))
+
+
+class CheckFailed(Exception):
+    pass
+
+
+def count_lines(path):
+    try:
+        with open(path, "rb") as f:
+            return f.read().count(b"\n")
+    except OSError:
+        return 0
+
+
+def kill_part_way(command, out, threads, watch, lines):
+    cmd = command_line(command, out, threads)
+    process = subprocess.Popen(cmd, stdout=subprocess.DEVNULL,
+                               stderr=subprocess.PIPE,
+                               stdin=subprocess.DEVNULL,
+                               start_new_session=True)
+    deadline = time.monotonic() + TIMEOUT_S
+    while count_lines(out / watch) < lines:
+        if process.poll() is not None:
+            err = process.stderr.read().decode(errors="replace")
+            raise CheckFailed(
+                f"`{' '.join(cmd)}` exited {process.returncode} before "
+                f"{watch} held {lines} lines, so it was never killed part-way; "
+                f"lower the line count or lengthen the run\n{err[-2000:]}")
+        if time.monotonic() > deadline:
+            os.killpg(process.pid, signal.SIGKILL)
+            raise CheckFailed(f"{watch} did not reach {lines} lines")
+        time.sleep(POLL_S)
+    os.killpg(process.pid, signal.SIGKILL)
+    process.wait()
+    process.stderr.close()
+    return count_lines(out / watch)
+
+
+def main():
+    argv = sys.argv[1:]
+    if "--" not in argv:
+        print(__doc__)
+        return 2
+    split = argv.index("--")
+    command = argv[split + 1:]
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("mode", choices=["threads", "resume"])
+    parser.add_argument("--threads-list", default="1,2,3")
+    parser.add_argument("--threads", default="2",
+                        help="thread count of the resume runs")
+    parser.add_argument("--kill-when", default=None,
+                        help="FILE:LINES, for resume")
+    opts = parser.parse_args(argv[:split])
+    if not command:
+        parser.error("no command after --")
+
+    with tempfile.TemporaryDirectory(prefix="finwing-determinism-") as tmp:
+        tmp = Path(tmp)
+        if opts.mode == "threads":
+            counts = [int(c) for c in opts.threads_list.split(",")]
+            outputs = {}
+            for n in counts:
+                out = tmp / f"threads{n}"
+                run_to_end(command, out, n)
+                outputs[n] = snapshot(out)
+            for n in counts[1:]:
+                compare(f"{counts[0]}-thread", outputs[counts[0]],
+                        f"{n}-thread", outputs[n])
+            print(f"same bytes with {opts.threads_list} threads "
+                  f"({len(outputs[counts[0]])} files)")
+        else:
+            if not opts.kill_when or ":" not in opts.kill_when:
+                parser.error("resume needs --kill-when FILE:LINES")
+            watch, lines = opts.kill_when.rsplit(":", 1)
+            whole, resumed = tmp / "whole", tmp / "resumed"
+            run_to_end(command, whole, opts.threads)
+            killed_at = kill_part_way(command, resumed, opts.threads, watch,
+                                      int(lines))
+            run_to_end(command, resumed, opts.threads)
+            total = count_lines(whole / watch)
+            if killed_at >= total:
+                raise CheckFailed(f"killed only after all {total} lines of "
+                                  f"{watch} were written")
+            compare("uninterrupted", snapshot(whole), "killed-and-resumed",
+                    snapshot(resumed))
+            print(f"killed with {killed_at} of {total} lines of {watch}; "
+                  "the resumed run gave the same bytes")
+    return 0
+
+
+if __name__ == "__main__":
+    try:
+        sys.exit(main())
+    except CheckFailed as e:
+        print(f"FAIL: {e}")
+        sys.exit(1)
