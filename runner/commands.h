@@ -7,5 +7,8 @@ namespace finwing::cli {
 
 void AddValidateCommand(CLI::App& app);
 void AddBenchCommand(CLI::App& app);
+void AddModelCommand(CLI::App& app);
+void AddRunCommand(CLI::App& app);
+void AddPhaseSweepCommand(CLI::App& app);
 
 }  // namespace finwing::cli

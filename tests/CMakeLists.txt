@@ -4,8 +4,10 @@ include(GoogleTest)
 # One executable per area; each test file is small and self-contained.
 function(finwing_test name)
   add_executable(${name} ${name}.cc ${ARGN})
-  target_link_libraries(${name} PRIVATE finwing finwing_flags
+  target_link_libraries(${name} PRIVATE finwing finwing_runner finwing_flags
     GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    FINWING_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   set_target_properties(${name} PROPERTIES
     RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
@@ -20,6 +22,18 @@ finwing_test(host_bad_input_test)
 finwing_test(host_threads_test)
 finwing_test(host_numerical_safety_test)
 finwing_test(fuzz_findings_test)
+finwing_test(added_mass_model_test)
+finwing_test(downwash_model_test)
+finwing_test(stepper_test)
+finwing_test(fish_test)
+finwing_test(foil_heave_pitch_test)
+finwing_test(cli_test)
+target_compile_definitions(cli_test PRIVATE FINWING_BIN="$<TARGET_FILE:finwing_cli>")
+add_dependencies(cli_test finwing_cli)
+
+add_test(NAME BundledModelsAreGenerated
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bundled_models_test.sh
+          $<TARGET_FILE:finwing_cli> ${PROJECT_SOURCE_DIR})
 
 add_executable(host_callback_test host_callback_test.cc)
 target_link_libraries(host_callback_test PRIVATE finwing finwing_flags

@@ -61,7 +61,20 @@ Config::Config(std::string where, const std::string& data)
   }
 }
 
+Config::Config(std::string where, std::map<std::string, std::string> values)
+    : where_(std::move(where)), values_(std::move(values)) {}
+
 bool Config::Has(const std::string& key) const { return values_.count(key); }
+
+std::map<std::string, std::string> Config::Values(
+    const std::vector<std::string>& keys) const {
+  std::map<std::string, std::string> out;
+  for (const auto& k : keys) {
+    auto it = values_.find(k);
+    if (it != values_.end()) out[k] = it->second;
+  }
+  return out;
+}
 
 std::string Config::KeyMessage(const std::string& key,
                                const std::string& what) const {
@@ -90,8 +103,8 @@ double Config::Number(const std::string& key, double fallback, Range range,
 double Config::RequiredNumber(const std::string& key, Range range,
                               const std::string& unit, bool allow_inf) {
   if (!Has(key)) {
-    throw ConfigError(KeyMessage(key, "missing; expected a number in " +
-                                          range.ToString() + " " + unit));
+    throw ConfigError(KeyMessage(
+        key, "missing; expected a number in " + range.ToString() + " " + unit));
   }
   return Number(key, 0.0, range, unit, allow_inf);
 }
@@ -117,9 +130,9 @@ std::vector<double> Config::NumberList(const std::string& key,
   if (out.empty()) throw ConfigError(KeyMessage(key, expect + ", got none"));
   if (count > 0 && out.size() == 1) out.assign(count, out[0]);
   if (count > 0 && out.size() != count) {
-    throw ConfigError(KeyMessage(
-        key, "expected 1 or " + std::to_string(count) + " values, got " +
-                 std::to_string(out.size())));
+    throw ConfigError(KeyMessage(key, "expected 1 or " + std::to_string(count) +
+                                          " values, got " +
+                                          std::to_string(out.size())));
   }
   return out;
 }
@@ -161,8 +174,8 @@ std::string Config::Choice(const std::string& key, const std::string& fallback,
 }
 
 bool Config::Bool(const std::string& key, bool fallback) {
-  const std::string v = Choice(key, fallback ? "true" : "false",
-                               {"true", "false", "1", "0"});
+  const std::string v =
+      Choice(key, fallback ? "true" : "false", {"true", "false", "1", "0"});
   return v == "true" || v == "1";
 }
 

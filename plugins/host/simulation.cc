@@ -55,8 +55,9 @@ std::string DofName(const mjModel* m, int dof) {
 std::unique_ptr<Simulation> Simulation::Load(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
-    throw ConfigError(path + ": cannot read the file (it does not exist or "
-                             "is not a regular file)");
+    throw ConfigError(path +
+                      ": cannot read the file (it does not exist or "
+                      "is not a regular file)");
   }
   return std::make_unique<Simulation>(LoadModel(path, nullptr, path), path);
 }
@@ -99,6 +100,14 @@ Simulation::Simulation(mjModel* owned_model, const std::string& source)
   } catch (...) {
     mj_deleteModel(m_);
     throw;
+  }
+  if (plugins_->Has(kMassMatrix)) {
+    // MuJoCo treats the mass matrix of "simple" bodies (inertial frame at
+    // the joints, axis-aligned) as diagonal and skips their off-diagonal
+    // entries when factoring and solving. Added mass at an offset point
+    // couples those dofs, so no body may stay simple.
+    for (int b = 0; b < m_->nbody; ++b) m_->body_simple[b] = 0;
+    for (int i = 0; i < m_->nv; ++i) m_->dof_simplenum[i] = 0;
   }
   d_ = mj_makeData(m_);
   attachment_ = std::make_unique<Attachment>(m_, d_, plugins_.get());
@@ -183,6 +192,7 @@ void Simulation::StepEuler() {
   Forward(true);
   CheckWarnings("forward");
   CheckFinite("forward");
+  if (observer_) observer_();
   mj_Euler(m_, d_);
 }
 
@@ -196,6 +206,7 @@ void Simulation::StepRK4() {
   Forward(true);
   CheckWarnings("forward");
   CheckFinite("forward");
+  if (observer_) observer_();
   auto store_state = [&](std::vector<mjtNum>& x) {
     std::memcpy(x.data(), d->qpos, sizeof(mjtNum) * nq);
     std::memcpy(x.data() + nq, d->qvel, sizeof(mjtNum) * nv);
