@@ -62,7 +62,7 @@ std::vector<double> ParseValues(const std::string& text,
 void Run(const Options& o) {
   if (!(o.periods >= 1)) throw ConfigError("--periods: expected >= 1");
   const auto phases = ParseValues(o.phases, "--phase-deg");
-  EnsureOutputDir(o.out);
+  OutputFolder folder(o.out);
   std::ostringstream csv, series;
   csv << "phi_deg,psi_deg,impulse_x_per_period,impulse_y_per_period,"
          "max_abs_period_impulse_y\n";
@@ -136,6 +136,7 @@ void Run(const Options& o) {
   j["gait_overrides"] = o.gait;
   j["convention"] = "phi as in (3.22): q = a cos(W t + phi); psi = phi + 180";
   WriteFileAtomic(o.out + "/phase_sweep.json", j.dump(2) + "\n");
+  folder.Keep();
   if (!o.no_plot) {
     RunPlot("phase_sweep.py",
             {o.out + "/phase_sweep.csv", o.out + "/phase_sweep_impulses.csv",

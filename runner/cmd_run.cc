@@ -1,6 +1,7 @@
 // finwing run MODEL [--gait key=value ...] [--duration S] [--out DIR]
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "runner/cli_util.h"
 #include "runner/commands.h"
@@ -39,7 +40,8 @@ void RunCommand(const RunOptions& o) {
     settings.integrator = ParseIntegrator(o.integrator);
   settings.record = !o.out.empty();
   GaitRun run(*sim, settings);
-  if (!o.out.empty()) EnsureOutputDir(o.out);
+  std::optional<OutputFolder> folder;
+  if (!o.out.empty()) folder.emplace(o.out);
   ProgressBar progress("run", o.duration, "sim s", !o.quiet);
   const RunSummary s = run.Run(&progress);
   std::string gait = run.servo()
@@ -60,6 +62,7 @@ void RunCommand(const RunOptions& o) {
   for (auto& [k, v] : j["summary"].items()) j[k] = v;
   WriteTimeSeriesCsv(run.series(), o.out + "/timeseries.csv");
   WriteFileAtomic(o.out + "/summary.json", j.dump(2) + "\n");
+  folder->Keep();
   std::cout << "  wrote " << o.out << "/timeseries.csv, " << o.out
             << "/summary.json\n";
 }

@@ -59,6 +59,24 @@ void EnsureOutputDir(const std::string& dir) {
   }
 }
 
+OutputFolder::OutputFolder(const std::string& dir) {
+  std::error_code ec;
+  for (fs::path p = fs::path(dir).lexically_normal();
+       !p.empty() && !fs::exists(p, ec); p = p.parent_path()) {
+    created_.insert(created_.begin(), p.string());
+    if (p == p.parent_path()) break;
+  }
+  EnsureOutputDir(dir);
+}
+
+OutputFolder::~OutputFolder() {
+  if (keep_) return;
+  for (auto it = created_.rbegin(); it != created_.rend(); ++it) {
+    std::error_code ec;
+    if (!fs::remove(*it, ec)) break;  // not empty (or gone): leave it
+  }
+}
+
 std::string ReadFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path + ": cannot read the file");

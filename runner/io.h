@@ -4,6 +4,7 @@
 
 #include <fstream>
 #include <string>
+#include <vector>
 
 namespace finwing::cli {
 
@@ -23,6 +24,24 @@ class AtomicFile {
   std::string tmp_;
   std::ofstream out_;
   bool committed_ = false;
+};
+
+// The output folder of a command that writes its results at the end: the
+// constructor creates it (and its parents) as EnsureOutputDir does; unless
+// Keep() was called, the destructor removes the folders it created while
+// they are still empty, so a command that fails leaves nothing behind.
+class OutputFolder {
+ public:
+  explicit OutputFolder(const std::string& dir);
+  ~OutputFolder();
+  OutputFolder(const OutputFolder&) = delete;
+  OutputFolder& operator=(const OutputFolder&) = delete;
+
+  void Keep() { keep_ = true; }
+
+ private:
+  std::vector<std::string> created_;  // outermost first
+  bool keep_ = false;
 };
 
 void WriteFileAtomic(const std::string& path, const std::string& content);

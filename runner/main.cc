@@ -11,7 +11,7 @@
 #include "runner/provenance.h"
 #include "runner/version.h"
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv) try {
   CLI::App app{"finwing: quasi-steady fins and wings on MuJoCo " +
                std::string(finwing::kVersion) + " (MuJoCo " +
                mj_versionString() + ")"};
@@ -54,4 +54,8 @@ int main(int argc, char** argv) {
     return 1;
   }
   return 0;
+} catch (const std::exception& e) {
+  // Setting up the commands or reporting an error failed.
+  std::cerr << "finwing: " << e.what() << "\n";
+  return 1;
 }

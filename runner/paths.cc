@@ -19,6 +19,7 @@ fs::path ExecutableDir() {
 }  // namespace
 
 std::string ModelsDir() {
+  // NOLINTNEXTLINE(concurrency-mt-unsafe): finwing never calls setenv.
   if (const char* env = std::getenv("FINWING_MODELS")) return env;
   const fs::path exe_dir = ExecutableDir();
   for (const fs::path& candidate :

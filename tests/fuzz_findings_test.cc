@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "plugins/gait/gait.h"
 #include "plugins/host/simulation.h"
 
 namespace finwing {
@@ -19,6 +20,21 @@ TEST(FuzzFindings, EmptyModelTextIsAConfigErrorNotAnExit) {
     FAIL() << "accepted an empty model";
   } catch (const ConfigError& e) {
     EXPECT_EQ(std::string(e.what()), "empty.xml: the model text is empty");
+  }
+}
+
+// fuzz_gait: a Fourier gait with cosine harmonics only printed
+// "fourier_sin=" in its canonical text (what `finwing run` prints and
+// records), which does not read back ("got none").
+TEST(FuzzFindings, FourierGaitWithOneKindOfHarmonicReadsBack) {
+  const gait::GaitLayout layout{{true, true}, false};
+  for (const std::string harmonics :
+       {"fourier_cos=1,0,0.3", "fourier_sin=0.5"}) {
+    Config config("fuzz",
+                  "shape=fourier omega_hz=1 amp_deg=10,20 " + harmonics);
+    const std::string text = gait::ParseGait(config, layout).ToString(layout);
+    Config again("canonical", text);
+    EXPECT_EQ(gait::ParseGait(again, layout).ToString(layout), text);
   }
 }
 

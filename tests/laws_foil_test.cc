@@ -25,7 +25,7 @@ FoilSection Allen(double cl, double cd, double cd_linear) {
   return s;
 }
 
-Vec3 Chord(double angle) { return Vec3(std::cos(angle), std::sin(angle), 0); }
+Vec3 Chord(double angle) { return {std::cos(angle), std::sin(angle), 0}; }
 
 TEST(AllenLaw, HandComputedValues) {
   // v_rel = (2, 0), b1 = (-cos 30, sin 30): leading edge up 30 deg into the

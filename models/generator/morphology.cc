@@ -93,7 +93,7 @@ Morphology Morphology::FromConfig(Config& c) {
   }
   m.links = static_cast<int>(links);
   const size_t L = m.links;
-  const Range unit_open(0.0, 1.0, true, true);
+  const Range unit_open{0.0, 1.0, true, true};
   m.l0 = c.RequiredNumber(kL0, Range::Positive(), "m");
   m.beta_b = c.RequiredNumber(kBetaB, unit_open, "");
   m.beta = c.NumberList(kBeta, std::vector<double>(L, (1 - m.beta_b) / L), L,

@@ -44,7 +44,8 @@ void DownwashPlugin::Link(PluginSet& plugins) {
   gamma_.assign(foils_.size(), Eigen::Vector3d::Zero());
 }
 
-void DownwashPlugin::Compute(const mjModel* m, mjData* d, Capability) {
+void DownwashPlugin::Compute(const mjModel* m, mjData* d,
+                             Capability /*capability*/) {
   const uint64_t evaluation = plugins_->evaluation();
   for (size_t i = 0; i < foils_.size(); ++i) {
     FoilPlugin* foil = foils_[i];

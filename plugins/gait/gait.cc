@@ -30,7 +30,20 @@ std::vector<double> PerCoordinate(Config& config, const GaitLayout& layout,
                                                     si_key + "', not both"));
   }
   if (config.Has(si_key)) {
-    return config.NumberList(si_key, {}, n, si_range, "SI (m or rad)");
+    auto v = config.NumberList(si_key, {}, n, si_range, "SI (m or rad)");
+    // An angle in radians has the range of its degree key, so that the
+    // canonical text (in degrees, ToString) reads back.
+    const Range rad{deg_range.lo * kDeg, deg_range.hi * kDeg, deg_range.lo_open,
+                    deg_range.hi_open};
+    for (size_t k = 0; k < n; ++k) {
+      if (layout.angular[k] && !rad.Contains(v[k])) {
+        throw ConfigError(config.KeyMessage(
+            si_key, "expected angles in " + rad.ToString() + " rad (" +
+                        deg_key + " " + deg_range.ToString() + " deg), got " +
+                        std::to_string(v[k])));
+      }
+    }
+    return v;
   }
   if (config.Has(deg_key) && !AllAngular(layout)) {
     throw ConfigError(config.KeyMessage(
@@ -65,7 +78,7 @@ Gait ParseGait(Config& config, const GaitLayout& layout) {
     throw ConfigError(config.KeyMessage(
         kOmegaRad, "give either 'omega_hz' or 'omega_rad_s', not both"));
   }
-  const Range rate(0.0, 1000.0, true, false);
+  const Range rate{0.0, 1000.0, true, false};
   if (config.Has(kOmegaRad)) {
     g.omega = config.Number(kOmegaRad, 0, Range{0, kTwoPi * 1000, true, false},
                             "rad/s");
@@ -198,9 +211,12 @@ std::string Gait::ToString(const GaitLayout& layout) const {
   list(phase, 1 / kDeg);
   os << " " << (deg ? kMeanDeg : kMean) << "=";
   list(mean, deg ? 1 / kDeg : 1.0);
-  if (shape == Shape::kFourier) {
+  // An empty list is left out: "fourier_sin=" would not read back.
+  if (shape == Shape::kFourier && !fourier_cos.empty()) {
     os << " " << kFourierCos << "=";
     list(fourier_cos, 1.0);
+  }
+  if (shape == Shape::kFourier && !fourier_sin.empty()) {
     os << " " << kFourierSin << "=";
     list(fourier_sin, 1.0);
   }

@@ -39,7 +39,7 @@ std::vector<std::string> SplitList(const std::string& text, char sep) {
   std::string item;
   std::istringstream is(text);
   while (std::getline(is, item, sep)) out.push_back(item);
-  if (text.back() == sep) out.push_back("");
+  if (text.back() == sep) out.emplace_back();
   return out;
 }
 
@@ -54,7 +54,7 @@ Config::Config(std::string where, const std::string& data)
                         "' is not of the form key=value");
     }
     const std::string key = token.substr(0, eq);
-    if (values_.count(key)) {
+    if (values_.contains(key)) {
       throw ConfigError(where_ + ": key '" + key + "' is given twice");
     }
     values_[key] = token.substr(eq + 1);
@@ -64,7 +64,7 @@ Config::Config(std::string where, const std::string& data)
 Config::Config(std::string where, std::map<std::string, std::string> values)
     : where_(std::move(where)), values_(std::move(values)) {}
 
-bool Config::Has(const std::string& key) const { return values_.count(key); }
+bool Config::Has(const std::string& key) const { return values_.contains(key); }
 
 std::map<std::string, std::string> Config::Values(
     const std::vector<std::string>& keys) const {
@@ -151,7 +151,7 @@ std::string Config::RequiredString(const std::string& key) {
 }
 
 std::vector<std::string> Config::RequiredList(const std::string& key) {
-  const auto items = SplitList(RequiredString(key));
+  auto items = SplitList(RequiredString(key));
   for (const auto& item : items) {
     if (item.empty()) {
       throw ConfigError(KeyMessage(key, "empty name in the list"));
@@ -181,7 +181,7 @@ bool Config::Bool(const std::string& key, bool fallback) {
 
 void Config::Finish(const std::vector<std::string>& known) const {
   for (const auto& [key, value] : values_) {
-    if (read_.count(key)) continue;
+    if (read_.contains(key)) continue;
     bool is_known = false;
     std::string list;
     for (const auto& k : known) {

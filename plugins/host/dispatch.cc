@@ -16,7 +16,7 @@ struct DispatchTable {
 };
 
 DispatchTable& Table() {
-  static DispatchTable* table = new DispatchTable();
+  static auto* table = new DispatchTable();
   return *table;
 }
 

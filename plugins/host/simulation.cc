@@ -26,6 +26,8 @@ struct HookedScope {
     attachment->set_hooked(true);
   }
   ~HookedScope() { attachment->set_hooked(false); }
+  HookedScope(const HookedScope&) = delete;
+  HookedScope& operator=(const HookedScope&) = delete;
   Attachment* attachment;
 };
 
@@ -279,8 +281,8 @@ void Simulation::CheckFinite(const char* stage) const {
   }
   if (!what) return;
   std::ostringstream os;
-  os << source() << ": t = " << d_->time << " s (" << stage << "): the "
-     << what << " of "
+  os << source() << ": t = " << d_->time << " s (" << stage << "): the " << what
+     << " of "
      << (index >= 0 ? DescribeDof(m_, index) : DescribeQpos(m_, -1 - index));
   os << " is not finite or exceeds 1e12. Likely cause: the time step "
      << m_->opt.timestep << " s is too large for the fastest motion ";

@@ -11,18 +11,15 @@
 #include <string>
 
 #include "plugins/host/config.h"
+#include "tests/fuzz/fuzz_util.h"
 
 namespace {
 
+using finwing::fuzz::AsText;
+using finwing::fuzz::Require;
+using finwing::fuzz::StartsWith;
+
 constexpr const char* kWhere = "fuzz.xml: <text name=\"finwing:foil:f\">";
-
-void Require(bool condition) {
-  if (!condition) __builtin_trap();
-}
-
-bool StartsWith(const std::string& s, const std::string& prefix) {
-  return s.rfind(prefix, 0) == 0;
-}
 
 // Runs one accessor; a ConfigError must name the file and, when the key is
 // given, the key.
@@ -53,7 +50,7 @@ void CheckHelpers(const std::string& text) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  const std::string text(reinterpret_cast<const char*>(data), size);
+  const std::string text = AsText(data, size);
   CheckHelpers(text);
   std::unique_ptr<finwing::Config> config;
   Read("", [&] { config = std::make_unique<finwing::Config>(kWhere, text); });

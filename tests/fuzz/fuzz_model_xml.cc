@@ -11,17 +11,18 @@
 #include <string>
 
 #include "plugins/host/simulation.h"
+#include "tests/fuzz/fuzz_util.h"
 
 namespace {
+
+using finwing::fuzz::AsText;
+using finwing::fuzz::Require;
+using finwing::fuzz::StartsWith;
 
 constexpr const char* kLabel = "fuzz.xml";
 // Inputs above this are not interesting for the parser and slow the search.
 constexpr size_t kMaxInput = 64 * 1024;
 constexpr int kSteps = 3;
-
-void Require(bool condition) {
-  if (!condition) __builtin_trap();
-}
 
 bool NamesTheFile(const std::exception& e) {
   return std::string(e.what()).rfind(kLabel, 0) == 0;
@@ -31,7 +32,7 @@ bool NamesTheFile(const std::exception& e) {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (size > kMaxInput) return -1;
-  const std::string xml(reinterpret_cast<const char*>(data), size);
+  const std::string xml = AsText(data, size);
   std::unique_ptr<finwing::Simulation> sim;
   try {
     sim = finwing::Simulation::FromXml(xml, kLabel);

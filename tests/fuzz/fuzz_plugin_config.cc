@@ -14,21 +14,18 @@
 #include <string>
 
 #include "plugins/host/simulation.h"
+#include "tests/fuzz/fuzz_util.h"
 
 namespace {
+
+using finwing::fuzz::AsText;
+using finwing::fuzz::Require;
+using finwing::fuzz::StartsWith;
 
 constexpr const char* kLabel = "fuzz.xml";
 constexpr int kSteps = 3;
 // Room for each text's data in the template (its placeholder length).
 constexpr size_t kRoom = 1024;
-
-void Require(bool condition) {
-  if (!condition) __builtin_trap();
-}
-
-bool StartsWith(const std::string& s, const std::string& prefix) {
-  return s.rfind(prefix, 0) == 0;
-}
 
 std::string TemplateXml() {
   const std::string room(kRoom, 'x');
@@ -84,8 +81,7 @@ mjModel* Template() {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   mjModel* m = Template();
-  std::istringstream lines(
-      std::string(reinterpret_cast<const char*>(data), size));
+  std::istringstream lines(AsText(data, size));
   for (int i = 0; i < m->ntext; ++i) {
     std::string line;
     std::getline(lines, line);

@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# make lint: clang-format (check only), clang-tidy (.clang-tidy) and cppcheck
+# over the project's own C++ sources; fails on any finding. `make format`
+# applies clang-format. LINT_BUILD is the build folder it configures (with
+# clang, the fuzz targets included) for the compile commands.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+BUILD=${LINT_BUILD:-build-lint}
+JOBS=${JOBS:-$(nproc)}
+DIRS='plugins|runner|tests|render|assets|models'
+
+if git rev-parse --is-inside-work-tree >/dev/null 2>&1; then
+  mapfile -t sources < <(git ls-files '*.cc' '*.h' | grep -E "^($DIRS)/")
+else
+  mapfile -t sources < <(find plugins runner tests render assets models \
+    \( -name '*.cc' -o -name '*.h' \) 2>/dev/null | sort)
+fi
+status=0
+
+echo "lint: clang-format (${#sources[@]} files)"
+if ! clang-format-14 --dry-run --Werror "${sources[@]}"; then
+  echo "lint: clang-format: run 'make format'"
+  status=1
+fi
+
+cmake -S . -B "$BUILD" -DCMAKE_C_COMPILER=clang-14 \
+  -DCMAKE_CXX_COMPILER=clang++-14 -DFINWING_FUZZ=ON >/dev/null
+
+echo "lint: clang-tidy"
+if ! run-clang-tidy-14 -p "$BUILD" -quiet -j "$JOBS" \
+    "$PWD/($DIRS)/.*\.cc$" >"$BUILD/clang-tidy.log" 2>&1; then
+  grep -E -A3 '(warning|error):' "$BUILD/clang-tidy.log" | sed 's/\x1b\[[0-9;]*m//g'
+  echo "lint: clang-tidy found problems (full log: $BUILD/clang-tidy.log)"
+  status=1
+fi
+
+echo "lint: cppcheck"
+if ! cppcheck --project="$BUILD/compile_commands.json" --library=googletest \
+    --enable=warning,style,performance,portability --std=c++20 -q -j "$JOBS" \
+    --inline-suppr --suppressions-list=scripts/cppcheck-suppressions.txt \
+    --config-exclude=/usr/include --suppress='*:/usr/include/*' \
+    --template='{file}:{line}: {severity}: {message} [{id}]' \
+    --error-exitcode=1; then
+  echo "lint: cppcheck found problems"
+  status=1
+fi
+
+[ $status -eq 0 ] && echo "lint: clean"
+exit $status
