@@ -12,6 +12,7 @@ add_library(finwing SHARED
   host/kinematics.cc
   host/motor_joints.cc
   host/simulation.cc
+  host/diagnosis.cc
   foil/foil_plugin.cc
   downwash/downwash_plugin.cc
   added_mass/added_mass_plugin.cc

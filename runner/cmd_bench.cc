@@ -131,14 +131,14 @@ void AddBenchCommand(CLI::App& app) {
     int repeats = 7;
   };
   auto opt = std::make_shared<Options>();
-  std::string names;
-  for (const auto& c : Cases()) names += (names.empty() ? "" : ", ") + c.name;
-  cmd->add_option("--case", opt->cases,
-                  "Cases to run (default all): " + names);
+  std::vector<std::string> names;
+  for (const auto& c : Cases()) names.push_back(c.name);
+  cmd->add_option("--case", opt->cases, "Cases to run (default all)")
+      ->check(CLI::IsMember(names));
   cmd->add_option("--steps", opt->steps, "Steps per timed block")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 1000000000));
   cmd->add_option("--repeats", opt->repeats, "Timed blocks per case (median)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 1000000));
   cmd->callback([opt] {
     for (const auto& name : opt->cases) {
       bool known = false;

@@ -11,7 +11,7 @@
 #include "runner/provenance.h"
 #include "runner/version.h"
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv) try {
   CLI::App app{"finwing: quasi-steady fins and wings on MuJoCo " +
                std::string(finwing::kVersion) + " (MuJoCo " +
                mj_versionString() + ")"};
@@ -36,6 +36,21 @@ int main(int argc, char** argv) {
   finwing::cli::AddCartFinCommand(app);
   finwing::cli::AddTunnelCommand(app);
   finwing::cli::AddTrimCommand(app);
+  // CLI11 answers an unknown subcommand with "A subcommand is required";
+  // name the word instead.
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string known;
+    bool found = false;
+    for (const CLI::App* sub : app.get_subcommands({})) {
+      known += (known.empty() ? "" : ", ") + sub->get_name();
+      found = found || sub->get_name() == argv[1];
+    }
+    if (!found) {
+      std::cerr << "finwing: unknown subcommand '" << argv[1]
+                << "' (known: " << known << ")\n";
+      return static_cast<int>(CLI::ExitCodes::ExtrasError);
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -51,4 +66,8 @@ int main(int argc, char** argv) {
     return 1;
   }
   return 0;
+} catch (const std::exception& e) {
+  // Setting up the commands or reporting an error failed.
+  std::cerr << "finwing: " << e.what() << "\n";
+  return 1;
 }

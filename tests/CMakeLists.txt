@@ -20,6 +20,8 @@ finwing_test(laws_downwash_test)
 finwing_test(foil_model_test)
 finwing_test(host_bad_input_test)
 finwing_test(host_threads_test)
+finwing_test(host_numerical_safety_test)
+finwing_test(fuzz_findings_test)
 finwing_test(added_mass_model_test)
 finwing_test(downwash_model_test)
 finwing_test(stepper_test)
@@ -135,3 +137,60 @@ set_target_properties(tunnel_cli_test PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 add_dependencies(tunnel_cli_test finwing_cli)
 add_test(NAME tunnel_cli_test COMMAND tunnel_cli_test)
+if(FINWING_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+
+# Debian's python3 (scripts/install-deps.sh installs it) before any on PATH:
+# a version manager's shim can take seconds to start each time.
+if(EXISTS /usr/bin/python3 AND NOT Python3_EXECUTABLE)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+# The bad-input catalogue (tests/bad_inputs/run_catalogue.py): every
+# subcommand over every case; and the model the cases are broken copies of.
+add_test(NAME bad_inputs.catalogue
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/run_catalogue.py
+    --finwing $<TARGET_FILE:finwing_cli>)
+add_test(NAME bad_inputs.good_model_validates
+  COMMAND finwing_cli validate ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/good/two_foils.xml)
+set_tests_properties(bad_inputs.catalogue bad_inputs.good_model_validates
+  PROPERTIES ENVIRONMENT "FINWING_MODELS=${PROJECT_SOURCE_DIR}/models")
+
+# Determinism and resume (tests/determinism): one ctest per line of
+# commands.txt; and the checker's own tests on a small resumable job, which
+# it must pass and whose two deliberate bugs it must catch.
+set(determinism ${CMAKE_CURRENT_SOURCE_DIR}/determinism)
+file(STRINGS ${determinism}/commands.txt determinism_lines REGEX "^[^#]")
+foreach(line IN LISTS determinism_lines)
+  if(NOT line MATCHES "^([A-Za-z0-9_.-]+): (.+)$")
+    message(FATAL_ERROR "tests/determinism/commands.txt: bad line '${line}'")
+  endif()
+  set(name ${CMAKE_MATCH_1})
+  string(REPLACE "{source}" "${PROJECT_SOURCE_DIR}" check "${CMAKE_MATCH_2}")
+  string(REPLACE "{finwing}" "$<TARGET_FILE:finwing_cli>" check "${check}")
+  separate_arguments(check UNIX_COMMAND "${check}")
+  add_test(NAME determinism.${name}
+    COMMAND Python3::Interpreter ${determinism}/check_command.py ${check})
+  set_tests_properties(determinism.${name} PROPERTIES
+    ENVIRONMENT "FINWING_MODELS=${PROJECT_SOURCE_DIR}/models")
+endforeach()
+set(writer ${Python3_EXECUTABLE} ${determinism}/resumable_writer.py
+  --out {out} --threads {threads})
+add_test(NAME determinism.checker.threads_pass
+  COMMAND Python3::Interpreter ${determinism}/check_command.py threads -- ${writer})
+add_test(NAME determinism.checker.resume_pass
+  COMMAND Python3::Interpreter ${determinism}/check_command.py resume
+    --kill-when points.csv:25 -- ${writer})
+add_test(NAME determinism.checker.catches_completion_order
+  COMMAND Python3::Interpreter ${determinism}/check_command.py threads --
+    ${writer} --bug completion-order)
+add_test(NAME determinism.checker.catches_duplicates_on_resume
+  COMMAND Python3::Interpreter ${determinism}/check_command.py resume
+    --kill-when points.csv:25 -- ${writer} --bug restart)
+set_tests_properties(determinism.checker.catches_completion_order PROPERTIES
+  PASS_REGULAR_EXPRESSION "FAIL: points.csv: 1-thread and 2-thread differ")
+set_tests_properties(determinism.checker.catches_duplicates_on_resume
+  PROPERTIES PASS_REGULAR_EXPRESSION
+  "FAIL: points.csv: uninterrupted and killed-and-resumed differ")

@@ -55,7 +55,8 @@ void DownwashPlugin::Link(PluginSet& plugins) {
   }
 }
 
-void DownwashPlugin::Compute(const mjModel* m, mjData* d, Capability) {
+void DownwashPlugin::Compute(const mjModel* m, mjData* d,
+                             Capability /*capability*/) {
   const uint64_t evaluation = plugins_->evaluation();
   for (size_t i = 0; i < foils_.size(); ++i) {
     FoilPlugin* foil = foils_[i];
