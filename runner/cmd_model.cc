@@ -1,9 +1,10 @@
 // finwing model fish: write the MJCF model of a multi-link fish from a
 // morphology (preset, TOML file, key=value overrides).
+#include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
-
-#include <filesystem>
+#include <vector>
 
 #include "assets/generate.h"
 #include "assets/mesh_io.h"
@@ -31,30 +32,54 @@ struct FishOptions {
 
 // Visual meshes next to the model (meshes/NAME_body.obj, NAME_fin.obj): a
 // streamlined body and a swept, tapered NACA 0012 caudal fin. Only the look
-// changes; the physics is the morphology's.
-void WriteMeshes(const fish::Morphology& m, const std::string& name,
-                 const std::string& model_path, fish::FishModelOptions* o) {
-  namespace fs = std::filesystem;
-  const fs::path dir = fs::path(model_path).parent_path() / "meshes";
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) {
-    throw ConfigError(dir.string() + ": cannot create the mesh folder");
+// changes; the physics is the morphology's. Until Keep(), the destructor
+// removes the meshes and the folder it made, so a model that fails to load
+// leaves nothing behind.
+class FishMeshes {
+ public:
+  FishMeshes(const fish::Morphology& m, const std::string& name,
+             const std::string& model_path, fish::FishModelOptions* o)
+      : folder_(MeshFolder(model_path)) {
+    namespace fs = std::filesystem;
+    const fs::path base = fs::path(model_path).parent_path();
+    const std::string body = "meshes/" + name + "_body.obj";
+    const std::string fin = "meshes/" + name + "_fin.obj";
+    Write(assets::FishBodyMesh(m.body_length(), 0.22), (base / body).string());
+    const double chord = m.fin_length(m.links - 1);
+    assets::FoilOptions foil;
+    foil.taper = 0.5;
+    foil.sweep_deg = 30;
+    Write(assets::FoilMesh(chord, std::min(m.span.back(), 0.3 * m.l0), foil),
+          (base / fin).string());
+    o->body_mesh = body;
+    o->fin_mesh = fin;
   }
-  const std::string body = "meshes/" + name + "_body.obj";
-  const std::string fin = "meshes/" + name + "_fin.obj";
-  assets::WriteMesh(assets::FishBodyMesh(m.body_length(), 0.22),
-                    (fs::path(model_path).parent_path() / body).string());
-  const double chord = m.fin_length(m.links - 1);
-  assets::FoilOptions foil;
-  foil.taper = 0.5;
-  foil.sweep_deg = 30;
-  assets::WriteMesh(
-      assets::FoilMesh(chord, std::min(m.span.back(), 0.3 * m.l0), foil),
-      (fs::path(model_path).parent_path() / fin).string());
-  o->body_mesh = body;
-  o->fin_mesh = fin;
-}
+  ~FishMeshes() {
+    if (keep_) return;
+    for (const auto& path : written_) std::remove(path.c_str());
+  }
+  FishMeshes(const FishMeshes&) = delete;
+  FishMeshes& operator=(const FishMeshes&) = delete;
+
+  void Keep() {
+    keep_ = true;
+    folder_.Keep();
+  }
+
+ private:
+  static std::string MeshFolder(const std::string& model_path) {
+    return (std::filesystem::path(model_path).parent_path() / "meshes")
+        .string();
+  }
+  void Write(const assets::Mesh& mesh, const std::string& path) {
+    assets::WriteMesh(mesh, path);
+    written_.push_back(path);
+  }
+
+  OutputFolder folder_;  // declared first: removed after the files
+  std::vector<std::string> written_;
+  bool keep_ = false;
+};
 
 void RunFish(const FishOptions& o) {
   auto preset = fish::Preset(o.preset);
@@ -86,22 +111,26 @@ void RunFish(const FishOptions& o) {
   options.comment = "finwing model fish --preset " + o.preset +
                     (o.morphology_file.empty() ? "" : " --morphology ...");
   for (const auto& s : o.set) options.comment += " --set " + s;
-  if (!o.no_meshes && !o.out.empty() && o.out != "-") {
-    WriteMeshes(m, options.name, o.out, &options);
-  }
   if (o.no_added_mass) options.comment += " --no-added-mass";
   if (o.no_downwash) options.comment += " --no-downwash";
-  const std::string xml = fish::FishMjcf(m, options);
+  // The model must load, plugins too, before anything is written; the
+  // meshes change only its look.
+  Simulation::FromXml(fish::FishMjcf(m, options),
+                      o.out.empty() || o.out == "-" ? "<generated>" : o.out);
   if (o.out.empty() || o.out == "-") {
-    Simulation::FromXml(xml, "<generated>");  // it must load, plugins too
-    std::cout << xml;
+    std::cout << fish::FishMjcf(m, options);
     return;
   }
-  AtomicFile file(o.out);
-  file.stream() << xml;
+  AtomicFile file(o.out);  // an unwritable --out fails before the meshes
+  std::unique_ptr<FishMeshes> meshes;
+  if (!o.no_meshes) {
+    meshes = std::make_unique<FishMeshes>(m, options.name, o.out, &options);
+  }
+  file.stream() << fish::FishMjcf(m, options);
   file.stream().flush();
   Simulation::Load(file.temp_path());  // meshes resolve next to the file
   file.Commit();
+  if (meshes) meshes->Keep();
   std::cerr << "wrote " << o.out << " (L = " << m.links << ", l0 = " << m.l0
             << " m, added mass " << (m.added_mass ? "on" : "off")
             << ", downwash " << (m.downwash ? "on" : "off") << ")\n";
