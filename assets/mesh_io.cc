@@ -87,8 +87,16 @@ Mesh ReadMesh(const std::string& path, double scale) {
                 aiProcess_PreTransformVertices | aiProcess_SortByPType |
                 aiProcess_JoinIdenticalVertices);
   if (!scene) {
-    throw MeshError(path + ": cannot read the mesh (" +
-                    importer.GetErrorString() + ")");
+    // Dropping points and lines can leave no mesh, which assimp reports as
+    // orphaned meshes; a file that reads without the post-processing is a
+    // mesh file without faces, and is named so.
+    const std::string error = importer.GetErrorString();
+    Assimp::Importer raw;
+    if (raw.ReadFile(path, 0)) {
+      throw MeshError(path + ": the mesh has no triangles (vertices, points "
+                             "or lines only)");
+    }
+    throw MeshError(path + ": cannot read the mesh (" + error + ")");
   }
   Mesh mesh;
   Collect(scene, scale, mesh);

@@ -11,6 +11,8 @@
 #include <limits>
 #include <memory>
 #include <numbers>
+#include <optional>
+#include <sstream>
 
 #include "plugins/averaging/mujoco_system.h"
 #include "plugins/averaging/run_record.h"
@@ -220,6 +222,37 @@ void AveragingCommand(const AveragingOptions& o) {
         "(m or rad), got " +
         std::to_string(o.step));
   }
+  // The run's inputs are checked, and the output folder made, before the
+  // optimization (seconds): a bad --initial or --out fails at once, and the
+  // folder is removed again if the command fails.
+  std::optional<OutputFolder> folder;
+  VibrationPlugin* vibration = nullptr;
+  double omega = 0;
+  Eigen::VectorXd q0;
+  if (!o.out.empty() && !o.no_simulate) {
+    auto plugins = sim->plugins().All<VibrationPlugin>();
+    if (plugins.size() != 1) {
+      throw ConfigError(o.model +
+                        ": the simulation needs exactly one "
+                        "vibration plugin (finwing:vibration:NAME), found " +
+                        std::to_string(plugins.size()) +
+                        "; use --no-simulate for the conditions alone");
+    }
+    vibration = plugins[0];
+    omega = o.omega > 0 ? o.omega : vibration->omega();
+    q0 = o.initial.empty() ? system.DefaultConfiguration()
+                           : system.ParseConfiguration(o.initial, "--initial");
+    const double fast_period = o.period / omega;
+    if (o.duration < fast_period) {
+      std::ostringstream os;
+      os << o.model << ": --duration " << o.duration
+         << " s is shorter than one input period T / omega = " << fast_period
+         << " s (--period " << o.period << ", omega " << omega
+         << " 1/s); give --duration >= " << fast_period << " s";
+      throw ConfigError(os.str());
+    }
+  }
+  if (!o.out.empty()) folder.emplace(o.out);
   averaging::FiniteDifference fd;
   fd.step = o.step;
   const averaging::EquilibriumConditions e =
@@ -350,7 +383,6 @@ void AveragingCommand(const AveragingOptions& o) {
     std::cout << j.dump(2) << "\n";
     return;
   }
-  EnsureOutputDir(o.out);
   // Figures are drawn once every data file is written.
   std::vector<std::pair<std::string, std::vector<std::string>>> plots;
   {
@@ -374,18 +406,6 @@ void AveragingCommand(const AveragingOptions& o) {
       }
       return b;
     };
-    auto vibration = sim->plugins().All<VibrationPlugin>();
-    if (vibration.size() != 1) {
-      throw ConfigError(o.model +
-                        ": the simulation needs exactly one "
-                        "vibration plugin (finwing:vibration:NAME), found " +
-                        std::to_string(vibration.size()) +
-                        "; use --no-simulate for the conditions alone");
-    }
-    const double omega = o.omega > 0 ? o.omega : vibration[0]->omega();
-    const Eigen::VectorXd q0 =
-        o.initial.empty() ? system.DefaultConfiguration()
-                          : system.ParseConfiguration(o.initial, "--initial");
     nlohmann::json sims = nlohmann::json::array();
     for (Cost cost : {Cost::kAmplitude, Cost::kEnergy}) {
       const Candidate* c = best(cost);
@@ -400,7 +420,7 @@ void AveragingCommand(const AveragingOptions& o) {
       {
         ProgressBar progress("simulate " + label, o.duration, "sim s",
                              !o.quiet);
-        vr = averaging::RunVibration(*sim, *vibration[0], c->result.inputs,
+        vr = averaging::RunVibration(*sim, *vibration, c->result.inputs,
                                      settings);
         progress.Finish();
       }
@@ -479,6 +499,7 @@ void AveragingCommand(const AveragingOptions& o) {
   if (!o.no_plot) {
     for (const auto& [script, args] : plots) RunPlot(script, args);
   }
+  folder->Keep();
   std::cout << "wrote " << o.out << "/averaging.json, optimal_waveforms.csv"
             << (o.no_simulate ? "" : ", simulation_*.csv, averaged_*.csv")
             << (o.no_plot ? "" : ", fig_*.png") << "\n";

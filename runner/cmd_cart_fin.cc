@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include "plugins/averaging/cart_fin_run.h"
 #include "plugins/gait/gait_servo_plugin.h"
@@ -60,16 +61,33 @@ void CartFinCommand(const CartFinOptions& o) {
   if (!(o.max_step > 0) || !(o.sample > 0)) {
     throw ConfigError("--max-step and --sample-dt: expected > 0 s");
   }
+  if (o.settle_periods < 0) {
+    throw ConfigError("--settle: expected a whole number >= 0, got " +
+                      std::to_string(o.settle_periods));
+  }
+  // The comparison is of period means: at least one whole period.
+  if (servos.size() == 1 && o.duration < servos[0]->gait().period()) {
+    std::ostringstream os;
+    os << model << ": --duration " << o.duration
+       << " s is shorter than one period of the gait ("
+       << servos[0]->gait().period()
+       << " s); give --duration >= " << servos[0]->gait().period() << " s";
+    throw ConfigError(os.str());
+  }
   averaging::CartFinSettings settings;
   settings.duration = o.duration;
   settings.max_step = o.max_step;
   settings.sample = o.sample;
-  EnsureOutputDir(o.out);
+  OutputFolder folder(o.out);  // removed again if the run fails
   averaging::CartFinResult r;
   {
     ProgressBar progress("cart-fin", 1, "run", !o.quiet);
     r = averaging::RunCartFin(*sim, settings);
     progress.Finish();
+  }
+  if (r.period_start.empty()) {
+    throw ConfigError(model + ": no complete period in --duration " +
+                      std::to_string(o.duration) + " s");
   }
   const mjModel* m = sim->model();
   const int xq =
@@ -152,6 +170,7 @@ void CartFinCommand(const CartFinOptions& o) {
             {o.out + "/cart_fin_actual.csv", o.out + "/cart_fin_averaged.csv",
              o.out + "/fig_cart_fin.png"});
   }
+  folder.Keep();
   std::cout << "wrote " << o.out
             << "/cart_fin.json, cart_fin_actual.csv, cart_fin_averaged.csv, "
                "cart_fin_periods.csv"

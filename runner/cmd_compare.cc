@@ -4,6 +4,7 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
 #include "runner/cli_util.h"
@@ -22,7 +23,7 @@ struct CompareOptions {
   double duration = 30;
   double average_from = 10;
   double initial_speed = 0.3;
-  double timestep = 0;
+  double timestep = std::nan("");  // NaN: the model's
   double rtol = 1e-9;
   double atol = 1e-10;
   std::string reference;
@@ -86,12 +87,14 @@ void RunCompare(const CompareOptions& o) {
   s.average_from = o.average_from;
   s.initial_speed = o.initial_speed;
   s.gait = ParsePairs(o.gait, "--gait");
-  if (o.timestep > 0) s.timestep = o.timestep;
+  if (!std::isnan(o.timestep)) s.timestep = o.timestep;
   s.rtol = o.rtol;
   s.atol = o.atol;
   s.reference = o.reference;
   s.diagnose = !o.no_diagnose;
-  if (!o.out.empty()) EnsureOutputDir(o.out);
+  // Removed again if the comparison fails, so no empty folder stays.
+  std::optional<OutputFolder> folder;
+  if (!o.out.empty()) folder.emplace(o.out);
   const CompareResult r = Compare(fish, s);
   std::cout << o.model << ": " << r.gait << "\n"
             << "  mean speed: plugin " << r.plugin.mean_speed
@@ -167,6 +170,7 @@ void RunCompare(const CompareOptions& o) {
     WriteFileAtomic(o.out + "/compare.json", j.dump(2) + "\n");
     std::cout << "  wrote " << o.out << "/compare.json, trajectories.csv"
               << (plotted ? ", compare.png" : "") << "\n";
+    folder->Keep();
   }
   if (o.strict && !r.agree) {
     throw ConfigError("compare --strict: the models disagree beyond tolerance");

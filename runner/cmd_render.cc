@@ -82,6 +82,18 @@ struct Prepared {
 Prepared Prepare(const RenderOptions& o, double simulated) {
   Prepared p;
   p.sim = Simulation::Load(o.model);
+  // Checked here, where the model's file is known, before the simulation.
+  const render::RenderSize size = render::ParseSize(o.size, "--size");
+  const mjVisual& vis = p.sim->model()->vis;
+  if (size.width > vis.global.offwidth || size.height > vis.global.offheight) {
+    throw render::RenderError(
+        o.model + ": --size " + o.size + " does not fit the model's " +
+        "off-screen buffer of " + std::to_string(vis.global.offwidth) + "x" +
+        std::to_string(vis.global.offheight) +
+        " (width <= offwidth, height <= offheight); raise <visual><global " +
+        "offwidth=\"...\" offheight=\"...\"/> in the model or ask for a " +
+        "smaller --size");
+  }
   RunSettings settings;
   settings.duration = std::max(simulated, 1e-9);
   settings.average_from = 0;
@@ -178,6 +190,12 @@ void Run(const RenderOptions& o) {
   if (!o.video.empty() || !o.frames.empty()) {
     if (!(o.duration > 0)) {
       throw render::RenderError("--video/--frames need --duration S > 0");
+    }
+    // The muxer writes MP4 whatever the name says.
+    if (!o.video.empty() &&
+        (o.video.size() < 4 || o.video.substr(o.video.size() - 4) != ".mp4")) {
+      throw render::RenderError("--video " + o.video +
+                                ": expected an .mp4 file name (H.264 in MP4)");
     }
     render::VideoJob job;
     job.common = common;

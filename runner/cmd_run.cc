@@ -1,4 +1,5 @@
 // finwing run MODEL [--gait key=value ...] [--duration S] [--out DIR]
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -20,7 +21,7 @@ struct RunOptions {
   double duration = 30;
   double average_from = 10;
   double initial_speed = kNaN;
-  double timestep = 0;
+  double timestep = kNaN;  // NaN: the model's
   std::string integrator;
   double sample_dt = 0;
   std::string out;
@@ -35,7 +36,7 @@ void RunCommand(const RunOptions& o) {
   settings.initial_speed = o.initial_speed;
   settings.sample_interval = o.sample_dt;
   settings.gait = ParsePairs(o.gait, "--gait");
-  if (o.timestep > 0) settings.timestep = o.timestep;
+  if (!std::isnan(o.timestep)) settings.timestep = o.timestep;
   if (!o.integrator.empty())
     settings.integrator = ParseIntegrator(o.integrator);
   settings.record = !o.out.empty();

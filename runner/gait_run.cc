@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <numbers>
+#include <sstream>
 
 #include "plugins/foil/foil_plugin.h"
 #include "runner/progress.h"
@@ -13,6 +14,13 @@ namespace finwing::cli {
 namespace {
 
 constexpr int kPeriodSamples = 4096;
+
+// "0.05 s", shortest form (std::to_string would print 0.050000).
+std::string Seconds(double t) {
+  std::ostringstream os;
+  os << t << " s";
+  return os.str();
+}
 
 int JointDof(const mjModel* m, const char* name) {
   const int j = mj_name2id(m, mjOBJ_JOINT, name);
@@ -88,7 +96,8 @@ GaitRun::GaitRun(Simulation& sim, const RunSettings& settings)
   }
   if (settings.timestep) {
     if (!(*settings.timestep > 0)) {
-      throw ConfigError(where + ": --timestep must be > 0 s");
+      throw ConfigError(where + ": --timestep must be > 0 s, got " +
+                        Seconds(*settings.timestep));
     }
     sim.set_timestep(*settings.timestep);
   }
@@ -313,6 +322,14 @@ RunSummary GaitRun::Run(ProgressBar* progress) {
   const auto wall0 = std::chrono::steady_clock::now();
   mjData* d = sim_.data();
   const mjModel* m = sim_.model();
+  // A step longer than the averaging window leaves no sample to average.
+  if (sim_.timestep() > settings_.duration - settings_.average_from) {
+    throw ConfigError(
+        sim_.source() + ": the time step " + Seconds(sim_.timestep()) +
+        " is longer than the averaging window [" +
+        Seconds(settings_.average_from) + ", " + Seconds(settings_.duration) +
+        "]; give a smaller --timestep or a longer --duration");
+  }
   Start();
   const auto foils = sim_.plugins().All<FoilPlugin>();
   summary_.impulses.clear();

@@ -18,13 +18,11 @@ import csv
 import json
 import math
 import os
+import shutil
 import sys
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+# Imported by plot_all, so that a bad input fails before the slow import.
+plt = np = None
 
 
 def read_csv(path):
@@ -47,9 +45,24 @@ def slice_keys(rows, exclude):
     return [k for k in rows[0].keys() if k not in exclude]
 
 
+def fail(message):
+    sys.exit("finwing plot: " + message)
+
+
+def read_json(path):
+    """The JSON of path; a missing or malformed file ends with its name."""
+    try:
+        with open(path) as f:
+            return json.load(f)
+    except OSError as e:
+        fail("%s: cannot read the file (%s)" % (path, e.strerror))
+    except ValueError as e:
+        fail("%s: not valid JSON (%s)" % (path, e))
+
+
 class Sweep:
     def __init__(self, folder):
-        self.meta = json.load(open(os.path.join(folder, "sweep.json")))
+        self.meta = read_json(os.path.join(folder, "sweep.json"))
         self.rows = read_csv(os.path.join(folder, "grid.csv"))
         self.axes = [a["key"] for a in self.meta["axes"]]
         self.others = [a for a in self.axes if a not in ("amp_deg", "omega_hz")]
@@ -354,7 +367,9 @@ def main():
     p.add_argument("--out", help="folder for the PNGs (default DIR/plots)")
     a = p.parse_args()
     fits_path = os.path.join(a.dir, "linear_fits.json")
-    fits = json.load(open(fits_path)) if os.path.exists(fits_path) else None
+    fits = read_json(fits_path) if os.path.exists(fits_path) else None
+    if fits is not None and not (isinstance(fits, dict) and isinstance(fits.get("sweep"), str)):
+        fail("%s: not a linear_fits.json of finwing optimize (no key 'sweep')" % fits_path)
     sweep_dir = a.sweep or (fits["sweep"] if fits else a.dir)
     if fits and not a.sweep and not os.path.isabs(sweep_dir) and not os.path.exists(sweep_dir):
         sweep_dir = os.path.join(a.dir, sweep_dir)
@@ -362,9 +377,35 @@ def main():
         if not os.path.exists(os.path.join(sweep_dir, f)):
             sys.exit("finwing plot: %s: no %s; give the folder of finwing optimize "
                      "(or --sweep DIR)" % (sweep_dir, f))
-    out = a.out or os.path.join(a.dir, "plots")
-    os.makedirs(out, exist_ok=True)
+    if fits:
+        for f in ("optimal.csv", "pareto.csv"):
+            if not os.path.exists(os.path.join(a.dir, f)):
+                fail("%s: no %s; give the --out folder of a finished finwing optimize" % (a.dir, f))
     sweep = Sweep(sweep_dir)
+    out = a.out or os.path.join(a.dir, "plots")
+    # The outermost folder this run creates, removed again if it fails.
+    created = None
+    path = os.path.abspath(out)
+    while not os.path.exists(path):
+        created, path = path, os.path.dirname(path)
+    try:
+        os.makedirs(out, exist_ok=True)
+    except OSError as e:
+        fail("%s: cannot create the folder for the figures (%s)" % (out, e.strerror))
+    try:
+        plot_all(a, fits, sweep, out)
+    except BaseException:
+        if created:
+            shutil.rmtree(created, ignore_errors=True)
+        raise
+
+
+def plot_all(a, fits, sweep, out):
+    global plt, np
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
     made = ["fig4_6_contours.png"]
     if not fits:
         plot_contours(sweep, None, [], out)

@@ -85,11 +85,16 @@ TEST(TunnelCli, SmallRunWritesTablesFitsPlotsAndTrims) {
         "fig5_11_drag_to_lift.png"}) {
     EXPECT_TRUE(std::filesystem::exists(dir + "/" + f)) << f;
   }
-  const Result trim =
-      Finwing("trim " + dir + " --re 6600 --out " + dir + "/trim.json");
+  // The model's 13 g need more lift than this small run reaches; 5 g fly.
+  const Result trim = Finwing("trim " + dir +
+                              " --re 6600 --weight 0.05 --out " + dir +
+                              "/trim.json");
   EXPECT_EQ(trim.status, 0) << trim.output;
   EXPECT_NE(trim.output.find("needs C_L"), std::string::npos) << trim.output;
   EXPECT_TRUE(std::filesystem::exists(dir + "/trim.json"));
+  ExpectFails("trim " + dir + " --re 6600 --out " + dir + "/no_trim.json",
+              {"fits.json", "no steady, straight, level flight"},
+              dir + "/no_trim.json");
   ExpectFails("trim " + dir + " --speed 1 --re 6600", {"exactly one"});
   ExpectFails("trim " + dir + " --speed -2", {"--speed", "positive"});
   ExpectFails("trim /nonexistent", {"fits.json"});

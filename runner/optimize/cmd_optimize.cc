@@ -4,6 +4,7 @@
 // gait_optimization.h.
 #include <atomic>
 #include <cmath>
+#include <filesystem>
 #include <functional>
 #include <iomanip>
 #include <iostream>
@@ -93,6 +94,14 @@ nlohmann::json FitJson(const optimize::LineFit& f) {
 // The experiment of a sweep, for new simulations (--refine, --adaptive).
 std::unique_ptr<sweep::FishModels> SweepModels(const optimize::GridTable& t) {
   const std::string file = t.meta["experiment"]["file"].get<std::string>();
+  // The path is as the sweep was given it; name the sweep that holds it.
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) {
+    throw ConfigError(t.dir + "/sweep.json: key 'experiment.file': " +
+                      "cannot read the experiment file '" + file +
+                      "' that --refine and --adaptive rerun (a path "
+                      "relative to the folder the sweep ran in?)");
+  }
   sweep::Experiment e = sweep::LoadExperiment(file);
   if (Sha256Hex(e.text) != t.meta["experiment"]["sha256"].get<std::string>()) {
     throw ConfigError(file + ": the experiment file changed since the sweep in " +
@@ -113,6 +122,12 @@ void OptimizeCommand(const OptimizeOptions& o) {
     if (!(v > 0)) throw ConfigError("--speeds: speeds must be > 0 BL/s, got " + FormatDouble(v));
   }
   if (o.k1 < 0) throw ConfigError("--k1: expected > 0 (0: the default rule)");
+  if (o.threads < 0) {
+    throw ConfigError(
+        "--threads: expected a whole number >= 1 (0: all "
+        "cores), got " +
+        std::to_string(o.threads));
+  }
   const optimize::GridTable table = optimize::ReadGridTable(o.dir);
   const auto slices = optimize::MakeSlices(table);
   const double k1 = o.k1 > 0 ? o.k1 : optimize::DefaultK1(table);
@@ -120,7 +135,7 @@ void OptimizeCommand(const OptimizeOptions& o) {
   if (o.refine || o.adaptive) models = SweepModels(table);
   const int threads = o.threads > 0 ? o.threads
                                     : std::max(1u, std::thread::hardware_concurrency());
-  EnsureOutputDir(o.out);
+  OutputFolder folder(o.out);  // removed again while empty if this fails
   const auto optima = optimize::OptimizeAll(slices, gammas, speeds, k1);
   const auto laws = optimize::FitLaws(optima, slices.size(), gammas);
   // optimal.csv
@@ -324,6 +339,7 @@ void OptimizeCommand(const OptimizeOptions& o) {
     fits["adaptive"] = adaptive;
   }
   WriteFileAtomic(o.out + "/linear_fits.json", fits.dump(2) + "\n");
+  folder.Keep();
   std::cout << "  wrote " << o.out << "/optimal.csv, pareto.csv, linear_fits.json"
             << (o.refine ? ", refined.csv" : "")
             << (o.adaptive ? ", adaptive.csv, adaptive_points.csv" : "") << "\n";

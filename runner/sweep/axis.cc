@@ -81,7 +81,7 @@ void CheckDistinct(const std::vector<double>& values, const std::string& where) 
 
 std::string KeyUnit(const std::string& key) {
   const std::string k = key.substr(0, key.find('['));
-  if (k == "omega_hz") return "Hz";
+  if (k == "omega_hz" || k == "freq_hz") return "Hz";
   if (k == "omega_rad_s") return "rad/s";
   if (EndsWith(k, "_deg")) return "deg";
   if (k == "l0") return "m";

@@ -33,6 +33,21 @@ ShardData ReadShard(const std::string& dir) {
   const std::string csv_path = dir + "/grid.csv";
   s.meta = optimize::ReadSweepMeta(
       dir, {"fingerprint", "shard", "points_total", "experiment", "models"});
+  // The values merge reads, with their types: a hand-edited or foreign
+  // sweep.json is named with its key, not by a bare JSON type error.
+  const std::string meta_path = dir + "/sweep.json";
+  if (!s.meta["shard"].is_string()) {
+    throw ConfigError(meta_path + ": key 'shard': expected a string K/N");
+  }
+  if (!s.meta["points_total"].is_number_unsigned()) {
+    throw ConfigError(meta_path +
+                      ": key 'points_total': expected a whole number >= 0");
+  }
+  if (!s.meta["experiment"].is_object() ||
+      !s.meta["experiment"].contains("plan")) {
+    throw ConfigError(meta_path +
+                      ": key 'experiment': expected an object with 'plan'");
+  }
   std::ifstream in(csv_path);
   std::getline(in, s.header);
   std::string line;

@@ -295,6 +295,18 @@ void ReadRun(const toml::table& root, const std::string& path,
     if (s->get("timestep")) {
       r.timestep = Number(*s, "timestep", 0, Range::Positive(), path,
                           "solver.");
+      // A step longer than the averaging window leaves no sample (as
+      // GaitRun would find only once the points run).
+      const double from = r.fixed_horizon || r.average_from < r.max_time
+                              ? r.average_from
+                              : r.max_time / 3;
+      const double window = (r.fixed_horizon ? r.duration : r.max_time) - from;
+      if (*r.timestep > window) {
+        throw ConfigError(Where(path, *s->get("timestep"), "solver.timestep") +
+                          ": " + FormatDouble(*r.timestep) +
+                          " s is longer than the averaging window of the run (" +
+                          FormatDouble(window) + " s)");
+      }
     }
   }
 }

@@ -172,14 +172,19 @@ FishModels::FishModels(const Experiment& experiment)
     }
     auto sim = base ? Simulation::FromXml(xml, label)
                     : Simulation::Load(e.model_file);
+    // An MJCF model is named with the experiment key that gave it.
+    const std::string at =
+        base ? label : where + ": key 'model.file': " + label;
     if (sim->plugins().All<GaitServoPlugin>().size() != 1) {
-      throw ConfigError(label + ": the model needs exactly one gait_servo "
-                                "plugin to sweep gaits");
+      throw ConfigError(at +
+                        ": the model needs exactly one gait_servo "
+                        "plugin to sweep gaits");
     }
     if (!cli::ModelMorphology(sim->model(), label)) {
-      throw ConfigError(label + ": the model is not a generated fish (no "
-                                "finwing:morphology text); sweeps need its "
-                                "morphology for J_SL and body lengths");
+      throw ConfigError(at +
+                        ": the model is not a generated fish (no "
+                        "finwing:morphology text); sweeps need its "
+                        "morphology for J_SL and body lengths");
     }
     hashes_[label] = cli::Sha256Hex(xml);
     models_.push_back(mj_copyModel(nullptr, sim->model()));

@@ -83,9 +83,13 @@ void TrimCommand(const TrimOptions& o) {
     std::cout << "  (5.1) interpolated linearly between the tested Re = "
               << a.re_used[0] << " and " << a.re_used[1] << "\n";
   }
+  // No trim is no answer to the question asked: an error (nothing written),
+  // so that a script does not take the run for a trimmed one.
   if (a.solutions.empty()) {
-    std::cout << "  no steady, straight, level flight in the tested range: "
-              << a.reason << "\n";
+    throw ConfigError(file +
+                      ": no steady, straight, level flight in the tested "
+                      "range: " +
+                      a.reason);
   }
   nlohmann::json sol = nlohmann::json::array();
   for (const auto& s : a.solutions) {
