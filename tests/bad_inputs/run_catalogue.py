@@ -23,6 +23,7 @@ subcommand that `finwing --help` lists must be run by at least one case.
 """
 
 import argparse
+import concurrent.futures
 import os
 import re
 import shlex
@@ -143,15 +144,18 @@ def main():
     parser.add_argument("--finwing", required=True, help="the finwing program")
     parser.add_argument("--cases", default=Path(__file__).parent, type=Path,
                         help="the catalogue folder (default: this one)")
+    parser.add_argument("--jobs", default=os.cpu_count() or 1, type=int,
+                        help="runs at once (default: one per core); each "
+                        "has its own working folder")
     args = parser.parse_args()
     cases_dir = args.cases.resolve()
     args.finwing = str(Path(args.finwing).resolve())
     commands = read_commands(cases_dir / "commands.txt")
     before = sorted(p for p in cases_dir.rglob("*"))
 
-    runs = passed = 0
     failures = []
     used = set()
+    jobs = []  # (label, why, arguments of run_one)
     expect_files = sorted(cases_dir.glob("*/*.expect"))
     for expect in expect_files:
         kind = expect.parent.name
@@ -169,14 +173,21 @@ def main():
                                  "beside it and no 'command:' line")
         for command in lines:
             used.add(shlex.split(command)[0])
-            runs += 1
-            problems = run_one(args.finwing, cases_dir, input_path, command,
-                               case)
-            label = f"{expect.relative_to(cases_dir)} [{command}]"
-            if problems:
-                failures.append((label, case["why"], problems))
-            else:
-                passed += 1
+            jobs.append((f"{expect.relative_to(cases_dir)} [{command}]",
+                         case["why"],
+                         (args.finwing, cases_dir, input_path, command, case)))
+
+    # The runs are independent processes in folders of their own; the
+    # failures are reported in the catalogue's order.
+    with concurrent.futures.ThreadPoolExecutor(max(1, args.jobs)) as pool:
+        results = list(pool.map(lambda job: run_one(*job[2]), jobs))
+    runs = len(jobs)
+    passed = 0
+    for (label, why, _), problems in zip(jobs, results):
+        if problems:
+            failures.append((label, why, problems))
+        else:
+            passed += 1
 
     known = subcommands(args.finwing)
     if not known:
