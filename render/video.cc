@@ -111,7 +111,10 @@ VideoWriter::VideoWriter(const std::string& path, const VideoSettings& settings)
   v.codec->time_base = av_inv_q(rate);
   v.codec->framerate = rate;
   v.codec->gop_size = 2 * static_cast<int>(settings.fps + 0.5);
-  v.codec->thread_count = 0;  // as many as libx264 finds useful
+  // One encoder thread: libx264's frame threads gave different bytes from
+  // run to run (tests/determinism, render.video), and rendering, not
+  // encoding, bounds the frame rate (same fps at 640x480 either way).
+  v.codec->thread_count = 1;
   if (v.format->oformat->flags & AVFMT_GLOBALHEADER) {
     v.codec->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
   }

@@ -3,18 +3,24 @@
 thread count, and a run killed part-way then restarted ends with the same
 bytes as an uninterrupted one (nothing lost, nothing duplicated).
 
-    check_command.py threads [--threads-list 1,2,3] -- COMMAND...
-    check_command.py resume --kill-when FILE:LINES [--threads N] -- COMMAND...
+    check_command.py threads [--threads-list 1,2,3] [--ignore F,...] -- COMMAND...
+    check_command.py resume --kill-when FILE:LINES [--threads N] [--ignore F,...]
+                     -- COMMAND...
+    check_command.py repeat [--ignore F,...] -- COMMAND...
 
-In COMMAND (the program and its arguments) {out} is the output
-folder (a fresh one per run) and {threads} the thread count. `threads` runs
-it once per count of --threads-list (default 1,2,3) and compares every file
-of the output folders. `resume` runs it once uninterrupted; then again into
-a second folder, sends SIGKILL to its process group once FILE (relative to
-the output folder) holds LINES lines, runs it again into that folder to the
-end, and compares the two folders. The command must exit 0 on every full
-run; a run that finished before it could be killed fails the check (make it
-longer or lower LINES).
+In COMMAND (the program and its arguments) {out} is the output folder (a
+fresh, empty one per run, made before the run) and {threads} the thread
+count. `threads` runs it once per count of --threads-list (default 1,2,3)
+and compares every file of the output folders. `resume` runs it once
+uninterrupted; then again into a second folder, sends SIGKILL to its process
+group once FILE (relative to the output folder) holds LINES lines, runs it
+again into that folder to the end, and compares the two folders. `repeat`
+runs it twice, for a command without threads that must still give the same
+bytes every time. The command must exit 0 on every full run; a run that
+finished before it could be killed fails the check (make it longer or lower
+LINES). --ignore names files (relative to the output folder) whose bytes may
+differ, such as timings and provenance: every run must still write them,
+but their content is not compared.
 """
 
 import argparse
@@ -36,6 +42,7 @@ def command_line(command, out, threads):
 
 
 def run_to_end(command, out, threads):
+    out.mkdir(parents=True, exist_ok=True)
     cmd = command_line(command, out, threads)
     result = subprocess.run(cmd, capture_output=True, text=True,
                             errors="replace", timeout=TIMEOUT_S,
@@ -61,13 +68,13 @@ def first_difference(a, b):
     return f"lengths {len(a)} vs {len(b)} bytes"
 
 
-def compare(label_a, a, label_b, b):
+def compare(label_a, a, label_b, b, ignore=()):
     problems = []
     for name in sorted(set(a) | set(b)):
         if name not in a or name not in b:
             where = label_b if name not in b else label_a
             problems.append(f"{name}: missing from the {where} run")
-        elif a[name] != b[name]:
+        elif name not in ignore and a[name] != b[name]:
             problems.append(f"{name}: {label_a} and {label_b} differ at "
                             f"{first_difference(a[name], b[name])}")
     if not a:
@@ -89,6 +96,7 @@ def count_lines(path):
 
 
 def kill_part_way(command, out, threads, watch, lines):
+    out.mkdir(parents=True, exist_ok=True)
     cmd = command_line(command, out, threads)
     process = subprocess.Popen(cmd, stdout=subprocess.DEVNULL,
                                stderr=subprocess.PIPE,
@@ -120,19 +128,30 @@ def main():
     split = argv.index("--")
     command = argv[split + 1:]
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("mode", choices=["threads", "resume"])
+    parser.add_argument("mode", choices=["threads", "resume", "repeat"])
     parser.add_argument("--threads-list", default="1,2,3")
     parser.add_argument("--threads", default="2",
                         help="thread count of the resume runs")
     parser.add_argument("--kill-when", default=None,
                         help="FILE:LINES, for resume")
+    parser.add_argument("--ignore", default="",
+                        help="FILE,...: files whose content is not compared "
+                        "(timings, provenance); they must still exist")
     opts = parser.parse_args(argv[:split])
     if not command:
         parser.error("no command after --")
+    ignore = {f for f in opts.ignore.split(",") if f}
 
     with tempfile.TemporaryDirectory(prefix="finwing-determinism-") as tmp:
         tmp = Path(tmp)
-        if opts.mode == "threads":
+        if opts.mode == "repeat":
+            first, second = tmp / "first", tmp / "second"
+            run_to_end(command, first, 1)
+            run_to_end(command, second, 1)
+            a = snapshot(first)
+            compare("first", a, "second", snapshot(second), ignore)
+            print(f"same bytes twice ({len(a) - len(ignore)} files compared)")
+        elif opts.mode == "threads":
             counts = [int(c) for c in opts.threads_list.split(",")]
             outputs = {}
             for n in counts:
@@ -141,9 +160,10 @@ def main():
                 outputs[n] = snapshot(out)
             for n in counts[1:]:
                 compare(f"{counts[0]}-thread", outputs[counts[0]],
-                        f"{n}-thread", outputs[n])
+                        f"{n}-thread", outputs[n], ignore)
             print(f"same bytes with {opts.threads_list} threads "
-                  f"({len(outputs[counts[0]])} files)")
+                  f"({len(outputs[counts[0]]) - len(ignore)} files compared, "
+                  f"{len(ignore)} ignored)")
         else:
             if not opts.kill_when or ":" not in opts.kill_when:
                 parser.error("resume needs --kill-when FILE:LINES")
@@ -158,7 +178,7 @@ def main():
                 raise CheckFailed(f"killed only after all {total} lines of "
                                   f"{watch} were written")
             compare("uninterrupted", snapshot(whole), "killed-and-resumed",
-                    snapshot(resumed))
+                    snapshot(resumed), ignore)
             print(f"killed with {killed_at} of {total} lines of {watch}; "
                   "the resumed run gave the same bytes")
     return 0
