@@ -34,7 +34,7 @@ clean:
 # for FUZZ_SECONDS each.
 FUZZ_SECONDS ?= 60
 
-.PHONY: asan-build asan fuzz
+.PHONY: asan-build asan fuzz format
 
 asan-build: deps
 	@cmake --preset asan >/dev/null
@@ -46,3 +46,9 @@ asan: asan-build
 fuzz: asan-build
 	@tests/fuzz/run_fuzzers.sh build-asan $(FUZZ_SECONDS)
 
+
+lint: deps
+	@scripts/lint.sh
+
+format:
+	@git ls-files '*.cc' '*.h' | grep -E '^(plugins|runner|tests|render|assets|models)/' | xargs clang-format-14 -i
