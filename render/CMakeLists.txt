@@ -19,7 +19,10 @@ add_library(finwing_render STATIC
   draw.cc
   compose.cc
   video.cc
+  parts.cc
+  session.cc
   jobs.cc
+  video_job.cc
 )
 target_include_directories(finwing_render PUBLIC ${PROJECT_SOURCE_DIR}
   PRIVATE ${LODEPNG_INCLUDE_DIR})

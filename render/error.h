@@ -11,4 +11,10 @@ class RenderError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A run stopped on request (Ctrl-C) that a later run can resume.
+class RenderInterrupted : public RenderError {
+ public:
+  using RenderError::RenderError;
+};
+
 }  // namespace finwing::render

@@ -63,16 +63,37 @@ struct VideoJob {
   std::string video;    // MP4 path, or empty
   std::string frames;   // PNG frames folder, or empty
   int crf = 20;
-  // Called with the number of frames written so far (a progress bar).
+  // Frames per MP4 segment, >= 1; 0: two seconds of video.
+  int segment_frames = 0;
+  // Joins the fingerprint that lets a later run resume (e.g. the program's
+  // version and the command's own options).
+  std::string fingerprint;
+  // Called with the frames rendered so far by this run and the number it
+  // renders (those an interrupted earlier run left are not rendered again).
   std::function<void(long done, long total)> on_frame;
+  // Polled after every frame; true stops the run with RenderInterrupted,
+  // keeping what is complete for a later run (Ctrl-C).
+  std::function<bool()> stop_requested;
+  // For tests: stop as if interrupted after this many frames; < 0: never.
+  long stop_after_frames = -1;
 };
 struct VideoStats {
   long frames = 0;
+  long resumed_frames = 0;      // kept from an interrupted earlier run
   double simulate_seconds = 0;  // wall time of the simulation
   double render_seconds = 0;    // wall time of rendering and encoding
 };
 // Frames at simulated times start + k / (fps slowdown), k < round(duration
 // fps slowdown), into the MP4 and/or the folder (frame_000000.png, ...).
+//
+// Resumable: the MP4 is encoded in segments of `segment_frames`, each an
+// MP4 of its own in the folder `video` + ".parts" under its final name only
+// once complete, next to a manifest with the fingerprint of everything the
+// frames depend on; at the end they are joined into `video` and the folder
+// goes. A later run with the same fingerprint keeps the complete segments
+// (and the PNG frames already written) and renders the rest; one with
+// another starts afresh. Either way the bytes are those of an uninterrupted
+// run. Throws RenderInterrupted when stopped, RenderError otherwise.
 VideoStats RenderVideo(Simulation& sim, const VideoJob& job);
 
 }  // namespace finwing::render

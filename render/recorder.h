@@ -53,6 +53,8 @@ class Recorder {
   // thinned to at most `max_points`.
   std::vector<Eigen::Vector3d> TrailAt(const Instant& instant, double seconds,
                                        size_t max_points) const;
+  // Every point of the nose's path recorded so far.
+  const std::vector<TrailPoint>& trail() const { return trail_; }
 
  private:
   void StepTo(double time);

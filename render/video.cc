@@ -1,5 +1,11 @@
 #include "render/video.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
 extern "C" {
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
@@ -18,6 +24,16 @@ std::string AvError(int code) {
   char buf[AV_ERROR_MAX_STRING_SIZE] = {0};
   av_strerror(code, buf, sizeof(buf));
   return buf;
+}
+
+void SyncFile(const std::string& path, const std::string& what) {
+  const int fd = open(path.c_str(), O_RDONLY);
+  if (fd < 0 || fsync(fd) != 0) {
+    const std::string reason = std::strerror(errno);
+    if (fd >= 0) close(fd);
+    throw RenderError(what + ": cannot sync " + path + " (" + reason + ")");
+  }
+  close(fd);
 }
 
 }  // namespace
@@ -67,11 +83,8 @@ struct VideoWriter::Impl {
   }
 };
 
-VideoWriter::VideoWriter(const std::string& path, const VideoSettings& settings)
-    : impl_(std::make_unique<Impl>()) {
-  Impl& v = *impl_;
-  v.path = path;
-  v.settings = settings;
+void CheckVideoSettings(const std::string& path,
+                        const VideoSettings& settings) {
   if (settings.width % 2 || settings.height % 2 || settings.width < 2 ||
       settings.height < 2) {
     throw RenderError("--video " + path + ": H.264 (yuv420p) needs an even " +
@@ -83,13 +96,21 @@ VideoWriter::VideoWriter(const std::string& path, const VideoSettings& settings)
     throw RenderError("--fps " + std::to_string(settings.fps) +
                       ": expected a frame rate in (0, 240]");
   }
-  const AVCodec* encoder = avcodec_find_encoder_by_name("libx264");
-  if (!encoder) {
+  if (!avcodec_find_encoder_by_name("libx264")) {
     throw RenderError(
         "--video " + path + ": this libavcodec has no libx264 H.264 encoder " +
         "(Debian's libavcodec59 normally has it); write PNG frames with " +
         "--frames DIR instead");
   }
+}
+
+VideoWriter::VideoWriter(const std::string& path, const VideoSettings& settings)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& v = *impl_;
+  v.path = path;
+  v.settings = settings;
+  CheckVideoSettings(path, settings);
+  const AVCodec* encoder = avcodec_find_encoder_by_name("libx264");
   // libx264 reports its settings on every open; keep stderr for errors and
   // the progress bar.
   av_log_set_level(AV_LOG_ERROR);
@@ -97,6 +118,8 @@ VideoWriter::VideoWriter(const std::string& path, const VideoSettings& settings)
   v.Check(avformat_alloc_output_context2(&v.format, nullptr, "mp4",
                                          v.file->temp_path().c_str()),
           "opening the MP4 muxer");
+  // No "encoder: Lavf..." tag: the bytes stay the same across versions.
+  v.format->flags |= AVFMT_FLAG_BITEXACT;
   v.stream = avformat_new_stream(v.format, nullptr);
   v.codec = avcodec_alloc_context3(encoder);
   v.frame = av_frame_alloc();
@@ -110,13 +133,19 @@ VideoWriter::VideoWriter(const std::string& path, const VideoSettings& settings)
   v.codec->pix_fmt = AV_PIX_FMT_YUV420P;
   v.codec->time_base = av_inv_q(rate);
   v.codec->framerate = rate;
-  v.codec->gop_size = 2 * static_cast<int>(settings.fps + 0.5);
-  v.codec->thread_count = 0;  // as many as libx264 finds useful
+  v.codec->gop_size = settings.keyframe_interval > 0
+                          ? settings.keyframe_interval
+                          : 2 * static_cast<int>(settings.fps + 0.5);
+  // x264's frame threads and lookahead split the work by the thread count,
+  // which changes the bytes; one thread gives the same file everywhere.
+  v.codec->thread_count = 1;
   if (v.format->oformat->flags & AVFMT_GLOBALHEADER) {
     v.codec->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
   }
   av_opt_set(v.codec->priv_data, "preset", "veryfast", 0);
   av_opt_set_int(v.codec->priv_data, "crf", settings.crf, 0);
+  // Headers independent of the content: segments join into one stream.
+  av_opt_set(v.codec->priv_data, "x264-params", "stitchable=1", 0);
   v.Check(avcodec_open2(v.codec, encoder, nullptr), "opening libx264");
   v.Check(avcodec_parameters_from_context(v.stream->codecpar, v.codec),
           "setting the stream parameters");
@@ -161,8 +190,101 @@ void VideoWriter::Close() {
   v.Encode(nullptr);
   v.Check(av_write_trailer(v.format), "writing the MP4 index");
   v.Check(avio_closep(&v.format->pb), "closing the file");
+  // On disk before the rename, so that a file under its final name is whole
+  // even after a crash of the machine.
+  SyncFile(v.file->temp_path(), "--video " + v.path);
   v.file->Commit();
   v.closed = true;
+}
+
+namespace {
+
+// One part being read, closed on every path out.
+struct Input {
+  AVFormatContext* format = nullptr;
+  ~Input() { avformat_close_input(&format); }
+};
+
+bool SameExtradata(const AVCodecParameters* a, const AVCodecParameters* b) {
+  return a->extradata_size == b->extradata_size &&
+         std::memcmp(a->extradata, b->extradata, a->extradata_size) == 0 &&
+         a->width == b->width && a->height == b->height &&
+         a->codec_id == b->codec_id;
+}
+
+}  // namespace
+
+void JoinVideos(const std::vector<std::string>& parts, const std::string& path,
+                double fps) {
+  if (parts.empty()) throw RenderError("--video " + path + ": no frames");
+  const std::string what = "--video " + path;
+  auto check = [&](int code, const std::string& step) {
+    if (code < 0) {
+      throw RenderError(what + ": " + step + " failed (" + AvError(code) + ")");
+    }
+  };
+  assets::OutputFile file(path, "--video");
+  struct Output {
+    AVFormatContext* format = nullptr;
+    AVPacket* packet = av_packet_alloc();
+    ~Output() {
+      av_packet_free(&packet);
+      if (format) {
+        if (format->pb) avio_closep(&format->pb);
+        avformat_free_context(format);
+      }
+    }
+  } out;
+  check(avformat_alloc_output_context2(&out.format, nullptr, "mp4",
+                                       file.temp_path().c_str()),
+        "opening the MP4 muxer");
+  out.format->flags |= AVFMT_FLAG_BITEXACT;
+  AVStream* os = avformat_new_stream(out.format, nullptr);
+  if (!os || !out.packet) throw RenderError(what + ": out of memory");
+  const AVRational rate = av_d2q(fps, 100000);
+  const AVRational frame_time = av_inv_q(rate);
+  int64_t frames_before = 0;  // frames of the parts already copied
+  for (size_t i = 0; i < parts.size(); ++i) {
+    Input in;
+    check(avformat_open_input(&in.format, parts[i].c_str(), nullptr, nullptr),
+          "opening " + parts[i]);
+    if (in.format->nb_streams != 1 ||
+        in.format->streams[0]->codecpar->codec_type != AVMEDIA_TYPE_VIDEO) {
+      throw RenderError(what + ": " + parts[i] + " is not one video stream");
+    }
+    const AVStream* is = in.format->streams[0];
+    if (i == 0) {
+      check(avcodec_parameters_copy(os->codecpar, is->codecpar),
+            "copying the stream parameters");
+      os->codecpar->codec_tag = 0;
+      os->time_base = is->time_base;
+      os->avg_frame_rate = rate;
+      check(
+          avio_open(&out.format->pb, file.temp_path().c_str(), AVIO_FLAG_WRITE),
+          "opening the file");
+      check(avformat_write_header(out.format, nullptr),
+            "writing the MP4 header");
+    } else if (!SameExtradata(os->codecpar, is->codecpar)) {
+      throw RenderError(what + ": " + parts[i] + " was encoded with other " +
+                        "settings than " + parts[0]);
+    }
+    const int64_t offset =
+        av_rescale_q(frames_before, frame_time, is->time_base);
+    AVPacket* p = out.packet;
+    while (av_read_frame(in.format, p) >= 0) {
+      if (p->pts != AV_NOPTS_VALUE) p->pts += offset;
+      if (p->dts != AV_NOPTS_VALUE) p->dts += offset;
+      av_packet_rescale_ts(p, is->time_base, os->time_base);
+      p->stream_index = os->index;
+      p->pos = -1;
+      ++frames_before;
+      check(av_write_frame(out.format, p), "writing");
+      av_packet_unref(p);
+    }
+  }
+  check(av_write_trailer(out.format), "writing the MP4 index");
+  check(avio_closep(&out.format->pb), "closing the file");
+  file.Commit();
 }
 
 VideoInfo ReadVideoInfo(const std::string& path) {
@@ -194,6 +316,9 @@ VideoInfo ReadVideoInfo(const std::string& path) {
   info.height = stream->codecpar->height;
   info.fps = av_q2d(stream->avg_frame_rate);
   info.codec = avcodec_get_name(stream->codecpar->codec_id);
+  if (format->duration > 0) {
+    info.duration = static_cast<double>(format->duration) / AV_TIME_BASE;
+  }
   closer.c = avcodec_alloc_context3(decoder);
   closer.p = av_packet_alloc();
   closer.fr = av_frame_alloc();
@@ -202,7 +327,12 @@ VideoInfo ReadVideoInfo(const std::string& path) {
   if (r < 0)
     throw RenderError(path + ": cannot open decoder (" + AvError(r) + ")");
   auto drain = [&] {
-    while (avcodec_receive_frame(closer.c, closer.fr) >= 0) ++info.frames;
+    while (avcodec_receive_frame(closer.c, closer.fr) >= 0) {
+      const double t =
+          closer.fr->best_effort_timestamp * av_q2d(stream->time_base);
+      if (info.frames++ == 0) info.first_time = t;
+      info.last_time = t;
+    }
   };
   while (av_read_frame(format, closer.p) >= 0) {
     if (closer.p->stream_index == index) {

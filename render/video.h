@@ -1,9 +1,14 @@
 // H.264 video in an MP4 file through Debian's libavcodec (libx264 encoder)
-// and libavformat, written to a temporary file and renamed on Close().
+// and libavformat, written to a temporary file and renamed on Close(). The
+// bytes depend only on the frames and the settings: one encoder thread
+// (x264's output changes with its thread count), no wall-clock or library
+// version tags, and headers that do not depend on the content, so that
+// separately encoded segments join into one stream (JoinVideos).
 #pragma once
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "render/image.h"
 
@@ -14,7 +19,13 @@ struct VideoSettings {
   int height = 480;  // [px], even
   double fps = 30;   // frames per second of the video, (0, 240]
   int crf = 20;      // x264 constant rate factor, [0, 51]: lower is better
+  // Frames from one keyframe to the next; 0: two seconds of video.
+  int keyframe_interval = 0;
 };
+
+// Throws RenderError, naming `path`, for settings VideoWriter would refuse:
+// an odd size, a frame rate out of range, a missing libx264 encoder.
+void CheckVideoSettings(const std::string& path, const VideoSettings& settings);
 
 class VideoWriter {
  public:
@@ -28,8 +39,8 @@ class VideoWriter {
 
   // Encodes one frame of the settings' size.
   void Add(const Image& frame);
-  // Flushes the encoder, writes the MP4 index and renames the file into
-  // place. Without Close() nothing is left at the path.
+  // Flushes the encoder, writes the MP4 index, syncs the file to disk and
+  // renames it into place. Without Close() nothing is left at the path.
   void Close();
   long frames() const { return frames_; }
 
@@ -39,6 +50,13 @@ class VideoWriter {
   long frames_ = 0;
 };
 
+// Joins MP4 files written by VideoWriter with the same settings into one at
+// `path` (written whole or not at all) without re-encoding: each part's
+// packets are copied with their timestamps moved on by the frames before
+// it. Throws RenderError, e.g. for parts whose stream headers differ.
+void JoinVideos(const std::vector<std::string>& parts, const std::string& path,
+                double fps);
+
 // What a video file holds, read back with libavformat/libavcodec (decoded
 // frame count, not the container's claim).
 struct VideoInfo {
@@ -47,6 +65,9 @@ struct VideoInfo {
   double fps = 0;
   long frames = 0;
   std::string codec;
+  double duration = 0;  // the container's [s]
+  // Presentation times of the first and last decoded frames [s].
+  double first_time = 0, last_time = 0;
 };
 VideoInfo ReadVideoInfo(const std::string& path);
 

@@ -2,8 +2,10 @@
 // overlays: one still (--out), a montage over one period (--montage N), a
 // strobe image (--strobe N), an MP4 video (--video) and/or PNG frames
 // (--frames); --bench times a montage and a video.
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <ctime>
 #include <iostream>
@@ -20,6 +22,7 @@
 #include "runner/commands.h"
 #include "runner/gait_run.h"
 #include "runner/progress.h"
+#include "runner/version.h"
 
 namespace finwing::cli {
 namespace {
@@ -49,6 +52,32 @@ struct RenderOptions {
   bool no_progress = false;
   bool shadows = false;
   bool bench = false;
+  int segment_frames = 0;
+  long stop_after_frames = -1;
+};
+
+std::atomic<bool> g_interrupted{false};
+
+extern "C" void OnInterrupt(int) { g_interrupted.store(true); }
+
+// Ctrl-C during a video: stop after the frame in hand, keep what is complete.
+class InterruptScope {
+ public:
+  InterruptScope() {
+    g_interrupted.store(false);
+    old_int_ = std::signal(SIGINT, OnInterrupt);
+    old_term_ = std::signal(SIGTERM, OnInterrupt);
+  }
+  ~InterruptScope() {
+    std::signal(SIGINT, old_int_);
+    std::signal(SIGTERM, old_term_);
+  }
+  InterruptScope(const InterruptScope&) = delete;
+  InterruptScope& operator=(const InterruptScope&) = delete;
+
+ private:
+  void (*old_int_)(int);
+  void (*old_term_)(int);
 };
 
 render::CommonJob Common(const RenderOptions& o) {
@@ -186,6 +215,12 @@ void Run(const RenderOptions& o) {
     job.slowdown = o.slowdown;
     job.video = o.video;
     job.frames = o.frames;
+    job.segment_frames = o.segment_frames;
+    job.stop_after_frames = o.stop_after_frames;
+    // The model, options and instants are RenderVideo's to fingerprint;
+    // the program's version stands for how it draws them.
+    job.fingerprint = std::string(kVersion) + " " + kGitRevision;
+    job.stop_requested = [] { return g_interrupted.load(); };
     // The frame count is RenderVideo's to decide; the bar starts with it
     // and Finish() draws its last line.
     std::optional<ProgressBar> bar;
@@ -194,12 +229,17 @@ void Run(const RenderOptions& o) {
       if (done < total) bar->Update(static_cast<double>(done));
     };
     Prepared p = Prepare(o, o.start + o.duration);
+    InterruptScope interrupt_scope;
     const render::VideoStats stats = render::RenderVideo(*p.sim, job);
     if (bar) bar->Finish();
     const double total = stats.simulate_seconds + stats.render_seconds;
-    std::printf("%s: %ld frames, %.1f fps rendered (%.2f s)\n",
-                (o.video.empty() ? o.frames : o.video).c_str(), stats.frames,
-                stats.frames / total, total);
+    const long rendered = stats.frames - stats.resumed_frames;
+    std::printf("%s: %ld frames",
+                (o.video.empty() ? o.frames : o.video).c_str(), stats.frames);
+    if (stats.resumed_frames > 0) {
+      std::printf(" (%ld kept from an interrupted run)", stats.resumed_frames);
+    }
+    std::printf(", %.1f fps rendered (%.2f s)\n", rendered / total, total);
     return;
   }
   const std::string mode = o.montage >= 0  ? "--montage"
@@ -315,6 +355,14 @@ void AddRenderCommand(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--shadows", o->shadows,
                 "draw the lights' shadows (off: they double the render time)");
+  cmd->add_option("--segment-frames", o->segment_frames,
+                  "video frames per resumable segment, >= 1 (default: two "
+                  "seconds of video)")
+      ->check(CLI::PositiveNumber);
+  // For the resume tests: stop as Ctrl-C would after N frames.
+  cmd->add_option("--stop-after-frames", o->stop_after_frames)
+      ->check(CLI::NonNegativeNumber)
+      ->group("");
   cmd->add_flag("--no-progress", o->no_progress, "no progress bar");
   cmd->add_flag("--bench", o->bench,
                 "time an 8-panel montage (one period after --start) and a "

@@ -88,7 +88,8 @@ set_tests_properties(sweep_cli_test PROPERTIES TIMEOUT 1200)
 set_tests_properties(sweep_steady_test PROPERTIES TIMEOUT 3000 LABELS long)
 
 # Off-screen rendering (OSMesa) and assets.
-foreach(name render_image_test render_montage_test render_video_test)
+foreach(name render_image_test render_montage_test render_video_test
+    render_resume_test)
   finwing_test(${name})
   target_link_libraries(${name} PRIVATE finwing_render)
   target_compile_definitions(${name} PRIVATE

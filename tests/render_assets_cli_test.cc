@@ -112,6 +112,36 @@ TEST_F(RenderAssetsCli, RenderGoodMontageWritesOneFile) {
   EXPECT_EQ(Files(), 1);
 }
 
+// Ctrl-C stops a video with one message and keeps the complete segments;
+// the same command then finishes it.
+TEST_F(RenderAssetsCli, RenderVideoStoppedByCtrlCResumes) {
+  const std::string video = dir_ + "/v.mp4";
+  const std::string args = Model() + " --video " + video +
+                           " --size 160x120 --duration 1 --slowdown 2 "
+                           "--segment-frames 4 --no-progress";
+  const std::string script = std::string(FINWING_CLI) + " render " + args +
+                             " 2>" + dir_ +
+                             "/err.txt & pid=$!; "
+                             "while [ ! -e " +
+                             video +
+                             ".parts/segment_000001.mp4 ]; do "
+                             "kill -0 $pid 2>/dev/null || break; sleep 0.02; "
+                             "done; kill -INT $pid; wait $pid";
+  const int raw = std::system((script + " >/dev/null").c_str());
+  const std::string err = Slurp(dir_ + "/err.txt");
+  fs::remove(dir_ + "/err.txt");
+  ASSERT_TRUE(WIFEXITED(raw));
+  EXPECT_NE(WEXITSTATUS(raw), 0) << "finished before Ctrl-C";
+  EXPECT_NE(err.find("interrupted"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(video));
+  EXPECT_TRUE(fs::exists(video + ".parts/segment_000000.mp4"));
+  const Result r = Finwing("render " + args);
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("kept from an interrupted run"), std::string::npos)
+      << r.out;
+  EXPECT_EQ(Files(), 1);
+}
+
 TEST_F(RenderAssetsCli, AssetsGenerateConvertAndMeasure) {
   Result r = Finwing("assets foil --chord 0.2 --span 0.5 --naca 0012 --out " +
                      dir_ + "/fin.stl");

@@ -3,8 +3,9 @@
 thread count, and a run killed part-way then restarted ends with the same
 bytes as an uninterrupted one (nothing lost, nothing duplicated).
 
-    check_command.py threads [--threads-list 1,2,3] -- COMMAND...
+    check_command.py threads [--threads-list 1,2,3] [--make-out] -- COMMAND...
     check_command.py resume --kill-when FILE:LINES [--threads N] -- COMMAND...
+    check_command.py resume --kill-when-files DIR:FILES ... -- COMMAND...
 
 In COMMAND (the program and its arguments) {out} is the output
 folder (a fresh one per run) and {threads} the thread count. `threads` runs
@@ -12,9 +13,12 @@ it once per count of --threads-list (default 1,2,3) and compares every file
 of the output folders. `resume` runs it once uninterrupted; then again into
 a second folder, sends SIGKILL to its process group once FILE (relative to
 the output folder) holds LINES lines, runs it again into that folder to the
-end, and compares the two folders. The command must exit 0 on every full
-run; a run that finished before it could be killed fails the check (make it
-longer or lower LINES).
+end, and compares the two folders. --kill-when-files kills instead once
+the folder DIR (relative to the output folder) holds FILES entries, for a
+command that writes its work as whole files into a folder it removes at the
+end. The command must exit 0 on every full run; a run that finished before
+it could be killed fails the check (make it longer or lower LINES). With
+--make-out the output folder exists (empty) before each run.
 """
 
 import argparse
@@ -88,28 +92,36 @@ def count_lines(path):
         return 0
 
 
-def kill_part_way(command, out, threads, watch, lines):
+def count_entries(path):
+    try:
+        return len(os.listdir(path))
+    except OSError:
+        return 0
+
+
+def kill_part_way(command, out, threads, watch, lines, count=count_lines):
     cmd = command_line(command, out, threads)
     process = subprocess.Popen(cmd, stdout=subprocess.DEVNULL,
                                stderr=subprocess.PIPE,
                                stdin=subprocess.DEVNULL,
                                start_new_session=True)
     deadline = time.monotonic() + TIMEOUT_S
-    while count_lines(out / watch) < lines:
+    while count(out / watch) < lines:
         if process.poll() is not None:
             err = process.stderr.read().decode(errors="replace")
             raise CheckFailed(
                 f"`{' '.join(cmd)}` exited {process.returncode} before "
-                f"{watch} held {lines} lines, so it was never killed part-way; "
-                f"lower the line count or lengthen the run\n{err[-2000:]}")
+                f"{watch} held {lines} lines or entries, so it was never "
+                f"killed part-way; lower the count or lengthen the run\n"
+                f"{err[-2000:]}")
         if time.monotonic() > deadline:
             os.killpg(process.pid, signal.SIGKILL)
-            raise CheckFailed(f"{watch} did not reach {lines} lines")
+            raise CheckFailed(f"{watch} did not reach {lines}")
         time.sleep(POLL_S)
     os.killpg(process.pid, signal.SIGKILL)
     process.wait()
     process.stderr.close()
-    return count_lines(out / watch)
+    return count(out / watch)
 
 
 def main():
@@ -126,6 +138,10 @@ def main():
                         help="thread count of the resume runs")
     parser.add_argument("--kill-when", default=None,
                         help="FILE:LINES, for resume")
+    parser.add_argument("--kill-when-files", default=None,
+                        help="DIR:FILES, for resume")
+    parser.add_argument("--make-out", action="store_true",
+                        help="create the output folder before each run")
     opts = parser.parse_args(argv[:split])
     if not command:
         parser.error("no command after --")
@@ -137,6 +153,8 @@ def main():
             outputs = {}
             for n in counts:
                 out = tmp / f"threads{n}"
+                if opts.make_out:
+                    out.mkdir()
                 run_to_end(command, out, n)
                 outputs[n] = snapshot(out)
             for n in counts[1:]:
@@ -145,22 +163,35 @@ def main():
             print(f"same bytes with {opts.threads_list} threads "
                   f"({len(outputs[counts[0]])} files)")
         else:
-            if not opts.kill_when or ":" not in opts.kill_when:
-                parser.error("resume needs --kill-when FILE:LINES")
-            watch, lines = opts.kill_when.rsplit(":", 1)
+            trigger = opts.kill_when or opts.kill_when_files
+            if not trigger or ":" not in trigger or (
+                    opts.kill_when and opts.kill_when_files):
+                parser.error("resume needs --kill-when FILE:LINES or "
+                             "--kill-when-files DIR:FILES")
+            watch, lines = trigger.rsplit(":", 1)
+            count = count_lines if opts.kill_when else count_entries
             whole, resumed = tmp / "whole", tmp / "resumed"
+            if opts.make_out:
+                whole.mkdir()
+                resumed.mkdir()
             run_to_end(command, whole, opts.threads)
             killed_at = kill_part_way(command, resumed, opts.threads, watch,
-                                      int(lines))
+                                      int(lines), count)
+            if opts.kill_when:
+                total = count_lines(whole / watch)
+                if killed_at >= total:
+                    raise CheckFailed(f"killed only after all {total} lines "
+                                      f"of {watch} were written")
+                at = f"{killed_at} of {total} lines of {watch}"
+            else:
+                if snapshot(resumed) == snapshot(whole):
+                    raise CheckFailed("killed only after the run had "
+                                      "written all its output")
+                at = f"{killed_at} entries in {watch}"
             run_to_end(command, resumed, opts.threads)
-            total = count_lines(whole / watch)
-            if killed_at >= total:
-                raise CheckFailed(f"killed only after all {total} lines of "
-                                  f"{watch} were written")
             compare("uninterrupted", snapshot(whole), "killed-and-resumed",
                     snapshot(resumed))
-            print(f"killed with {killed_at} of {total} lines of {watch}; "
-                  "the resumed run gave the same bytes")
+            print(f"killed with {at}; the resumed run gave the same bytes")
     return 0
 
 
