@@ -116,17 +116,18 @@ VideoParts::VideoParts(const std::string& video) : dir_(video + ".parts") {
 VideoParts::~VideoParts() {
   if (removed_) return;
   std::error_code error;
-  for (const auto& e : fs::directory_iterator(dir_, error)) {
-    if (IsSegment(e.path().filename().string())) return;
-  }
-  // Nothing worth keeping: a run that failed early leaves no folder.
+  std::vector<fs::path> ours;
   for (const auto& e : fs::directory_iterator(dir_, error)) {
     const std::string name = e.path().filename().string();
+    if (IsSegment(name)) return;
     if (name == kManifest || IsTemporary(name, "segment_") ||
         IsTemporary(name, kManifest)) {
-      RemoveQuietly(e.path());
+      ours.push_back(e.path());
     }
   }
+  // Nothing worth keeping: a run that failed early leaves no folder (and an
+  // empty one only, should someone else's files be in it).
+  for (const fs::path& p : ours) RemoveQuietly(p);
   RemoveQuietly(dir_);
 }
 

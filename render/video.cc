@@ -5,6 +5,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <vector>
 
 extern "C" {
 #include <libavcodec/avcodec.h>
@@ -144,8 +145,12 @@ VideoWriter::VideoWriter(const std::string& path, const VideoSettings& settings)
   }
   av_opt_set(v.codec->priv_data, "preset", "veryfast", 0);
   av_opt_set_int(v.codec->priv_data, "crf", settings.crf, 0);
-  // Headers independent of the content: segments join into one stream.
-  av_opt_set(v.codec->priv_data, "x264-params", "stitchable=1", 0);
+  // stitchable: headers independent of the content, so that segments join
+  // into one stream. mbtree=0: x264 0.164's macroblock tree reads memory it
+  // never wrote at small sizes (160x120, 320x240), so the bytes changed
+  // from run to run (malloc-perturbed runs show it); it costs a few percent
+  // of bit rate at the same crf.
+  av_opt_set(v.codec->priv_data, "x264-params", "stitchable=1:mbtree=0", 0);
   v.Check(avcodec_open2(v.codec, encoder, nullptr), "opening libx264");
   v.Check(avcodec_parameters_from_context(v.stream->codecpar, v.codec),
           "setting the stream parameters");

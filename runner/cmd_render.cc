@@ -58,15 +58,15 @@ struct RenderOptions {
 
 std::atomic<bool> g_interrupted{false};
 
-extern "C" void OnInterrupt(int) { g_interrupted.store(true); }
+extern "C" void OnRenderInterrupt(int) { g_interrupted.store(true); }
 
 // Ctrl-C during a video: stop after the frame in hand, keep what is complete.
 class InterruptScope {
  public:
   InterruptScope() {
     g_interrupted.store(false);
-    old_int_ = std::signal(SIGINT, OnInterrupt);
-    old_term_ = std::signal(SIGTERM, OnInterrupt);
+    old_int_ = std::signal(SIGINT, OnRenderInterrupt);
+    old_term_ = std::signal(SIGTERM, OnRenderInterrupt);
   }
   ~InterruptScope() {
     std::signal(SIGINT, old_int_);

@@ -39,7 +39,7 @@ int Entries(const std::string& dir) {
   return n;
 }
 
-class Resume : public test::TempDirTest {
+class RenderResume : public test::TempDirTest {
  protected:
   // 0.5 s simulated, slowed down twice, at 24 fps: 24 frames, in segments of
   // 5 (the last one of 4).
@@ -70,7 +70,7 @@ class Resume : public test::TempDirTest {
   }
 };
 
-TEST_F(Resume, SameJobSameBytesAndEveryFrameOnTime) {
+TEST_F(RenderResume, SameJobSameBytesAndEveryFrameOnTime) {
   const VideoStats a = Render(Job("a.mp4"));
   Render(Job("b.mp4"));
   EXPECT_EQ(a.frames, 24);
@@ -89,7 +89,7 @@ TEST_F(Resume, SameJobSameBytesAndEveryFrameOnTime) {
   EXPECT_EQ(Files(), 2);
 }
 
-TEST_F(Resume, StoppedInsideASegmentResumesToTheSameBytes) {
+TEST_F(RenderResume, StoppedInsideASegmentResumesToTheSameBytes) {
   Render(Job("whole.mp4"));
   VideoJob job = Job("resumed.mp4");
   const std::string parts = job.video + ".parts";
@@ -109,7 +109,7 @@ TEST_F(Resume, StoppedInsideASegmentResumesToTheSameBytes) {
   EXPECT_EQ(ReadVideoInfo(job.video).frames, 24);
 }
 
-TEST_F(Resume, AnotherFrameRateStartsAfresh) {
+TEST_F(RenderResume, AnotherFrameRateStartsAfresh) {
   VideoJob job = Job("v.mp4");
   job.stop_after_frames = 10;
   Interrupt(job);
@@ -128,7 +128,7 @@ TEST_F(Resume, AnotherFrameRateStartsAfresh) {
   EXPECT_NEAR(info.last_time, 19.0 / 20, 1e-6);
 }
 
-TEST_F(Resume, PngFramesResumeToTheSameBytes) {
+TEST_F(RenderResume, PngFramesResumeToTheSameBytes) {
   VideoJob whole = Job("");
   whole.video.clear();
   whole.frames = dir_ + "/whole";
@@ -151,7 +151,7 @@ TEST_F(Resume, PngFramesResumeToTheSameBytes) {
   EXPECT_EQ(Entries(job.frames), 24);  // the journal is gone
 }
 
-TEST_F(Resume, FilesFinwingDidNotWriteAreLeftAlone) {
+TEST_F(RenderResume, FilesFinwingDidNotWriteAreLeftAlone) {
   VideoJob job = Job("v.mp4");
   fs::create_directory(job.video + ".parts");
   std::ofstream(job.video + ".parts/notes.txt") << "mine";

@@ -21,9 +21,9 @@ std::string ModelPath(const std::string& file) {
   return std::string(dir ? dir : "models") + "/" + file;
 }
 
-class Video : public test::TempDirTest {};
+class RenderedVideo : public test::TempDirTest {};
 
-TEST_F(Video, Mp4HasTheFramesSizeAndRateAskedFor) {
+TEST_F(RenderedVideo, Mp4HasTheFramesSizeAndRateAskedFor) {
   const std::string& dir = dir_;
   auto sim = Simulation::Load(ModelPath("bench_three_foils.xml"));
   VideoJob job;
@@ -53,7 +53,7 @@ TEST_F(Video, Mp4HasTheFramesSizeAndRateAskedFor) {
   EXPECT_EQ(Files(), 25);
 }
 
-TEST_F(Video, OddSizeIsAClearErrorAndLeavesNoFile) {
+TEST_F(RenderedVideo, OddSizeIsAClearErrorAndLeavesNoFile) {
   const std::string& dir = dir_;
   auto sim = Simulation::Load(ModelPath("bench_three_foils.xml"));
   VideoJob job;
