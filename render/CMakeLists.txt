@@ -19,6 +19,7 @@ add_library(finwing_render STATIC
   draw.cc
   compose.cc
   video.cc
+  video_read.cc
   parts.cc
   session.cc
   jobs.cc

@@ -4,7 +4,12 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <condition_variable>
 #include <cstring>
+#include <deque>
+#include <exception>
+#include <mutex>
+#include <thread>
 #include <vector>
 
 extern "C" {
@@ -16,16 +21,11 @@ extern "C" {
 }
 
 #include "assets/output_file.h"
+#include "render/av_error.h"
 #include "render/error.h"
 
 namespace finwing::render {
 namespace {
-
-std::string AvError(int code) {
-  char buf[AV_ERROR_MAX_STRING_SIZE] = {0};
-  av_strerror(code, buf, sizeof(buf));
-  return buf;
-}
 
 void SyncFile(const std::string& path, const std::string& what) {
   const int fd = open(path.c_str(), O_RDONLY);
@@ -51,8 +51,20 @@ struct VideoWriter::Impl {
   SwsContext* sws = nullptr;
   bool header_written = false;
   bool closed = false;
+  // Conversion and encoding run on a thread of their own, overlapping the
+  // rendering of the next frames; one encoder fed in order keeps the bytes
+  // independent of the timing.
+  std::thread worker;
+  std::mutex mutex;
+  std::condition_variable changed;
+  std::deque<Image> queue;  // frames waiting, at most kQueued
+  bool no_more = false;
+  std::exception_ptr error;
+  long pts = 0;
+  static constexpr size_t kQueued = 4;
 
   ~Impl() {
+    Join(false);
     if (sws) sws_freeContext(sws);
     if (frame) av_frame_free(&frame);
     if (packet) av_packet_free(&packet);
@@ -68,6 +80,49 @@ struct VideoWriter::Impl {
       throw RenderError("--video " + path + ": " + what + " failed (" +
                         AvError(code) + ")");
     }
+  }
+
+  void Work() {
+    while (true) {
+      Image image;
+      {
+        std::unique_lock<std::mutex> lock(mutex);
+        changed.wait(lock, [&] { return !queue.empty() || no_more; });
+        if (queue.empty()) return;
+        image = std::move(queue.front());
+        queue.pop_front();
+      }
+      changed.notify_all();
+      try {
+        EncodeImage(image);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mutex);
+        error = std::current_exception();
+        changed.notify_all();
+        return;
+      }
+    }
+  }
+
+  // Lets the worker encode the frames queued and waits for it; `rethrow`:
+  // its error, if any, becomes the caller's.
+  void Join(bool rethrow) {
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      no_more = true;
+    }
+    changed.notify_all();
+    if (worker.joinable()) worker.join();
+    if (rethrow && error) std::rethrow_exception(error);
+  }
+
+  void EncodeImage(const Image& image) {
+    Check(av_frame_make_writable(frame), "preparing a frame");
+    const uint8_t* src[1] = {image.rgb.data()};
+    const int stride[1] = {3 * image.width};
+    sws_scale(sws, src, stride, 0, image.height, frame->data, frame->linesize);
+    frame->pts = pts++;
+    Encode(frame);
   }
 
   // Sends `f` (nullptr: flush) and writes every packet the encoder returns.
@@ -169,6 +224,7 @@ VideoWriter::VideoWriter(const std::string& path, const VideoSettings& settings)
                          settings.width, settings.height, AV_PIX_FMT_YUV420P,
                          SWS_BILINEAR, nullptr, nullptr, nullptr);
   if (!v.sws) throw RenderError("--video " + path + ": swscale setup failed");
+  v.worker = std::thread([&v] { v.Work(); });
 }
 
 VideoWriter::~VideoWriter() = default;
@@ -180,18 +236,21 @@ void VideoWriter::Add(const Image& image) {
     throw RenderError("--video " + v.path + ": frame size differs from " +
                       "the video's");
   }
-  v.Check(av_frame_make_writable(v.frame), "preparing a frame");
-  const uint8_t* src[1] = {image.rgb.data()};
-  const int stride[1] = {3 * image.width};
-  sws_scale(v.sws, src, stride, 0, image.height, v.frame->data,
-            v.frame->linesize);
-  v.frame->pts = frames_++;
-  v.Encode(v.frame);
+  {
+    std::unique_lock<std::mutex> lock(v.mutex);
+    v.changed.wait(lock,
+                   [&] { return v.queue.size() < Impl::kQueued || v.error; });
+    if (v.error) std::rethrow_exception(v.error);
+    v.queue.push_back(image);
+  }
+  v.changed.notify_all();
+  ++frames_;
 }
 
 void VideoWriter::Close() {
   Impl& v = *impl_;
   if (v.closed) return;
+  v.Join(true);
   v.Encode(nullptr);
   v.Check(av_write_trailer(v.format), "writing the MP4 index");
   v.Check(avio_closep(&v.format->pb), "closing the file");
@@ -200,155 +259,6 @@ void VideoWriter::Close() {
   SyncFile(v.file->temp_path(), "--video " + v.path);
   v.file->Commit();
   v.closed = true;
-}
-
-namespace {
-
-// One part being read, closed on every path out.
-struct Input {
-  AVFormatContext* format = nullptr;
-  ~Input() { avformat_close_input(&format); }
-};
-
-bool SameExtradata(const AVCodecParameters* a, const AVCodecParameters* b) {
-  return a->extradata_size == b->extradata_size &&
-         std::memcmp(a->extradata, b->extradata, a->extradata_size) == 0 &&
-         a->width == b->width && a->height == b->height &&
-         a->codec_id == b->codec_id;
-}
-
-}  // namespace
-
-void JoinVideos(const std::vector<std::string>& parts, const std::string& path,
-                double fps) {
-  if (parts.empty()) throw RenderError("--video " + path + ": no frames");
-  const std::string what = "--video " + path;
-  auto check = [&](int code, const std::string& step) {
-    if (code < 0) {
-      throw RenderError(what + ": " + step + " failed (" + AvError(code) + ")");
-    }
-  };
-  assets::OutputFile file(path, "--video");
-  struct Output {
-    AVFormatContext* format = nullptr;
-    AVPacket* packet = av_packet_alloc();
-    ~Output() {
-      av_packet_free(&packet);
-      if (format) {
-        if (format->pb) avio_closep(&format->pb);
-        avformat_free_context(format);
-      }
-    }
-  } out;
-  check(avformat_alloc_output_context2(&out.format, nullptr, "mp4",
-                                       file.temp_path().c_str()),
-        "opening the MP4 muxer");
-  out.format->flags |= AVFMT_FLAG_BITEXACT;
-  AVStream* os = avformat_new_stream(out.format, nullptr);
-  if (!os || !out.packet) throw RenderError(what + ": out of memory");
-  const AVRational rate = av_d2q(fps, 100000);
-  const AVRational frame_time = av_inv_q(rate);
-  int64_t frames_before = 0;  // frames of the parts already copied
-  for (size_t i = 0; i < parts.size(); ++i) {
-    Input in;
-    check(avformat_open_input(&in.format, parts[i].c_str(), nullptr, nullptr),
-          "opening " + parts[i]);
-    if (in.format->nb_streams != 1 ||
-        in.format->streams[0]->codecpar->codec_type != AVMEDIA_TYPE_VIDEO) {
-      throw RenderError(what + ": " + parts[i] + " is not one video stream");
-    }
-    const AVStream* is = in.format->streams[0];
-    if (i == 0) {
-      check(avcodec_parameters_copy(os->codecpar, is->codecpar),
-            "copying the stream parameters");
-      os->codecpar->codec_tag = 0;
-      os->time_base = is->time_base;
-      os->avg_frame_rate = rate;
-      check(
-          avio_open(&out.format->pb, file.temp_path().c_str(), AVIO_FLAG_WRITE),
-          "opening the file");
-      check(avformat_write_header(out.format, nullptr),
-            "writing the MP4 header");
-    } else if (!SameExtradata(os->codecpar, is->codecpar)) {
-      throw RenderError(what + ": " + parts[i] + " was encoded with other " +
-                        "settings than " + parts[0]);
-    }
-    const int64_t offset =
-        av_rescale_q(frames_before, frame_time, is->time_base);
-    AVPacket* p = out.packet;
-    while (av_read_frame(in.format, p) >= 0) {
-      if (p->pts != AV_NOPTS_VALUE) p->pts += offset;
-      if (p->dts != AV_NOPTS_VALUE) p->dts += offset;
-      av_packet_rescale_ts(p, is->time_base, os->time_base);
-      p->stream_index = os->index;
-      p->pos = -1;
-      ++frames_before;
-      check(av_write_frame(out.format, p), "writing");
-      av_packet_unref(p);
-    }
-  }
-  check(av_write_trailer(out.format), "writing the MP4 index");
-  check(avio_closep(&out.format->pb), "closing the file");
-  file.Commit();
-}
-
-VideoInfo ReadVideoInfo(const std::string& path) {
-  AVFormatContext* format = nullptr;
-  int r = avformat_open_input(&format, path.c_str(), nullptr, nullptr);
-  if (r < 0)
-    throw RenderError(path + ": cannot open video (" + AvError(r) + ")");
-  struct Closer {
-    AVFormatContext** f;
-    AVCodecContext* c = nullptr;
-    AVPacket* p = nullptr;
-    AVFrame* fr = nullptr;
-    ~Closer() {
-      if (fr) av_frame_free(&fr);
-      if (p) av_packet_free(&p);
-      if (c) avcodec_free_context(&c);
-      avformat_close_input(f);
-    }
-  } closer{&format};
-  r = avformat_find_stream_info(format, nullptr);
-  if (r < 0) throw RenderError(path + ": no stream info (" + AvError(r) + ")");
-  const AVCodec* decoder = nullptr;
-  const int index =
-      av_find_best_stream(format, AVMEDIA_TYPE_VIDEO, -1, -1, &decoder, 0);
-  if (index < 0 || !decoder) throw RenderError(path + ": no video stream");
-  AVStream* stream = format->streams[index];
-  VideoInfo info;
-  info.width = stream->codecpar->width;
-  info.height = stream->codecpar->height;
-  info.fps = av_q2d(stream->avg_frame_rate);
-  info.codec = avcodec_get_name(stream->codecpar->codec_id);
-  if (format->duration > 0) {
-    info.duration = static_cast<double>(format->duration) / AV_TIME_BASE;
-  }
-  closer.c = avcodec_alloc_context3(decoder);
-  closer.p = av_packet_alloc();
-  closer.fr = av_frame_alloc();
-  avcodec_parameters_to_context(closer.c, stream->codecpar);
-  r = avcodec_open2(closer.c, decoder, nullptr);
-  if (r < 0)
-    throw RenderError(path + ": cannot open decoder (" + AvError(r) + ")");
-  auto drain = [&] {
-    while (avcodec_receive_frame(closer.c, closer.fr) >= 0) {
-      const double t =
-          closer.fr->best_effort_timestamp * av_q2d(stream->time_base);
-      if (info.frames++ == 0) info.first_time = t;
-      info.last_time = t;
-    }
-  };
-  while (av_read_frame(format, closer.p) >= 0) {
-    if (closer.p->stream_index == index) {
-      avcodec_send_packet(closer.c, closer.p);
-      drain();
-    }
-    av_packet_unref(closer.p);
-  }
-  avcodec_send_packet(closer.c, nullptr);
-  drain();
-  return info;
 }
 
 }  // namespace finwing::render
