@@ -300,8 +300,11 @@ void AddRenderCommand(CLI::App& app) {
                   "N panels equally spaced over one period, >= 1");
   cmd->add_option("--strobe", o->strobe,
                   "N instants of one period overlaid in one image, >= 1");
-  cmd->add_option("--video", o->video, "MP4 file (H.264)");
-  cmd->add_option("--frames", o->frames, "folder for PNG frames");
+  cmd->add_option("--video", o->video,
+                  "MP4 file (H.264); an interrupted run leaves FILE.parts/ "
+                  "and the same command resumes from it");
+  cmd->add_option("--frames", o->frames,
+                  "folder for PNG frames (resumable like --video)");
   cmd->add_option("--period", o->period,
                   "period of the motion [s], > 0 (default: the gait's)")
       ->check(CLI::PositiveNumber);
