@@ -203,8 +203,9 @@ VideoWriter::VideoWriter(const std::string& path, const VideoSettings& settings)
   // stitchable: headers independent of the content, so that segments join
   // into one stream. mbtree=0: x264 0.164's macroblock tree reads memory it
   // never wrote at small sizes (160x120, 320x240), so the bytes changed
-  // from run to run (malloc-perturbed runs show it); it costs a few percent
-  // of bit rate at the same crf.
+  // from run to run (malloc-perturbed runs show it). Without it a tuna clip
+  // at crf 20 is 1.6 times the bytes and 3.8 dB PSNR sharper; at equal PSNR
+  // about 10 % more bytes.
   av_opt_set(v.codec->priv_data, "x264-params", "stitchable=1:mbtree=0", 0);
   v.Check(avcodec_open2(v.codec, encoder, nullptr), "opening libx264");
   v.Check(avcodec_parameters_from_context(v.stream->codecpar, v.codec),
