@@ -1,5 +1,17 @@
 #include "render/video.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <condition_variable>
+#include <cstring>
+#include <deque>
+#include <exception>
+#include <mutex>
+#include <thread>
+#include <vector>
+
 extern "C" {
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
@@ -9,15 +21,20 @@ extern "C" {
 }
 
 #include "assets/output_file.h"
+#include "render/av_error.h"
 #include "render/error.h"
 
 namespace finwing::render {
 namespace {
 
-std::string AvError(int code) {
-  char buf[AV_ERROR_MAX_STRING_SIZE] = {0};
-  av_strerror(code, buf, sizeof(buf));
-  return buf;
+void SyncFile(const std::string& path, const std::string& what) {
+  const int fd = open(path.c_str(), O_RDONLY);
+  if (fd < 0 || fsync(fd) != 0) {
+    const std::string reason = std::strerror(errno);
+    if (fd >= 0) close(fd);
+    throw RenderError(what + ": cannot sync " + path + " (" + reason + ")");
+  }
+  close(fd);
 }
 
 }  // namespace
@@ -34,8 +51,20 @@ struct VideoWriter::Impl {
   SwsContext* sws = nullptr;
   bool header_written = false;
   bool closed = false;
+  // Conversion and encoding run on a thread of their own, overlapping the
+  // rendering of the next frames; one encoder fed in order keeps the bytes
+  // independent of the timing.
+  std::thread worker;
+  std::mutex mutex;
+  std::condition_variable changed;
+  std::deque<Image> queue;  // frames waiting, at most kQueued
+  bool no_more = false;
+  std::exception_ptr error;
+  long pts = 0;
+  static constexpr size_t kQueued = 4;
 
   ~Impl() {
+    Join(false);
     if (sws) sws_freeContext(sws);
     if (frame) av_frame_free(&frame);
     if (packet) av_packet_free(&packet);
@@ -53,6 +82,49 @@ struct VideoWriter::Impl {
     }
   }
 
+  void Work() {
+    while (true) {
+      Image image;
+      {
+        std::unique_lock<std::mutex> lock(mutex);
+        changed.wait(lock, [&] { return !queue.empty() || no_more; });
+        if (queue.empty()) return;
+        image = std::move(queue.front());
+        queue.pop_front();
+      }
+      changed.notify_all();
+      try {
+        EncodeImage(image);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mutex);
+        error = std::current_exception();
+        changed.notify_all();
+        return;
+      }
+    }
+  }
+
+  // Lets the worker encode the frames queued and waits for it; `rethrow`:
+  // its error, if any, becomes the caller's.
+  void Join(bool rethrow) {
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      no_more = true;
+    }
+    changed.notify_all();
+    if (worker.joinable()) worker.join();
+    if (rethrow && error) std::rethrow_exception(error);
+  }
+
+  void EncodeImage(const Image& image) {
+    Check(av_frame_make_writable(frame), "preparing a frame");
+    const uint8_t* src[1] = {image.rgb.data()};
+    const int stride[1] = {3 * image.width};
+    sws_scale(sws, src, stride, 0, image.height, frame->data, frame->linesize);
+    frame->pts = pts++;
+    Encode(frame);
+  }
+
   // Sends `f` (nullptr: flush) and writes every packet the encoder returns.
   void Encode(AVFrame* f) {
     Check(avcodec_send_frame(codec, f), "encoding");
@@ -67,11 +139,8 @@ struct VideoWriter::Impl {
   }
 };
 
-VideoWriter::VideoWriter(const std::string& path, const VideoSettings& settings)
-    : impl_(std::make_unique<Impl>()) {
-  Impl& v = *impl_;
-  v.path = path;
-  v.settings = settings;
+void CheckVideoSettings(const std::string& path,
+                        const VideoSettings& settings) {
   if (settings.width % 2 || settings.height % 2 || settings.width < 2 ||
       settings.height < 2) {
     throw RenderError("--video " + path + ": H.264 (yuv420p) needs an even " +
@@ -83,13 +152,21 @@ VideoWriter::VideoWriter(const std::string& path, const VideoSettings& settings)
     throw RenderError("--fps " + std::to_string(settings.fps) +
                       ": expected a frame rate in (0, 240]");
   }
-  const AVCodec* encoder = avcodec_find_encoder_by_name("libx264");
-  if (!encoder) {
+  if (!avcodec_find_encoder_by_name("libx264")) {
     throw RenderError(
         "--video " + path + ": this libavcodec has no libx264 H.264 encoder " +
         "(Debian's libavcodec59 normally has it); write PNG frames with " +
         "--frames DIR instead");
   }
+}
+
+VideoWriter::VideoWriter(const std::string& path, const VideoSettings& settings)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& v = *impl_;
+  v.path = path;
+  v.settings = settings;
+  CheckVideoSettings(path, settings);
+  const AVCodec* encoder = avcodec_find_encoder_by_name("libx264");
   // libx264 reports its settings on every open; keep stderr for errors and
   // the progress bar.
   av_log_set_level(AV_LOG_ERROR);
@@ -97,6 +174,8 @@ VideoWriter::VideoWriter(const std::string& path, const VideoSettings& settings)
   v.Check(avformat_alloc_output_context2(&v.format, nullptr, "mp4",
                                          v.file->temp_path().c_str()),
           "opening the MP4 muxer");
+  // No "encoder: Lavf..." tag: the bytes stay the same across versions.
+  v.format->flags |= AVFMT_FLAG_BITEXACT;
   v.stream = avformat_new_stream(v.format, nullptr);
   v.codec = avcodec_alloc_context3(encoder);
   v.frame = av_frame_alloc();
@@ -110,16 +189,24 @@ VideoWriter::VideoWriter(const std::string& path, const VideoSettings& settings)
   v.codec->pix_fmt = AV_PIX_FMT_YUV420P;
   v.codec->time_base = av_inv_q(rate);
   v.codec->framerate = rate;
-  v.codec->gop_size = 2 * static_cast<int>(settings.fps + 0.5);
-  // One encoder thread: libx264's frame threads gave different bytes from
-  // run to run (tests/determinism, render.video), and rendering, not
-  // encoding, bounds the frame rate (same fps at 640x480 either way).
+  v.codec->gop_size = settings.keyframe_interval > 0
+                          ? settings.keyframe_interval
+                          : 2 * static_cast<int>(settings.fps + 0.5);
+  // x264's frame threads and lookahead split the work by the thread count,
+  // which changes the bytes; one thread gives the same file everywhere.
   v.codec->thread_count = 1;
   if (v.format->oformat->flags & AVFMT_GLOBALHEADER) {
     v.codec->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
   }
   av_opt_set(v.codec->priv_data, "preset", "veryfast", 0);
   av_opt_set_int(v.codec->priv_data, "crf", settings.crf, 0);
+  // stitchable: headers independent of the content, so that segments join
+  // into one stream. mbtree=0: x264 0.164's macroblock tree reads memory it
+  // never wrote at small sizes (160x120, 320x240), so the bytes changed
+  // from run to run (malloc-perturbed runs show it). Without it a tuna clip
+  // at crf 20 is 1.6 times the bytes and 3.8 dB PSNR sharper; at equal PSNR
+  // about 10 % more bytes.
+  av_opt_set(v.codec->priv_data, "x264-params", "stitchable=1:mbtree=0", 0);
   v.Check(avcodec_open2(v.codec, encoder, nullptr), "opening libx264");
   v.Check(avcodec_parameters_from_context(v.stream->codecpar, v.codec),
           "setting the stream parameters");
@@ -138,6 +225,7 @@ VideoWriter::VideoWriter(const std::string& path, const VideoSettings& settings)
                          settings.width, settings.height, AV_PIX_FMT_YUV420P,
                          SWS_BILINEAR, nullptr, nullptr, nullptr);
   if (!v.sws) throw RenderError("--video " + path + ": swscale setup failed");
+  v.worker = std::thread([&v] { v.Work(); });
 }
 
 VideoWriter::~VideoWriter() = default;
@@ -149,74 +237,29 @@ void VideoWriter::Add(const Image& image) {
     throw RenderError("--video " + v.path + ": frame size differs from " +
                       "the video's");
   }
-  v.Check(av_frame_make_writable(v.frame), "preparing a frame");
-  const uint8_t* src[1] = {image.rgb.data()};
-  const int stride[1] = {3 * image.width};
-  sws_scale(v.sws, src, stride, 0, image.height, v.frame->data,
-            v.frame->linesize);
-  v.frame->pts = frames_++;
-  v.Encode(v.frame);
+  {
+    std::unique_lock<std::mutex> lock(v.mutex);
+    v.changed.wait(lock,
+                   [&] { return v.queue.size() < Impl::kQueued || v.error; });
+    if (v.error) std::rethrow_exception(v.error);
+    v.queue.push_back(image);
+  }
+  v.changed.notify_all();
+  ++frames_;
 }
 
 void VideoWriter::Close() {
   Impl& v = *impl_;
   if (v.closed) return;
+  v.Join(true);
   v.Encode(nullptr);
   v.Check(av_write_trailer(v.format), "writing the MP4 index");
   v.Check(avio_closep(&v.format->pb), "closing the file");
+  // On disk before the rename, so that a file under its final name is whole
+  // even after a crash of the machine.
+  SyncFile(v.file->temp_path(), "--video " + v.path);
   v.file->Commit();
   v.closed = true;
-}
-
-VideoInfo ReadVideoInfo(const std::string& path) {
-  AVFormatContext* format = nullptr;
-  int r = avformat_open_input(&format, path.c_str(), nullptr, nullptr);
-  if (r < 0)
-    throw RenderError(path + ": cannot open video (" + AvError(r) + ")");
-  struct Closer {
-    AVFormatContext** f;
-    AVCodecContext* c = nullptr;
-    AVPacket* p = nullptr;
-    AVFrame* fr = nullptr;
-    ~Closer() {
-      if (fr) av_frame_free(&fr);
-      if (p) av_packet_free(&p);
-      if (c) avcodec_free_context(&c);
-      avformat_close_input(f);
-    }
-  } closer{&format};
-  r = avformat_find_stream_info(format, nullptr);
-  if (r < 0) throw RenderError(path + ": no stream info (" + AvError(r) + ")");
-  const AVCodec* decoder = nullptr;
-  const int index =
-      av_find_best_stream(format, AVMEDIA_TYPE_VIDEO, -1, -1, &decoder, 0);
-  if (index < 0 || !decoder) throw RenderError(path + ": no video stream");
-  AVStream* stream = format->streams[index];
-  VideoInfo info;
-  info.width = stream->codecpar->width;
-  info.height = stream->codecpar->height;
-  info.fps = av_q2d(stream->avg_frame_rate);
-  info.codec = avcodec_get_name(stream->codecpar->codec_id);
-  closer.c = avcodec_alloc_context3(decoder);
-  closer.p = av_packet_alloc();
-  closer.fr = av_frame_alloc();
-  avcodec_parameters_to_context(closer.c, stream->codecpar);
-  r = avcodec_open2(closer.c, decoder, nullptr);
-  if (r < 0)
-    throw RenderError(path + ": cannot open decoder (" + AvError(r) + ")");
-  auto drain = [&] {
-    while (avcodec_receive_frame(closer.c, closer.fr) >= 0) ++info.frames;
-  };
-  while (av_read_frame(format, closer.p) >= 0) {
-    if (closer.p->stream_index == index) {
-      avcodec_send_packet(closer.c, closer.p);
-      drain();
-    }
-    av_packet_unref(closer.p);
-  }
-  avcodec_send_packet(closer.c, nullptr);
-  drain();
-  return info;
 }
 
 }  // namespace finwing::render
