@@ -93,8 +93,9 @@ Mesh ReadMesh(const std::string& path, double scale) {
     const std::string error = importer.GetErrorString();
     Assimp::Importer raw;
     if (raw.ReadFile(path, 0)) {
-      throw MeshError(path + ": the mesh has no triangles (vertices, points "
-                             "or lines only)");
+      throw MeshError(path +
+                      ": the mesh has no triangles (vertices, points "
+                      "or lines only)");
     }
     throw MeshError(path + ": cannot read the mesh (" + error + ")");
   }

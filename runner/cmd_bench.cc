@@ -33,11 +33,9 @@ const std::vector<BenchCase>& Cases() {
       {"tuna-hydro", "tuna.xml",
        "tuna chain: foils, downwash, added mass, RK4 (issue 3 target <= 2.5)",
        true},
-      {"tuna-servo", "tuna.xml",
-       "tuna chain with the gait servo as well, RK4"},
+      {"tuna-servo", "tuna.xml", "tuna chain with the gait servo as well, RK4"},
       {"tuna-run", "tuna.xml",
-       "finwing run, default 30 s, against 30 s of bare mj_step", false,
-       true},
+       "finwing run, default 30 s, against 30 s of bare mj_step", false, true},
   };
   return cases;
 }
@@ -62,7 +60,7 @@ std::string WithoutServo(std::string xml) {
 }
 
 struct Result {
-  double bare;    // seconds per step (or per run)
+  double bare;  // seconds per step (or per run)
   double plugin;
   double ratio;
   long steps;
@@ -144,15 +142,13 @@ void AddBenchCommand(CLI::App& app) {
       bool known = false;
       for (const auto& c : Cases()) known = known || c.name == name;
       if (!known) {
-        throw ConfigError("--case: unknown case '" + name + "' (known: " +
-                          [] {
-                            std::string s;
-                            for (const auto& c : Cases()) {
-                              s += (s.empty() ? "" : ", ") + c.name;
-                            }
-                            return s;
-                          }() +
-                          ")");
+        throw ConfigError("--case: unknown case '" + name + "' (known: " + [] {
+          std::string s;
+          for (const auto& c : Cases()) {
+            s += (s.empty() ? "" : ", ") + c.name;
+          }
+          return s;
+        }() + ")");
       }
     }
     std::cout << std::left << std::setw(12) << "case" << std::right
@@ -160,9 +156,8 @@ void AddBenchCommand(CLI::App& app) {
               << std::setw(8) << "ratio"
               << "  what\n";
     for (const auto& c : Cases()) {
-      if (!opt->cases.empty() &&
-          std::find(opt->cases.begin(), opt->cases.end(), c.name) ==
-              opt->cases.end()) {
+      if (!opt->cases.empty() && std::find(opt->cases.begin(), opt->cases.end(),
+                                           c.name) == opt->cases.end()) {
         continue;
       }
       const Result r = RunCase(c, opt->steps, opt->repeats);
@@ -171,8 +166,9 @@ void AddBenchCommand(CLI::App& app) {
       if (c.full_run) {
         std::cout << std::setw(11) << r.bare << " s" << std::setw(11)
                   << r.plugin << " s" << std::setw(8) << r.ratio << "  "
-                  << c.what << "; " << std::setprecision(0) << r.steps / r.plugin
-                  << " steps/s vs " << r.steps / r.bare << " bare\n";
+                  << c.what << "; " << std::setprecision(0)
+                  << r.steps / r.plugin << " steps/s vs " << r.steps / r.bare
+                  << " bare\n";
       } else {
         std::cout << std::setw(10) << r.bare / r.steps * 1e6 << " us"
                   << std::setw(10) << r.plugin / r.steps * 1e6 << " us"

@@ -59,8 +59,8 @@ void WriteTrajectories(const CompareResult& r, const std::string& path) {
 // missing plot is reported, the other outputs stand.
 bool Plot(const std::string& out_dir, const std::string& label) {
   try {
-    RunPlot("compare.py", {out_dir + "/trajectories.csv",
-                           out_dir + "/compare.png", label});
+    RunPlot("compare.py",
+            {out_dir + "/trajectories.csv", out_dir + "/compare.png", label});
   } catch (const std::runtime_error& e) {
     std::cerr << "finwing compare: the plot was not written: " << e.what()
               << "\n";

@@ -242,7 +242,8 @@ void GaitRun::Observe() {
     period_speed_ += dt * std::hypot(d->qvel[x_dof_], d->qvel[y_dof_]);
     period_turn_ += dt * d->qvel[theta_dof_];
     double power = 0;
-    for (int dof : servo_->dofs()) power += d->qfrc_actuator[dof] * d->qvel[dof];
+    for (int dof : servo_->dofs())
+      power += d->qfrc_actuator[dof] * d->qvel[dof];
     period_power_ += dt * power;
     period_time_ += dt;
   }
@@ -348,8 +349,7 @@ RunSummary GaitRun::Run(ProgressBar* progress) {
     sim_.Step();
     ++steps;
     if (progress && (steps & 255) == 0) progress->Update(d->time);
-    if (hooked &&
-        d->time >= (period_means_.size() + 1) * period - 1e-9 * dt) {
+    if (hooked && d->time >= (period_means_.size() + 1) * period - 1e-9 * dt) {
       stop_periods = ClosePeriod();
     }
   }
@@ -374,9 +374,8 @@ RunSummary GaitRun::Run(ProgressBar* progress) {
     if (!s.steady_stop) {
       s.mean_speed = speed_integral_ / window_time_;
       s.turn_rate = turn_integral_ / window_time_;
-      const Eigen::Vector2d nose(
-          d->qpos[m->jnt_qposadr[m->dof_jntid[x_dof_]]],
-          d->qpos[m->jnt_qposadr[m->dof_jntid[y_dof_]]]);
+      const Eigen::Vector2d nose(d->qpos[m->jnt_qposadr[m->dof_jntid[x_dof_]]],
+                                 d->qpos[m->jnt_qposadr[m->dof_jntid[y_dof_]]]);
       s.progress_speed = (nose - window_start_nose_).norm() / window_time_;
       s.average_start = settings_.average_from;
     }

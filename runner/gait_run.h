@@ -25,10 +25,10 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // The means over one full gait period [kT, (k+1)T], for the steady-state
 // hook (rectangle rule; exact period ends when the time step divides T).
 struct PeriodMean {
-  double t_end = 0;        // [s]
-  double speed = 0;        // mean nose speed [m/s]
-  double turn_rate = 0;    // mean d theta_b / dt [rad/s]
-  double power = 0;        // mean sum u_k qdot_k [W]
+  double t_end = 0;      // [s]
+  double speed = 0;      // mean nose speed [m/s]
+  double turn_rate = 0;  // mean d theta_b / dt [rad/s]
+  double power = 0;      // mean sum u_k qdot_k [W]
   Eigen::Vector2d nose = Eigen::Vector2d::Zero();  // nose at t_end [m]
 };
 

@@ -41,8 +41,8 @@ void SetState(Simulation& sim) {
 
 TEST(DownwashModel, FinFeelsTheBodysVortexAsComputedByHand) {
   // Same model with form=eq331 to check (3.31) literally.
-  auto sim = LoadTuna(
-      Replace(Tuna(), "form=kutta\"/>", "form=eq331\"/>"), "tuna331.xml");
+  auto sim = LoadTuna(Replace(Tuna(), "form=kutta\"/>", "form=eq331\"/>"),
+                      "tuna331.xml");
   SetState(*sim);
   const auto* body = sim->plugins().Find<FoilPlugin>("body");
   const auto* fin = sim->plugins().Find<FoilPlugin>("fin1");
@@ -65,8 +65,8 @@ TEST(DownwashModel, FinFeelsTheBodysVortexAsComputedByHand) {
 
 TEST(DownwashModel, DefaultFormIsHalfOfEquation331) {
   auto kutta = LoadTuna(Tuna(), "tuna.xml");
-  auto eq331 = LoadTuna(
-      Replace(Tuna(), "form=kutta\"/>", "form=eq331\"/>"), "tuna331.xml");
+  auto eq331 = LoadTuna(Replace(Tuna(), "form=kutta\"/>", "form=eq331\"/>"),
+                        "tuna331.xml");
   SetState(*kutta);
   SetState(*eq331);
   const auto w_k =
@@ -78,12 +78,11 @@ TEST(DownwashModel, DefaultFormIsHalfOfEquation331) {
 
 TEST(DownwashModel, ZeroCirculationCoefficientEqualsNoDownwash) {
   const std::string xml = Tuna();
-  auto off = LoadTuna(
-      Replace(xml, "c_gamma=1,1 vortex", "c_gamma=0,0 vortex"), "off.xml");
+  auto off = LoadTuna(Replace(xml, "c_gamma=1,1 vortex", "c_gamma=0,0 vortex"),
+                      "off.xml");
   const auto start = xml.find("<text name=\"finwing:downwash:downwash\"");
   const auto end = xml.find("/>", start) + 2;
-  auto none =
-      LoadTuna(xml.substr(0, start) + xml.substr(end), "none.xml");
+  auto none = LoadTuna(xml.substr(0, start) + xml.substr(end), "none.xml");
   auto on = LoadTuna(xml, "on.xml");
   SetState(*off);
   SetState(*none);

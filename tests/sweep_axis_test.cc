@@ -94,8 +94,8 @@ TEST(ParseShard, FormsAndErrors) {
   EXPECT_TRUE(s.Owns(1));
   EXPECT_TRUE(s.Owns(6));
   EXPECT_FALSE(s.Owns(2));
-  for (const char* bad : {"", "0/3", "4/3", "1/0", "a/b", "1/", "/2", "1/2/3",
-                          "-1/2", "1 /2"}) {
+  for (const char* bad :
+       {"", "0/3", "4/3", "1/0", "a/b", "1/", "/2", "1/2/3", "-1/2", "1 /2"}) {
     EXPECT_THROW(ParseShard(bad, "--shard"), ConfigError) << bad;
   }
 }

@@ -20,7 +20,8 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::string kBin = FINWING_BIN;
-const std::string kQuick = std::string(FINWING_SOURCE_DIR) + "/experiments/quick.toml";
+const std::string kQuick =
+    std::string(FINWING_SOURCE_DIR) + "/experiments/quick.toml";
 
 std::string Read(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -53,7 +54,8 @@ Result Sh(const std::string& command) {
 const std::string& Reference() {
   static const std::string dir = [] {
     const std::string d = Tmp("ref");
-    const auto r = Sh(kBin + " sweep " + kQuick + " --out " + d + " --threads 2 --quiet");
+    const auto r =
+        Sh(kBin + " sweep " + kQuick + " --out " + d + " --threads 2 --quiet");
     EXPECT_EQ(r.code, 0) << r.output;
     return d;
   }();
@@ -62,7 +64,8 @@ const std::string& Reference() {
 
 TEST(SweepCli, OneAndTwoThreadsGiveIdenticalFiles) {
   const std::string one = Tmp("one");
-  const auto r = Sh(kBin + " sweep " + kQuick + " --out " + one + " --threads 1 --quiet");
+  const auto r =
+      Sh(kBin + " sweep " + kQuick + " --out " + one + " --threads 1 --quiet");
   ASSERT_EQ(r.code, 0) << r.output;
   const std::string csv = Read(Reference() + "/grid.csv");
   EXPECT_EQ(Read(one + "/grid.csv"), csv);
@@ -71,7 +74,8 @@ TEST(SweepCli, OneAndTwoThreadsGiveIdenticalFiles) {
   EXPECT_NE(csv.find("index,omega_hz,amp_deg,phi0,mean_speed,mean_speed_bl,"
                      "turn_rate,cost_energy,stroke_length,strouhal,mean_power"),
             std::string::npos);
-  EXPECT_NE(Read(one + "/sweep.json").find("\"gaits_per_second\""), std::string::npos);
+  EXPECT_NE(Read(one + "/sweep.json").find("\"gaits_per_second\""),
+            std::string::npos);
   fs::remove_all(one);
 }
 
@@ -80,11 +84,13 @@ TEST(SweepCli, KilledPartWayAndRerunGivesTheSameGrid) {
   const pid_t pid = ::fork();
   if (pid == 0) {
     ::execl(kBin.c_str(), kBin.c_str(), "sweep", kQuick.c_str(), "--out",
-            dir.c_str(), "--threads", "2", "--quiet", static_cast<char*>(nullptr));
+            dir.c_str(), "--threads", "2", "--quiet",
+            static_cast<char*>(nullptr));
     ::_exit(127);
   }
   // Kill once about a third of the points are in the journal.
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::seconds(120);
   size_t lines = 0;
   while (std::chrono::steady_clock::now() < deadline) {
     const std::string j = Read(dir + "/journal.tsv");
@@ -97,7 +103,8 @@ TEST(SweepCli, KilledPartWayAndRerunGivesTheSameGrid) {
   ::waitpid(pid, &status, 0);
   ASSERT_TRUE(WIFSIGNALED(status)) << "the sweep finished before the kill";
   EXPECT_FALSE(fs::exists(dir + "/grid.csv"));
-  const auto r = Sh(kBin + " sweep " + kQuick + " --out " + dir + " --threads 2 --quiet");
+  const auto r =
+      Sh(kBin + " sweep " + kQuick + " --out " + dir + " --threads 2 --quiet");
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("from the journal"), std::string::npos);
   EXPECT_EQ(Read(dir + "/grid.csv"), Read(Reference() + "/grid.csv"));
@@ -117,9 +124,10 @@ TEST(SweepCli, MpiRanksGiveTheSameRows) {
 
 TEST(SweepCli, ShardsMergeIntoTheSameGrid) {
   const std::string a = Tmp("shard1"), b = Tmp("shard2"), m = Tmp("merged");
-  for (const auto& [k, d] : {std::make_pair("1/2", a), std::make_pair("2/2", b)}) {
-    const auto r = Sh(kBin + " sweep " + kQuick + " --out " + d + " --shard " + k +
-                      " --threads 2 --quiet");
+  for (const auto& [k, d] :
+       {std::make_pair("1/2", a), std::make_pair("2/2", b)}) {
+    const auto r = Sh(kBin + " sweep " + kQuick + " --out " + d + " --shard " +
+                      k + " --threads 2 --quiet");
     ASSERT_EQ(r.code, 0) << r.output;
   }
   auto missing = Sh(kBin + " merge --out " + m + " " + a);
@@ -132,7 +140,8 @@ TEST(SweepCli, ShardsMergeIntoTheSameGrid) {
   for (const auto& d : {a, b, m}) fs::remove_all(d);
 }
 
-std::vector<std::map<std::string, std::string>> ReadCsv(const std::string& path) {
+std::vector<std::map<std::string, std::string>> ReadCsv(
+    const std::string& path) {
   std::ifstream in(path);
   std::string line;
   std::getline(in, line);
@@ -143,7 +152,8 @@ std::vector<std::map<std::string, std::string>> ReadCsv(const std::string& path)
   while (std::getline(in, line)) {
     std::stringstream ss(line);
     std::map<std::string, std::string> row;
-    for (size_t c = 0; c < header.size(); ++c) std::getline(ss, row[header[c]], ',');
+    for (size_t c = 0; c < header.size(); ++c)
+      std::getline(ss, row[header[c]], ',');
     rows.push_back(row);
   }
   return rows;
@@ -154,7 +164,8 @@ TEST(OptimizeCli, OptimalGaitsFollowSection422) {
   const auto r = Sh(kBin + " optimize " + Reference() +
                     " --gamma 1,5,10,20 --speeds 1,2,5,10,15 --out " + out);
   ASSERT_EQ(r.code, 0) << r.output;
-  std::map<double, std::map<double, std::pair<double, double>>> opt;  // g -> v -> (Hz, deg)
+  std::map<double, std::map<double, std::pair<double, double>>>
+      opt;  // g -> v -> (Hz, deg)
   for (const auto& row : ReadCsv(out + "/optimal.csv")) {
     if (row.at("at_boundary") != "0") continue;
     opt[std::stod(row.at("gamma"))][std::stod(row.at("speed_bl"))] = {
@@ -179,8 +190,10 @@ TEST(OptimizeCli, OptimalGaitsFollowSection422) {
   for (double speed : {1.0, 2.0, 5.0, 10.0}) {
     double amp = 1e9, rate = 0;
     for (double gamma : {1.0, 5.0, 10.0, 20.0}) {
-      EXPECT_LT(opt[gamma][speed].second, amp) << "gamma " << gamma << " speed " << speed;
-      EXPECT_GT(opt[gamma][speed].first, rate) << "gamma " << gamma << " speed " << speed;
+      EXPECT_LT(opt[gamma][speed].second, amp)
+          << "gamma " << gamma << " speed " << speed;
+      EXPECT_GT(opt[gamma][speed].first, rate)
+          << "gamma " << gamma << " speed " << speed;
       amp = opt[gamma][speed].second;
       rate = opt[gamma][speed].first;
     }
@@ -199,7 +212,8 @@ TEST(OptimizeCli, AdaptiveSearchFindsTheGridOptimumWithFewerRuns) {
   const auto rows = ReadCsv(out + "/adaptive.csv");
   ASSERT_EQ(rows.size(), 2u);
   for (const auto& row : rows) {
-    EXPECT_LT(std::stoi(row.at("simulations")), std::stoi(row.at("grid_points")) / 2);
+    EXPECT_LT(std::stoi(row.at("simulations")),
+              std::stoi(row.at("grid_points")) / 2);
     // The same runs as the grid's, so the same contour and optimum.
     EXPECT_EQ(row.at("adaptive_omega_hz"), row.at("grid_omega_hz"));
     EXPECT_EQ(row.at("adaptive_amp_deg"), row.at("grid_amp_deg"));
@@ -233,29 +247,40 @@ TEST(SweepCli, BadInputIsRefusedClearly) {
   const std::string axis = "[[axis]]\nkey = \"omega_hz\"\nvalues = \"1:5:2\"\n";
   ExpectRefused(std::string(kModel) + axis + "[run]\nmax_tme = 3\n",
                 "'run.max_tme': unknown key");
-  ExpectRefused("colour = 1\n" + std::string(kModel) + axis, "'colour': unknown key");
-  ExpectRefused(std::string(kModel) + "[[axis]]\nkey = \"omega_hz\"\nvalues = \"5:5:4\"\n",
+  ExpectRefused("colour = 1\n" + std::string(kModel) + axis,
+                "'colour': unknown key");
+  ExpectRefused(std::string(kModel) +
+                    "[[axis]]\nkey = \"omega_hz\"\nvalues = \"5:5:4\"\n",
                 "empty range");
-  ExpectRefused(std::string(kModel) + "[[axis]]\nkey = \"amp_deg\"\nvalues = \"5:55:0\"\n",
+  ExpectRefused(std::string(kModel) +
+                    "[[axis]]\nkey = \"amp_deg\"\nvalues = \"5:55:0\"\n",
                 "must be in [1,");
-  ExpectRefused(std::string(kModel) + "[[axis]]\nkey = \"amp_deg\"\nvalues = []\n",
-                "empty list");
-  ExpectRefused(std::string(kModel) + "[[axis]]\nkey = \"wingspan\"\nvalues = \"1:2:2\"\n",
+  ExpectRefused(
+      std::string(kModel) + "[[axis]]\nkey = \"amp_deg\"\nvalues = []\n",
+      "empty list");
+  ExpectRefused(std::string(kModel) +
+                    "[[axis]]\nkey = \"wingspan\"\nvalues = \"1:2:2\"\n",
                 "axis 'wingspan': the model has no such key");
-  ExpectRefused(std::string(kModel) + "[[axis]]\nkey = \"amp_deg\"\nvalues = \"5:500:3\"\n",
+  ExpectRefused(std::string(kModel) +
+                    "[[axis]]\nkey = \"amp_deg\"\nvalues = \"5:500:3\"\n",
                 "amp_deg");
   ExpectRefused("[model]\nmorphology = \"no_such_fish.toml\"\n" + axis,
                 "cannot read the file");
-  ExpectRefused("[model]\nfile = \"no_such_model.xml\"\n" + axis, "cannot read the file");
-  ExpectRefused(std::string(kModel) + axis + "[solver]\nintegrator = \"leapfrog\"\n",
-                "expected rk4 or euler");
+  ExpectRefused("[model]\nfile = \"no_such_model.xml\"\n" + axis,
+                "cannot read the file");
+  ExpectRefused(
+      std::string(kModel) + axis + "[solver]\nintegrator = \"leapfrog\"\n",
+      "expected rk4 or euler");
   ExpectRefused(std::string(kModel) + axis + "[run]\nmode = \"fast\"\n",
                 "expected steady or fixed");
   // A missing experiment file.
-  const auto r = Sh(kBin + " sweep /nonexistent/exp.toml --out " + Tmp("x") + " --quiet");
+  const auto r =
+      Sh(kBin + " sweep /nonexistent/exp.toml --out " + Tmp("x") + " --quiet");
   EXPECT_NE(r.code, 0);
-  EXPECT_NE(r.output.find("/nonexistent/exp.toml: cannot read the experiment file"),
-            std::string::npos) << r.output;
+  EXPECT_NE(
+      r.output.find("/nonexistent/exp.toml: cannot read the experiment file"),
+      std::string::npos)
+      << r.output;
   EXPECT_FALSE(fs::exists(Tmp("x")));
 }
 
@@ -267,7 +292,8 @@ TEST(SweepCli, AnotherExperimentsFolderIsRefused) {
                     " --fixed-horizon --quiet");
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.output.find("another experiment or with other settings"),
-            std::string::npos) << r.output;
+            std::string::npos)
+      << r.output;
   EXPECT_EQ(Read(dir + "/grid.csv"), before);
   fs::remove_all(dir);
 }

@@ -38,27 +38,29 @@ class Synthetic : public PointEvaluator {
 };
 
 Grid TestGrid() {
-  return Grid({Axis{"a", {0.1, 0.2, 0.3, 0.4, 0.5}, ""},
-               Axis{"b", {1, 2, 3, 4}, ""}});
+  return Grid(
+      {Axis{"a", {0.1, 0.2, 0.3, 0.4, 0.5}, ""}, Axis{"b", {1, 2, 3, 4}, ""}});
 }
 
 std::string Dir(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() /
-                     ("finwing_engine_" + name + "_" + std::to_string(::getpid()));
+  const fs::path p =
+      fs::temp_directory_path() /
+      ("finwing_engine_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(p);
   return p.string();
 }
 
-GridRunReport RunSweep(const std::string& dir, int threads, std::atomic<int>* calls,
-                  const std::string& fingerprint = "fp1") {
+GridRunReport RunSweep(const std::string& dir, int threads,
+                       std::atomic<int>* calls,
+                       const std::string& fingerprint = "fp1") {
   GridRunOptions o;
   o.out_dir = dir;
   o.fingerprint = fingerprint;
   o.result_columns = {"f", "g"};
   o.threads = threads;
   o.progress = false;
-  return RunGrid(TestGrid(), [calls] { return std::make_unique<Synthetic>(calls); },
-                 o);
+  return RunGrid(
+      TestGrid(), [calls] { return std::make_unique<Synthetic>(calls); }, o);
 }
 
 TEST(GridRunner, ThreadCountsGiveIdenticalFiles) {
@@ -70,8 +72,10 @@ TEST(GridRunner, ThreadCountsGiveIdenticalFiles) {
   const std::string csv = cli::ReadFile(d1 + "/grid.csv");
   EXPECT_EQ(csv, cli::ReadFile(d2 + "/grid.csv"));
   EXPECT_EQ(csv, cli::ReadFile(d4 + "/grid.csv"));
-  EXPECT_NE(csv.find("\n7,0.2,4,nan,nan,diverged,t = 1 s: the velocity diverged"),
-            std::string::npos) << csv;
+  EXPECT_NE(
+      csv.find("\n7,0.2,4,nan,nan,diverged,t = 1 s: the velocity diverged"),
+      std::string::npos)
+      << csv;
   EXPECT_NE(csv.find("not_steady,\"slow, with a comma\""), std::string::npos);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 21);
   for (const auto& d : {d1, d2, d4}) fs::remove_all(d);
@@ -99,7 +103,8 @@ TEST(GridRunner, ResumesFromATornJournalWithoutLossOrRepeats) {
   EXPECT_EQ(report.resumed, 8u);
   EXPECT_EQ(report.evaluated, 12u);
   EXPECT_EQ(calls.load(), 12);
-  EXPECT_EQ(cli::ReadFile(cut + "/grid.csv"), cli::ReadFile(whole + "/grid.csv"));
+  EXPECT_EQ(cli::ReadFile(cut + "/grid.csv"),
+            cli::ReadFile(whole + "/grid.csv"));
   // A finished sweep run again evaluates nothing.
   calls = 0;
   EXPECT_EQ(RunSweep(cut, 2, &calls).evaluated, 0u);
@@ -119,12 +124,14 @@ TEST(GridRunner, RefusesTheJournalOfAnotherExperiment) {
 }
 
 TEST(Journal, LinesRoundTripBitForBit) {
-  GridRow row{42, {"ok", {0.1, 1.0 / 3, -2.5e-300, std::nan(""), INFINITY}, ""}};
+  GridRow row{42,
+              {"ok", {0.1, 1.0 / 3, -2.5e-300, std::nan(""), INFINITY}, ""}};
   const std::string line = EncodeJournalLine(row);
   const auto back = DecodeJournalLine(line.substr(0, line.size() - 1), 5);
   ASSERT_TRUE(back);
   EXPECT_EQ(back->index, 42u);
-  for (int k : {0, 1, 2, 4}) EXPECT_EQ(back->result.values[k], row.result.values[k]);
+  for (int k : {0, 1, 2, 4})
+    EXPECT_EQ(back->result.values[k], row.result.values[k]);
   EXPECT_TRUE(std::isnan(back->result.values[3]));
   EXPECT_FALSE(DecodeJournalLine(line.substr(0, line.size() - 2), 5));
   EXPECT_FALSE(DecodeJournalLine(line.substr(0, line.size() - 1), 4));

@@ -63,10 +63,10 @@ TEST(ContourOptimum, FindsTheKnownOptimumToInterpolationAccuracy) {
 
 TEST(ContourOptimum, AccuracyImprovesWithResolution) {
   const double gamma = 4, v = 8;
-  const double err_coarse =
-      std::fabs(OptimizeOnContour(Synthetic(11, 11), {}, v, gamma, 1).cost - 32);
-  const double err_fine =
-      std::fabs(OptimizeOnContour(Synthetic(81, 81), {}, v, gamma, 1).cost - 32);
+  const double err_coarse = std::fabs(
+      OptimizeOnContour(Synthetic(11, 11), {}, v, gamma, 1).cost - 32);
+  const double err_fine = std::fabs(
+      OptimizeOnContour(Synthetic(81, 81), {}, v, gamma, 1).cost - 32);
   EXPECT_LT(err_fine, err_coarse / 10);
 }
 

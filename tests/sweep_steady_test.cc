@@ -52,7 +52,9 @@ std::vector<double> MeanSpeeds(const Experiment& e, const std::string& name) {
     speeds[index] = r.values[column];
     status[index] = r.status;
   };
-  RunGrid(models.grid(), [&] { return std::make_unique<FishEvaluator>(models); }, o);
+  RunGrid(
+      models.grid(), [&] { return std::make_unique<FishEvaluator>(models); },
+      o);
   fs::remove_all(dir);
   for (size_t i = 0; i < status.size(); ++i) {
     EXPECT_EQ(status[i], "ok") << name << " point " << i;
@@ -78,8 +80,9 @@ TEST(SteadyState, MatchesTheFixedHorizonAndTheTimeStepIsConverged) {
     EXPECT_LT(std::fabs(s[i] / f[i] - 1), 0.005) << "point " << i;
     EXPECT_LT(std::fabs(s[i] / h[i] - 1), 0.001) << "point " << i;
   }
-  std::printf("steady vs fixed horizon: max |dU/U| = %.3g %%; halved dt: %.3g %%\n",
-              100 * worst_fixed, 100 * worst_halved);
+  std::printf(
+      "steady vs fixed horizon: max |dU/U| = %.3g %%; halved dt: %.3g %%\n",
+      100 * worst_fixed, 100 * worst_halved);
 }
 
 }  // namespace

@@ -86,9 +86,8 @@ TEST(TunnelCli, SmallRunWritesTablesFitsPlotsAndTrims) {
     EXPECT_TRUE(std::filesystem::exists(dir + "/" + f)) << f;
   }
   // The model's 13 g need more lift than this small run reaches; 5 g fly.
-  const Result trim = Finwing("trim " + dir +
-                              " --re 6600 --weight 0.05 --out " + dir +
-                              "/trim.json");
+  const Result trim = Finwing(
+      "trim " + dir + " --re 6600 --weight 0.05 --out " + dir + "/trim.json");
   EXPECT_EQ(trim.status, 0) << trim.output;
   EXPECT_NE(trim.output.find("needs C_L"), std::string::npos) << trim.output;
   EXPECT_TRUE(std::filesystem::exists(dir + "/trim.json"));

@@ -13,9 +13,14 @@ class Search {
  public:
   Search(GaitOracle& oracle, const std::vector<double>& x,
          const std::vector<double>& y, double level)
-      : oracle_(oracle), x_(x), y_(y), level_(level),
+      : oracle_(oracle),
+        x_(x),
+        y_(y),
+        level_(level),
         speed_(x.size() * y.size(), std::nan("")),
-        energy_(speed_), stroke_(speed_), mean_speed_(speed_) {}
+        energy_(speed_),
+        stroke_(speed_),
+        mean_speed_(speed_) {}
 
   size_t nx() const { return x_.size(); }
   size_t ny() const { return y_.size(); }
@@ -53,8 +58,9 @@ class Search {
     size_t di = 0, dj = 0;
     while (di < nx() - 1 || dj < ny() - 1) {
       // Step in the direction that keeps the walk closest to the diagonal.
-      const bool step_i = dj >= ny() - 1 ||
-                          (di < nx() - 1 && (di + 1) / steps_i <= (dj + 1) / steps_j);
+      const bool step_i =
+          dj >= ny() - 1 ||
+          (di < nx() - 1 && (di + 1) / steps_i <= (dj + 1) / steps_j);
       const size_t pi = i, pj = j;
       if (step_i) {
         ++di;
@@ -65,7 +71,8 @@ class Search {
       }
       const double v = Speed(i, j);
       if (!std::isfinite(v)) return std::nullopt;
-      if ((v >= level_) != side) return std::make_pair(Node(i, j), Node(pi, pj));
+      if ((v >= level_) != side)
+        return std::make_pair(Node(i, j), Node(pi, pj));
     }
     return std::nullopt;
   }
@@ -83,7 +90,8 @@ class Search {
     const bool side = v0 >= level_;
     for (size_t s = 1; s < std::max(nx(), ny()); ++s) {
       for (size_t d = 0; d <= s; ++d) {
-        for (const auto& [di, dj] : {std::make_pair(s, d), std::make_pair(d, s)}) {
+        for (const auto& [di, dj] :
+             {std::make_pair(s, d), std::make_pair(d, s)}) {
           if (di >= nx() || dj >= ny()) continue;
           const auto [i, j] = at(di, dj);
           const double v = Speed(i, j);
@@ -141,8 +149,8 @@ class Search {
   }
 
   AdaptiveResult Result(bool found) {
-    AdaptiveResult r{found, oracle_.simulations(), nx() * ny(),
-                     Surface(x_, y_), order_};
+    AdaptiveResult r{found, oracle_.simulations(), nx() * ny(), Surface(x_, y_),
+                     order_};
     r.surface.AddField("mean_speed_bl", speed_);
     r.surface.AddField("cost_energy", energy_);
     r.surface.AddField("stroke_length", stroke_);

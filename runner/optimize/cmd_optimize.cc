@@ -16,10 +16,10 @@
 #include "plugins/host/config.h"
 #include "runner/commands.h"
 #include "runner/io.h"
-#include "runner/provenance.h"
 #include "runner/optimize/adaptive_search.h"
 #include "runner/optimize/gait_optimization.h"
 #include "runner/optimize/refine.h"
+#include "runner/provenance.h"
 #include "runner/sweep/axis.h"
 #include "runner/sweep/fish_sweep.h"
 
@@ -46,7 +46,8 @@ std::vector<double> ParseList(const std::string& text, const std::string& key,
 }
 
 // Runs task(k) for k in [0, n) on `threads` threads.
-void ParallelFor(size_t n, int threads, const std::function<void(size_t)>& task) {
+void ParallelFor(size_t n, int threads,
+                 const std::function<void(size_t)>& task) {
   std::atomic<size_t> next{0};
   std::exception_ptr failure;
   std::mutex mutex;
@@ -86,8 +87,12 @@ nlohmann::json SliceJson(const optimize::Slice& s) {
 }
 
 nlohmann::json FitJson(const optimize::LineFit& f) {
-  auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); };
-  return {{"n", f.n}, {"slope", num(f.slope)}, {"intercept", num(f.intercept)},
+  auto num = [](double v) {
+    return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+  };
+  return {{"n", f.n},
+          {"slope", num(f.slope)},
+          {"intercept", num(f.intercept)},
           {"r2", num(f.r2)}};
 }
 
@@ -104,9 +109,10 @@ std::unique_ptr<sweep::FishModels> SweepModels(const optimize::GridTable& t) {
   }
   sweep::Experiment e = sweep::LoadExperiment(file);
   if (Sha256Hex(e.text) != t.meta["experiment"]["sha256"].get<std::string>()) {
-    throw ConfigError(file + ": the experiment file changed since the sweep in " +
-                      t.dir + "; --refine and --adaptive rerun its gaits and "
-                      "need the same file");
+    throw ConfigError(
+        file + ": the experiment file changed since the sweep in " + t.dir +
+        "; --refine and --adaptive rerun its gaits and "
+        "need the same file");
   }
   e.run.fixed_horizon = t.meta.value("mode", "steady") == "fixed";
   return std::make_unique<sweep::FishModels>(e);
@@ -116,10 +122,14 @@ void OptimizeCommand(const OptimizeOptions& o) {
   const auto gammas = ParseList(o.gammas, "gamma", "--gamma");
   const auto speeds = ParseList(o.speeds, "speed", "--speeds");
   for (double g : gammas) {
-    if (g < 0) throw ConfigError("--gamma: weights must be >= 0, got " + FormatDouble(g));
+    if (g < 0)
+      throw ConfigError("--gamma: weights must be >= 0, got " +
+                        FormatDouble(g));
   }
   for (double v : speeds) {
-    if (!(v > 0)) throw ConfigError("--speeds: speeds must be > 0 BL/s, got " + FormatDouble(v));
+    if (!(v > 0))
+      throw ConfigError("--speeds: speeds must be > 0 BL/s, got " +
+                        FormatDouble(v));
   }
   if (o.k1 < 0) throw ConfigError("--k1: expected > 0 (0: the default rule)");
   if (o.threads < 0) {
@@ -133,8 +143,9 @@ void OptimizeCommand(const OptimizeOptions& o) {
   const double k1 = o.k1 > 0 ? o.k1 : optimize::DefaultK1(table);
   std::unique_ptr<sweep::FishModels> models;
   if (o.refine || o.adaptive) models = SweepModels(table);
-  const int threads = o.threads > 0 ? o.threads
-                                    : std::max(1u, std::thread::hardware_concurrency());
+  const int threads = o.threads > 0
+                          ? o.threads
+                          : std::max(1u, std::thread::hardware_concurrency());
   OutputFolder folder(o.out);  // removed again while empty if this fails
   const auto optima = optimize::OptimizeAll(slices, gammas, speeds, k1);
   const auto laws = optimize::FitLaws(optima, slices.size(), gammas);
@@ -179,38 +190,46 @@ void OptimizeCommand(const OptimizeOptions& o) {
   fits["gammas"] = gammas;
   fits["speeds_bl"] = speeds;
   fits["units"] = {{"phi0", "rad/s (phi_f,1,0 = amplitude x Omega)"},
-                   {"omega", "rad/s"}, {"speed", "BL/s"},
+                   {"omega", "rad/s"},
+                   {"speed", "BL/s"},
                    {"amp_limits", "deg"}};
   nlohmann::json law_list = nlohmann::json::array();
   double st_lo = INFINITY, st_hi = -INFINITY;
   for (const auto& law : laws) {
-    auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); };
-    law_list.push_back({{"slice", SliceJson(slices[law.slice])},
-                        {"gamma", law.gamma},
-                        {"phi0_vs_speed", FitJson(law.phi0)},
-                        {"omega_vs_speed", FitJson(law.omega)},
-                        {"amp_low_speed_deg", num(law.amp_low_deg)},
-                        {"amp_high_speed_deg", num(law.amp_high_deg)},
-                        {"strouhal_min", num(law.strouhal_min)},
-                        {"strouhal_max", num(law.strouhal_max)},
-                        {"strouhal_at_top_speed", num(law.strouhal_at_top_speed)}});
-    if (std::isfinite(law.strouhal_min)) st_lo = std::min(st_lo, law.strouhal_min);
-    if (std::isfinite(law.strouhal_max)) st_hi = std::max(st_hi, law.strouhal_max);
+    auto num = [](double v) {
+      return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+    };
+    law_list.push_back(
+        {{"slice", SliceJson(slices[law.slice])},
+         {"gamma", law.gamma},
+         {"phi0_vs_speed", FitJson(law.phi0)},
+         {"omega_vs_speed", FitJson(law.omega)},
+         {"amp_low_speed_deg", num(law.amp_low_deg)},
+         {"amp_high_speed_deg", num(law.amp_high_deg)},
+         {"strouhal_min", num(law.strouhal_min)},
+         {"strouhal_max", num(law.strouhal_max)},
+         {"strouhal_at_top_speed", num(law.strouhal_at_top_speed)}});
+    if (std::isfinite(law.strouhal_min))
+      st_lo = std::min(st_lo, law.strouhal_min);
+    if (std::isfinite(law.strouhal_max))
+      st_hi = std::max(st_hi, law.strouhal_max);
   }
   fits["laws"] = law_list;
   size_t boundary = 0;
   for (const auto& g : optima) boundary += g.optimum.at_boundary;
-  fits["optima"] = {{"found", optima.size()},
-                    {"at_boundary", boundary},
-                    {"requested", slices.size() * gammas.size() * speeds.size()}};
+  fits["optima"] = {
+      {"found", optima.size()},
+      {"at_boundary", boundary},
+      {"requested", slices.size() * gammas.size() * speeds.size()}};
   if (st_lo <= st_hi) fits["strouhal_range"] = {st_lo, st_hi};
-  std::cout << "optimize " << o.dir << ": " << slices.size() << " slice(s), k1 = "
-            << k1 << "; " << optima.size() << " optima ("
+  std::cout << "optimize " << o.dir << ": " << slices.size()
+            << " slice(s), k1 = " << k1 << "; " << optima.size() << " optima ("
             << boundary << " at the grid's edge, left out of the fits)\n";
   for (const auto& law : laws) {
     std::cout << "  " << SliceJson(slices[law.slice]).dump() << " gamma "
-              << law.gamma << ": n = " << law.phi0.n << ", R^2(phi0) = "
-              << law.phi0.r2 << ", R^2(Omega) = " << law.omega.r2
+              << law.gamma << ": n = " << law.phi0.n
+              << ", R^2(phi0) = " << law.phi0.r2
+              << ", R^2(Omega) = " << law.omega.r2
               << ", amp low/high = " << law.amp_low_deg << "/"
               << law.amp_high_deg << " deg, St " << law.strouhal_min << "-"
               << law.strouhal_max << "\n";
@@ -225,8 +244,9 @@ void OptimizeCommand(const OptimizeOptions& o) {
     ParallelFor(todo.size(), threads, [&](size_t k) {
       const GaitOptimum& g = *todo[k];
       const auto& s = slices[g.slice];
-      optimize::GaitOracle oracle(*models, static_cast<size_t>(
-          table.rows[s.rows.front()][table.Column("index")]));
+      optimize::GaitOracle oracle(
+          *models, static_cast<size_t>(
+                       table.rows[s.rows.front()][table.Column("index")]));
       const auto& x = s.surface.x();
       const auto& y = s.surface.y();
       optimize::RefineRequest r;
@@ -270,7 +290,8 @@ void OptimizeCommand(const OptimizeOptions& o) {
          << r.message << "\n";
     }
     WriteFileAtomic(o.out + "/refined.csv", rc.str());
-    fits["refine"] = {{"optima", todo.size()}, {"converged", converged},
+    fits["refine"] = {{"optima", todo.size()},
+                      {"converged", converged},
                       {"simulations", sims},
                       {"max_grid_cost_excess_percent", worst}};
     std::cout << "  refine: " << converged << " of " << todo.size()
@@ -280,7 +301,10 @@ void OptimizeCommand(const OptimizeOptions& o) {
   }
   // --adaptive
   if (o.adaptive) {
-    struct Task { size_t slice; double speed; };
+    struct Task {
+      size_t slice;
+      double speed;
+    };
     std::vector<Task> tasks;
     for (size_t s = 0; s < slices.size(); ++s) {
       for (double v : speeds) tasks.push_back({s, v});
@@ -288,14 +312,16 @@ void OptimizeCommand(const OptimizeOptions& o) {
     std::vector<optimize::AdaptiveResult> results(tasks.size());
     ParallelFor(tasks.size(), threads, [&](size_t k) {
       const auto& s = slices[tasks[k].slice];
-      optimize::GaitOracle oracle(*models, static_cast<size_t>(
-          table.rows[s.rows.front()][table.Column("index")]));
+      optimize::GaitOracle oracle(
+          *models, static_cast<size_t>(
+                       table.rows[s.rows.front()][table.Column("index")]));
       results[k] = optimize::AdaptiveContour(oracle, s.surface.x(),
                                              s.surface.y(), tasks[k].speed);
     });
     nlohmann::json adaptive = nlohmann::json::array();
     std::ostringstream ac;
-    ac << SliceHeader(slices[0]) << "speed_bl,gamma,simulations,grid_points,"
+    ac << SliceHeader(slices[0])
+       << "speed_bl,gamma,simulations,grid_points,"
           "adaptive_omega_hz,adaptive_amp_deg,adaptive_cost,grid_omega_hz,"
           "grid_amp_deg,grid_cost,at_boundary\n";
     std::ostringstream points;
@@ -303,8 +329,10 @@ void OptimizeCommand(const OptimizeOptions& o) {
     for (size_t k = 0; k < tasks.size(); ++k) {
       const auto& r = results[k];
       const auto& s = slices[tasks[k].slice];
-      adaptive.push_back({{"slice", SliceJson(s)}, {"speed_bl", tasks[k].speed},
-                          {"found", r.found}, {"simulations", r.simulations},
+      adaptive.push_back({{"slice", SliceJson(s)},
+                          {"speed_bl", tasks[k].speed},
+                          {"found", r.found},
+                          {"simulations", r.simulations},
                           {"grid_points", r.grid_points},
                           {"fraction", double(r.simulations) / r.grid_points}});
       for (size_t n = 0; n < r.order.size(); ++n) {
@@ -313,10 +341,10 @@ void OptimizeCommand(const OptimizeOptions& o) {
                << FormatDouble(s.surface.y()[r.order[n].second]) << "\n";
       }
       for (double gamma : gammas) {
-        const auto a = optimize::OptimizeOnContour(r.surface, {}, tasks[k].speed,
-                                                   gamma, k1);
-        const auto g = optimize::OptimizeOnContour(s.surface, {}, tasks[k].speed,
-                                                   gamma, k1);
+        const auto a = optimize::OptimizeOnContour(r.surface, {},
+                                                   tasks[k].speed, gamma, k1);
+        const auto g = optimize::OptimizeOnContour(s.surface, {},
+                                                   tasks[k].speed, gamma, k1);
         ac << SliceValues(s) << FormatDouble(tasks[k].speed) << ","
            << FormatDouble(gamma) << "," << r.simulations << ","
            << r.grid_points << ","
@@ -340,9 +368,11 @@ void OptimizeCommand(const OptimizeOptions& o) {
   }
   WriteFileAtomic(o.out + "/linear_fits.json", fits.dump(2) + "\n");
   folder.Keep();
-  std::cout << "  wrote " << o.out << "/optimal.csv, pareto.csv, linear_fits.json"
+  std::cout << "  wrote " << o.out
+            << "/optimal.csv, pareto.csv, linear_fits.json"
             << (o.refine ? ", refined.csv" : "")
-            << (o.adaptive ? ", adaptive.csv, adaptive_points.csv" : "") << "\n";
+            << (o.adaptive ? ", adaptive.csv, adaptive_points.csv" : "")
+            << "\n";
 }
 
 }  // namespace
@@ -351,12 +381,14 @@ void AddOptimizeCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "optimize", "Optimal gaits on the constant-speed contours of a sweep");
   auto o = std::make_shared<OptimizeOptions>();
-  cmd->add_option("dir", o->dir, "The --out folder of finwing sweep")->required();
+  cmd->add_option("dir", o->dir, "The --out folder of finwing sweep")
+      ->required();
   cmd->add_option("--gamma", o->gammas, "Weights gamma of (4.9), a list");
   cmd->add_option("--speeds", o->speeds, "Contour speeds [BL/s], a list");
   cmd->add_option("--out", o->out, "Output folder")->required();
-  cmd->add_option("--k1", o->k1, "Scale k1 of (4.9) (default: the rule of "
-                                 "linear_fits.json)");
+  cmd->add_option("--k1", o->k1,
+                  "Scale k1 of (4.9) (default: the rule of "
+                  "linear_fits.json)");
   cmd->add_flag("--refine", o->refine,
                 "Polish every optimum with NLopt COBYLA on new simulations");
   cmd->add_flag("--adaptive", o->adaptive,

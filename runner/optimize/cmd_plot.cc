@@ -22,7 +22,8 @@ struct PlotOptions {
 // $FINWING_SCRIPTS, the install prefix, or the source tree.
 std::string PlotScript() {
   std::vector<fs::path> candidates;
-  if (const char* env = std::getenv("FINWING_SCRIPTS")) candidates.push_back(env);
+  if (const char* env = std::getenv("FINWING_SCRIPTS"))
+    candidates.push_back(env);
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec).parent_path();
   candidates.push_back(exe / "../share/finwing/scripts");
@@ -31,20 +32,23 @@ std::string PlotScript() {
     const fs::path p = dir / "plot_sweep.py";
     if (fs::is_regular_file(p, ec)) return p.string();
   }
-  throw ConfigError("finwing plot: cannot find plot_sweep.py (set "
-                    "FINWING_SCRIPTS to the scripts folder)");
+  throw ConfigError(
+      "finwing plot: cannot find plot_sweep.py (set "
+      "FINWING_SCRIPTS to the scripts folder)");
 }
 
 void PlotCommand(const PlotOptions& o) {
   std::error_code ec;
   if (!fs::is_directory(o.dir, ec)) {
-    throw ConfigError(o.dir + ": no such folder (give the --out folder of "
-                              "finwing optimize)");
+    throw ConfigError(o.dir +
+                      ": no such folder (give the --out folder of "
+                      "finwing optimize)");
   }
   const char* python = "/usr/bin/python3";
   if (::access(python, X_OK) != 0) {
-    throw ConfigError("finwing plot: /usr/bin/python3 is missing (install "
-                      "python3-matplotlib: scripts/install-deps.sh)");
+    throw ConfigError(
+        "finwing plot: /usr/bin/python3 is missing (install "
+        "python3-matplotlib: scripts/install-deps.sh)");
   }
   const std::string script = PlotScript();
   std::vector<std::string> args{python, script, o.dir};
@@ -68,11 +72,14 @@ void PlotCommand(const PlotOptions& o) {
 }  // namespace
 
 void AddPlotCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand("plot", "Figures of a gait optimization (PNG)");
+  auto* cmd =
+      app.add_subcommand("plot", "Figures of a gait optimization (PNG)");
   auto o = std::make_shared<PlotOptions>();
-  cmd->add_option("dir", o->dir, "The --out folder of finwing optimize")->required();
-  cmd->add_option("--sweep", o->sweep, "The sweep folder (default: from "
-                                       "linear_fits.json)");
+  cmd->add_option("dir", o->dir, "The --out folder of finwing optimize")
+      ->required();
+  cmd->add_option("--sweep", o->sweep,
+                  "The sweep folder (default: from "
+                  "linear_fits.json)");
   cmd->add_option("--out", o->out, "Folder for the PNGs (default DIR/plots)");
   cmd->callback([o] { PlotCommand(*o); });
 }

@@ -72,8 +72,8 @@ ContourOptimum OptimizeOnContour(const Surface& surface, const CostFields& f,
       double s_star = 0.5 * (sl + sc) - d1 / (2 * curvature);
       s_star = std::clamp(s_star, sl, sr);
       // The parabola's value at s_star (Newton form).
-      best.cost = cl + d1 * (s_star - sl) +
-                  curvature * (s_star - sl) * (s_star - sc);
+      best.cost =
+          cl + d1 * (s_star - sl) + curvature * (s_star - sl) * (s_star - sc);
       if (s_star < sc) {
         k0 = kl;
         k1i = best_k;
@@ -91,8 +91,8 @@ ContourOptimum OptimizeOnContour(const Surface& surface, const CostFields& f,
   best.y = a.y + w * (b.y - a.y);
   // Every field along the polyline at the same position.
   for (const auto& field : surface.FieldNames()) {
-    best.fields[field] =
-        surface.At(field, a) + w * (surface.At(field, b) - surface.At(field, a));
+    best.fields[field] = surface.At(field, a) +
+                         w * (surface.At(field, b) - surface.At(field, a));
   }
   return best;
 }
@@ -100,16 +100,19 @@ ContourOptimum OptimizeOnContour(const Surface& surface, const CostFields& f,
 std::vector<ParetoPoint> ParetoFront(const Surface& surface,
                                      const CostFields& f, double speed) {
   std::vector<ParetoPoint> all;
-  for (const auto& line : surface.Contour(f.speed, speed, {f.energy, f.stroke})) {
+  for (const auto& line :
+       surface.Contour(f.speed, speed, {f.energy, f.stroke})) {
     for (const auto& p : line.points) {
-      all.push_back({p.x, p.y, surface.At(f.energy, p),
-                     surface.At(f.stroke, p)});
+      all.push_back(
+          {p.x, p.y, surface.At(f.energy, p), surface.At(f.stroke, p)});
     }
   }
-  std::sort(all.begin(), all.end(), [](const ParetoPoint& a, const ParetoPoint& b) {
-    return a.cost_energy < b.cost_energy ||
-           (a.cost_energy == b.cost_energy && a.stroke_length < b.stroke_length);
-  });
+  std::sort(all.begin(), all.end(),
+            [](const ParetoPoint& a, const ParetoPoint& b) {
+              return a.cost_energy < b.cost_energy ||
+                     (a.cost_energy == b.cost_energy &&
+                      a.stroke_length < b.stroke_length);
+            });
   std::vector<ParetoPoint> front;
   double best_stroke = std::numeric_limits<double>::infinity();
   for (const auto& p : all) {

@@ -18,15 +18,15 @@ namespace finwing::optimize {
 // Names of the surface fields the optimizer reads.
 struct CostFields {
   std::string speed = "mean_speed_bl";
-  std::string energy = "cost_energy";   // J_E (4.5)
+  std::string energy = "cost_energy";    // J_E (4.5)
   std::string stroke = "stroke_length";  // J_SL (4.8)
 };
 
 struct ContourOptimum {
-  bool found = false;        // the contour exists on the grid
-  bool at_boundary = false;  // at an open end of the contour
-  double x = 0, y = 0;       // position on the surface
-  double cost = 0;           // J (4.9)
+  bool found = false;                    // the contour exists on the grid
+  bool at_boundary = false;              // at an open end of the contour
+  double x = 0, y = 0;                   // position on the surface
+  double cost = 0;                       // J (4.9)
   std::map<std::string, double> fields;  // every field at the optimum
 };
 

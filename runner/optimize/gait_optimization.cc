@@ -25,13 +25,16 @@ std::vector<Slice> MakeSlices(const GridTable& t) {
   const bool swept_x = std::count(t.axes.begin(), t.axes.end(), "amp_deg");
   const bool swept_y = std::count(t.axes.begin(), t.axes.end(), "omega_hz");
   if (cx < 0 || cy < 0 || !swept_x || !swept_y) {
-    throw ConfigError(t.dir + ": gait optimization needs a sweep over both "
-                              "omega_hz and amp_deg (its axes: " +
+    throw ConfigError(t.dir +
+                      ": gait optimization needs a sweep over both "
+                      "omega_hz and amp_deg (its axes: " +
                       [&] {
                         std::string s;
-                        for (const auto& a : t.axes) s += (s.empty() ? "" : ", ") + a;
+                        for (const auto& a : t.axes)
+                          s += (s.empty() ? "" : ", ") + a;
                         return s;
-                      }() + ")");
+                      }() +
+                      ")");
   }
   std::vector<std::string> others;
   for (const auto& a : t.axes) {
@@ -53,8 +56,9 @@ std::vector<Slice> MakeSlices(const GridTable& t) {
     }
     const auto x = Sorted(xs), y = Sorted(ys);
     if (x.size() < 2 || y.size() < 2) {
-      throw ConfigError(t.dir + ": optimization needs at least 2 values of "
-                                "omega_hz and of amp_deg");
+      throw ConfigError(t.dir +
+                        ": optimization needs at least 2 values of "
+                        "omega_hz and of amp_deg");
     }
     Slice s{{}, rows, Surface(x, y), static_cast<double>(rows.front())};
     for (size_t k = 0; k < others.size(); ++k) s.fixed[others[k]] = key[k];
@@ -84,7 +88,8 @@ double DefaultK1(const GridTable& t) {
   if (ratio.empty()) {
     throw ConfigError(t.dir + ": no successful runs to scale k1 with");
   }
-  std::nth_element(ratio.begin(), ratio.begin() + ratio.size() / 2, ratio.end());
+  std::nth_element(ratio.begin(), ratio.begin() + ratio.size() / 2,
+                   ratio.end());
   return 0.1 * ratio[ratio.size() / 2];
 }
 
@@ -101,7 +106,8 @@ std::vector<GaitOptimum> OptimizeAll(const std::vector<Slice>& slices,
         g.slice = s;
         g.gamma = gamma;
         g.speed_bl = speed;
-        g.optimum = OptimizeOnContour(slices[s].surface, fields, speed, gamma, k1);
+        g.optimum =
+            OptimizeOnContour(slices[s].surface, fields, speed, gamma, k1);
         if (!g.optimum.found) continue;
         const auto& o = g.optimum;
         g.amp_deg = o.x;
@@ -146,10 +152,10 @@ std::vector<GaitLaw> FitLaws(const std::vector<GaitOptimum>& optima,
       law.omega = FitLine(v, omega);
       law.amp_low_deg = law.phi0.intercept / law.omega.intercept * 180 / kPi;
       law.amp_high_deg = law.phi0.slope / law.omega.slope * 180 / kPi;
-      law.strouhal_min = st.empty() ? std::nan("")
-                                    : *std::min_element(st.begin(), st.end());
-      law.strouhal_max = st.empty() ? std::nan("")
-                                    : *std::max_element(st.begin(), st.end());
+      law.strouhal_min =
+          st.empty() ? std::nan("") : *std::min_element(st.begin(), st.end());
+      law.strouhal_max =
+          st.empty() ? std::nan("") : *std::max_element(st.begin(), st.end());
       law.strouhal_at_top_speed = st_top;
       laws.push_back(law);
     }

@@ -61,8 +61,8 @@ std::vector<GaitOptimum> OptimizeAll(const std::vector<Slice>& slices,
 struct GaitLaw {
   size_t slice = 0;
   double gamma = 0;
-  LineFit phi0;   // phi_f,1,0 [rad/s] vs speed [BL/s]
-  LineFit omega;  // Omega [rad/s] vs speed [BL/s]
+  LineFit phi0;             // phi_f,1,0 [rad/s] vs speed [BL/s]
+  LineFit omega;            // Omega [rad/s] vs speed [BL/s]
   double amp_low_deg = 0;   // b_phi / b_Omega (low-speed limit)
   double amp_high_deg = 0;  // m_phi / m_Omega (high-speed limit)
   double strouhal_min = 0, strouhal_max = 0;

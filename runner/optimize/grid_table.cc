@@ -96,8 +96,9 @@ GridTable ReadGridTable(const std::string& dir) {
   const auto header = SplitCsv(line);
   if (header.size() < 3 || header[0] != "index" ||
       header[header.size() - 2] != "status" || header.back() != "reason") {
-    throw ConfigError(csv_path + ":1: expected the header index,...,status,"
-                                 "reason of finwing sweep");
+    throw ConfigError(csv_path +
+                      ":1: expected the header index,...,status,"
+                      "reason of finwing sweep");
   }
   t.columns.assign(header.begin(), header.end() - 2);
   size_t number = 1;

@@ -2,8 +2,8 @@
 // (experiment, axes). Throws ConfigError naming the file and line.
 #pragma once
 
-#include <nlohmann/json.hpp>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -11,11 +11,11 @@ namespace finwing::optimize {
 
 struct GridTable {
   std::string dir;
-  nlohmann::json meta;              // sweep.json
-  std::vector<std::string> axes;    // swept keys, in grid order
-  std::vector<std::string> columns;  // numeric columns of grid.csv
-  std::vector<std::vector<double>> rows;  // one per grid point
-  std::vector<std::string> status;        // per row
+  nlohmann::json meta;                        // sweep.json
+  std::vector<std::string> axes;              // swept keys, in grid order
+  std::vector<std::string> columns;           // numeric columns of grid.csv
+  std::vector<std::vector<double>> rows;      // one per grid point
+  std::vector<std::string> status;            // per row
   int Column(const std::string& name) const;  // -1 if absent
   // The column, or ConfigError naming the file.
   const std::vector<double> Values(const std::string& name) const;

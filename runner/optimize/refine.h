@@ -10,7 +10,7 @@ namespace finwing::optimize {
 
 struct RefineRequest {
   double speed_bl = 0, gamma = 0, k1 = 0;
-  double amp_deg = 0, omega_hz = 0;    // the grid optimum
+  double amp_deg = 0, omega_hz = 0;     // the grid optimum
   double cell_amp = 1, cell_omega = 1;  // grid spacings
   double amp_lo = 0, amp_hi = 0, omega_lo = 0, omega_hi = 0;  // grid range
   int max_evaluations = 60;

@@ -50,9 +50,9 @@ class Surface {
 
   // The level set field == level as polylines. Triangles with a NaN node in
   // `field` or in any of `valid_fields` are left out.
-  std::vector<Polyline> Contour(const std::string& field, double level,
-                                const std::vector<std::string>& valid_fields =
-                                    {}) const;
+  std::vector<Polyline> Contour(
+      const std::string& field, double level,
+      const std::vector<std::string>& valid_fields = {}) const;
   // A field at an edge point (linear along the edge).
   double At(const std::string& field, const EdgePoint& p) const;
   // A field at (x, y) inside the grid; NaN outside or on a left-out

@@ -65,7 +65,8 @@ long ParseCount(const std::string& text, const std::string& where,
   return count;
 }
 
-void CheckDistinct(const std::vector<double>& values, const std::string& where) {
+void CheckDistinct(const std::vector<double>& values,
+                   const std::string& where) {
   std::set<double> seen;
   for (double v : values) {
     if (!seen.insert(v).second) {
@@ -103,8 +104,8 @@ double ParseQuantity(const std::string& text, const std::string& unit,
   const char* end = t.data() + t.size();
   const auto [ptr, ec] = std::from_chars(begin, end, value);
   const std::string expected =
-      "a finite number" + (unit.empty() ? std::string(" (dimensionless)")
-                                        : " in " + unit);
+      "a finite number" +
+      (unit.empty() ? std::string(" (dimensionless)") : " in " + unit);
   if (t.empty() || ec != std::errc() || !std::isfinite(value)) {
     throw ConfigError(where + ": expected " + expected + ", got " + Quote(t));
   }

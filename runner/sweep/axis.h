@@ -2,9 +2,9 @@
 // of one swept key, parsed strictly (these parsers take user input and are
 // fuzzed by tests/sweep_axis_test.cc):
 //   "start:stop:count"       count values, evenly spaced, both ends included
-//   "log:start:stop:count"   count values, evenly spaced in log (start, stop > 0)
-//   "a, b, c"                a list (also a TOML array of numbers)
-//   "7.5"                    a single value
+//   "log:start:stop:count"   count values, evenly spaced in log (start, stop >
+//   0) "a, b, c"                a list (also a TOML array of numbers) "7.5" a
+//   single value
 // Each number may carry a unit that is converted to the key's unit, e.g.
 // "5deg:55deg:100", "0.5rad", "6.283rad/s",
 // "15cm". A key's unit follows from its name (omega_hz: Hz, *_deg: deg,

@@ -10,8 +10,8 @@
 #include "plugins/host/config.h"
 #include "runner/commands.h"
 #include "runner/io.h"
-#include "runner/provenance.h"
 #include "runner/optimize/grid_table.h"
+#include "runner/provenance.h"
 #include "runner/sweep/grid.h"
 
 namespace finwing::cli {
@@ -62,8 +62,8 @@ ShardData ReadShard(const std::string& dir) {
                         ": expected a row starting with its index");
     }
     if (!s.rows.emplace(index, line).second) {
-      throw ConfigError(csv_path + ":" + std::to_string(number) +
-                        ": index " + std::to_string(index) + " appears twice");
+      throw ConfigError(csv_path + ":" + std::to_string(number) + ": index " +
+                        std::to_string(index) + " appears twice");
     }
   }
   return s;
@@ -89,8 +89,8 @@ void MergeCommand(const MergeOptions& o) {
       throw ConfigError(dir + ": a shard of another experiment than " +
                         o.shards[0] + " (plan, models or columns differ)");
     }
-    const auto shard =
-        sweep::ParseShard(s.meta["shard"].get<std::string>(), dir + "/sweep.json: shard");
+    const auto shard = sweep::ParseShard(s.meta["shard"].get<std::string>(),
+                                         dir + "/sweep.json: shard");
     if (n < 0) n = shard.n;
     if (shard.n != n) {
       throw ConfigError(dir + ": shard " + shard.ToString() +
@@ -109,12 +109,14 @@ void MergeCommand(const MergeOptions& o) {
   }
   std::string missing;
   for (int k = 1; k <= n; ++k) {
-    if (!seen_k.count(k)) missing += " " + std::to_string(k) + "/" + std::to_string(n);
+    if (!seen_k.count(k))
+      missing += " " + std::to_string(k) + "/" + std::to_string(n);
   }
   if (!missing.empty()) throw ConfigError("merge: missing shards:" + missing);
   if (rows.size() != total) {
     throw ConfigError("merge: " + std::to_string(rows.size()) + " of " +
-                      std::to_string(total) + " points present; a shard is "
+                      std::to_string(total) +
+                      " points present; a shard is "
                       "unfinished (run its finwing sweep again)");
   }
   EnsureOutputDir(o.out);

@@ -39,12 +39,14 @@ void SweepCommand(const SweepOptions& o) {
   sweep::Shard shard;
   if (!o.shard.empty()) shard = sweep::ParseShard(o.shard, "--shard");
   if (o.threads < 0) {
-    throw ConfigError("--threads: expected a whole number >= 1 (0: all "
-                      "cores), got " + std::to_string(o.threads));
+    throw ConfigError(
+        "--threads: expected a whole number >= 1 (0: all "
+        "cores), got " +
+        std::to_string(o.threads));
   }
   const sweep::FishModels models(e);
-  const std::string fingerprint = Sha256Hex(
-      models.Fingerprint() + "\nshard=" + shard.ToString());
+  const std::string fingerprint =
+      Sha256Hex(models.Fingerprint() + "\nshard=" + shard.ToString());
   sweep::GridRunOptions run;
   run.out_dir = o.out;
   run.fingerprint = fingerprint;
@@ -70,7 +72,8 @@ void SweepCommand(const SweepOptions& o) {
                      {"plan", sweep::CanonicalPlan(e)}};
   nlohmann::json axes = nlohmann::json::array();
   for (const auto& a : e.axes) {
-    axes.push_back({{"key", a.name}, {"spec", a.spec}, {"count", a.values.size()}});
+    axes.push_back(
+        {{"key", a.name}, {"spec", a.spec}, {"count", a.values.size()}});
   }
   j["axes"] = axes;
   j["mode"] = e.run.fixed_horizon ? "fixed" : "steady";
@@ -90,19 +93,19 @@ void SweepCommand(const SweepOptions& o) {
       {"evaluated", report.evaluated},
       {"gaits_per_second",
        report.wall_seconds > 0 ? report.evaluated / report.wall_seconds : 0.0},
-      {"gaits_per_second_per_worker",
-       busy > 0 ? report.evaluated / busy : 0.0},
+      {"gaits_per_second_per_worker", busy > 0 ? report.evaluated / busy : 0.0},
       {"parallel_efficiency",
        report.wall_seconds > 0 && report.workers > 0
            ? busy / (report.wall_seconds * report.workers)
            : 0.0}};
   j["status"] = StatusJson(report.status_counts);
   WriteFileAtomic(o.out + "/sweep.json", j.dump(2) + "\n");
-  std::cout << e.name << ": " << report.points << " points ("
-            << report.resumed << " from the journal, " << report.evaluated
-            << " run) in " << report.wall_seconds << " s with "
-            << report.workers << (mpi.active() ? " worker ranks" : " threads");
-  for (const auto& [k, v] : report.status_counts) std::cout << ", " << v << " " << k;
+  std::cout << e.name << ": " << report.points << " points (" << report.resumed
+            << " from the journal, " << report.evaluated << " run) in "
+            << report.wall_seconds << " s with " << report.workers
+            << (mpi.active() ? " worker ranks" : " threads");
+  for (const auto& [k, v] : report.status_counts)
+    std::cout << ", " << v << " " << k;
   std::cout << "\n  wrote " << o.out << "/grid.csv, " << o.out
             << "/sweep.json\n";
 }
@@ -115,8 +118,9 @@ void AddSweepCommand(CLI::App& app) {
   auto o = std::make_shared<SweepOptions>();
   cmd->add_option("experiment", o->experiment, "Experiment file (TOML)")
       ->required();
-  cmd->add_option("--out", o->out, "Output folder (grid.csv, sweep.json, "
-                                   "journal.tsv)")
+  cmd->add_option("--out", o->out,
+                  "Output folder (grid.csv, sweep.json, "
+                  "journal.tsv)")
       ->required();
   cmd->add_option("--threads", o->threads, "Worker threads (0: all cores)");
   cmd->add_option("--shard", o->shard,

@@ -1,10 +1,10 @@
 #include "runner/sweep/experiment.h"
 
+#include <toml++/toml.h>
 #include <cmath>
 #include <filesystem>
 #include <set>
 #include <sstream>
-#include <toml++/toml.h>
 
 #include "plugins/host/config.h"
 #include "runner/io.h"
@@ -50,8 +50,9 @@ std::string Scalar(const toml::node& node, const std::string& where) {
     std::string joined;
     for (const auto& item : *a) {
       if (item.is_array() || item.is_table()) {
-        throw ConfigError(where + ": expected a number, boolean, string or a "
-                                  "flat array of them");
+        throw ConfigError(where +
+                          ": expected a number, boolean, string or a "
+                          "flat array of them");
       }
       joined += (joined.empty() ? "" : ",") + Scalar(item, where);
     }
@@ -77,9 +78,8 @@ double Number(const toml::table& t, const std::string& key, double fallback,
   return *v;
 }
 
-int Integer(const toml::table& t, const std::string& key, int fallback,
-            int lo, int hi, const std::string& path,
-            const std::string& section) {
+int Integer(const toml::table& t, const std::string& key, int fallback, int lo,
+            int hi, const std::string& path, const std::string& section) {
   const toml::node* node = t.get(key);
   if (!node) return fallback;
   auto i = node->as_integer();
@@ -98,7 +98,8 @@ std::string String(const toml::table& t, const std::string& key,
   if (!node) return fallback;
   auto s = node->as_string();
   if (!s) {
-    throw ConfigError(Where(path, *node, section + key) + ": expected a string");
+    throw ConfigError(Where(path, *node, section + key) +
+                      ": expected a string");
   }
   return s->get();
 }
@@ -130,15 +131,16 @@ void ReadModel(const toml::table& root, const std::string& path,
                Experiment& e) {
   const toml::table* model = Section(root, "model", path);
   if (!model) {
-    throw ConfigError(path + ": missing table [model] (preset, morphology or "
-                             "file)");
+    throw ConfigError(path +
+                      ": missing table [model] (preset, morphology or "
+                      "file)");
   }
   CheckKeys(*model, {"preset", "morphology", "file", "set"}, path, "model.");
   e.preset = String(*model, "preset", "", path, "model.");
   if (const auto* m = model->get("morphology")) {
-    e.morphology_file = Resolve(path, String(*model, "morphology", "", path,
-                                             "model."),
-                                Where(path, *m, "model.morphology"));
+    e.morphology_file =
+        Resolve(path, String(*model, "morphology", "", path, "model."),
+                Where(path, *m, "model.morphology"));
   }
   if (const auto* f = model->get("file")) {
     e.model_file = Resolve(path, String(*model, "file", "", path, "model."),
@@ -146,30 +148,33 @@ void ReadModel(const toml::table& root, const std::string& path,
   }
   if (!e.model_file.empty() &&
       (!e.preset.empty() || !e.morphology_file.empty())) {
-    throw ConfigError(path + ": [model] takes either file (an MJCF model) or "
-                             "preset/morphology, not both");
+    throw ConfigError(path +
+                      ": [model] takes either file (an MJCF model) or "
+                      "preset/morphology, not both");
   }
   if (e.model_file.empty() && e.preset.empty() && e.morphology_file.empty()) {
     throw ConfigError(path + ": [model] needs preset, morphology or file");
   }
   if (const toml::table* set = Section(*model, "set", path)) {
     if (!e.model_file.empty()) {
-      throw ConfigError(path + ": [model.set] needs a morphology (preset or "
-                               "morphology), not an MJCF file");
+      throw ConfigError(path +
+                        ": [model.set] needs a morphology (preset or "
+                        "morphology), not an MJCF file");
     }
     for (const auto& [k, node] : *set) {
       const std::string key(k.str());
-      e.morphology_set[key] = Scalar(node, Where(path, node, "model.set." + key));
+      e.morphology_set[key] =
+          Scalar(node, Where(path, node, "model.set." + key));
     }
   }
 }
 
-void ReadAxes(const toml::table& root, const std::string& path,
-              Experiment& e) {
+void ReadAxes(const toml::table& root, const std::string& path, Experiment& e) {
   const toml::node* node = root.get("axis");
   if (!node) {
-    throw ConfigError(path + ": no [[axis]]; an experiment sweeps at least "
-                             "one key");
+    throw ConfigError(path +
+                      ": no [[axis]]; an experiment sweeps at least "
+                      "one key");
   }
   const toml::array* axes = node->as_array();
   if (!axes || axes->empty()) {
@@ -212,19 +217,19 @@ void ReadAxes(const toml::table& root, const std::string& path,
       }
       e.axes.push_back(AxisFromList(key, v, where));
     } else {
-      throw ConfigError(where + ": expected a string (\"start:stop:count\", "
-                                "\"log:start:stop:count\", \"a, b\") or an "
-                                "array of numbers");
+      throw ConfigError(where +
+                        ": expected a string (\"start:stop:count\", "
+                        "\"log:start:stop:count\", \"a, b\") or an "
+                        "array of numbers");
     }
   }
 }
 
-void ReadRun(const toml::table& root, const std::string& path,
-             Experiment& e) {
+void ReadRun(const toml::table& root, const std::string& path, Experiment& e) {
   RunPlan& r = e.run;
   if (const toml::table* run = Section(root, "run", path)) {
-    CheckKeys(*run, {"mode", "duration", "average_from", "max_time",
-                     "initial_speed"},
+    CheckKeys(*run,
+              {"mode", "duration", "average_from", "max_time", "initial_speed"},
               path, "run.");
     const std::string mode = String(*run, "mode", "steady", path, "run.");
     if (mode != "steady" && mode != "fixed") {
@@ -232,12 +237,12 @@ void ReadRun(const toml::table& root, const std::string& path,
                         ": expected steady or fixed, got '" + mode + "'");
     }
     r.fixed_horizon = mode == "fixed";
-    r.duration = Number(*run, "duration", r.duration, Range::Positive(), path,
-                        "run.");
+    r.duration =
+        Number(*run, "duration", r.duration, Range::Positive(), path, "run.");
     r.average_from = Number(*run, "average_from", r.average_from,
                             Range::NonNegative(), path, "run.");
-    r.max_time = Number(*run, "max_time", r.max_time, Range::Positive(), path,
-                        "run.");
+    r.max_time =
+        Number(*run, "max_time", r.max_time, Range::Positive(), path, "run.");
     r.initial_speed = Number(*run, "initial_speed", r.initial_speed,
                              Range::Any(), path, "run.");
     if (!(r.average_from < r.duration)) {
@@ -248,8 +253,9 @@ void ReadRun(const toml::table& root, const std::string& path,
     }
   }
   if (const toml::table* s = Section(root, "steady", path)) {
-    CheckKeys(*s, {"rtol", "speed_atol", "turn_atol", "min_block_periods",
-                   "min_block_time", "passes", "min_time"},
+    CheckKeys(*s,
+              {"rtol", "speed_atol", "turn_atol", "min_block_periods",
+               "min_block_time", "passes", "min_time"},
               path, "steady.");
     auto& c = r.steady;
     c.rtol = Number(*s, "rtol", c.rtol, Range::Positive(), path, "steady.");
@@ -266,8 +272,9 @@ void ReadRun(const toml::table& root, const std::string& path,
                         "steady.");
   }
   if (const toml::table* s = Section(root, "solver", path)) {
-    CheckKeys(*s, {"integrator", "steps_per_period", "max_timestep",
-                   "max_stroke_step", "timestep_divisor", "timestep"},
+    CheckKeys(*s,
+              {"integrator", "steps_per_period", "max_timestep",
+               "max_stroke_step", "timestep_divisor", "timestep"},
               path, "solver.");
     const std::string integrator =
         String(*s, "integrator", "rk4", path, "solver.");
@@ -276,9 +283,9 @@ void ReadRun(const toml::table& root, const std::string& path,
     } else if (integrator == "euler" || integrator == "Euler") {
       r.integrator = Integrator::kEuler;
     } else {
-      throw ConfigError(Where(path, *s->get("integrator"),
-                              "solver.integrator") +
-                        ": expected rk4 or euler, got '" + integrator + "'");
+      throw ConfigError(
+          Where(path, *s->get("integrator"), "solver.integrator") +
+          ": expected rk4 or euler, got '" + integrator + "'");
     }
     r.timestep_rule.steps_per_period =
         Integer(*s, "steps_per_period", r.timestep_rule.steps_per_period, 4,
@@ -289,12 +296,12 @@ void ReadRun(const toml::table& root, const std::string& path,
     r.timestep_rule.max_stroke_step =
         Number(*s, "max_stroke_step", r.timestep_rule.max_stroke_step,
                Range::Positive(), path, "solver.");
-    r.timestep_rule.divisor = Integer(*s, "timestep_divisor",
-                                      r.timestep_rule.divisor, 1, 1024, path,
-                                      "solver.");
+    r.timestep_rule.divisor =
+        Integer(*s, "timestep_divisor", r.timestep_rule.divisor, 1, 1024, path,
+                "solver.");
     if (s->get("timestep")) {
-      r.timestep = Number(*s, "timestep", 0, Range::Positive(), path,
-                          "solver.");
+      r.timestep =
+          Number(*s, "timestep", 0, Range::Positive(), path, "solver.");
       // A step longer than the averaging window leaves no sample (as
       // GaitRun would find only once the points run).
       const double from = r.fixed_horizon || r.average_from < r.max_time
@@ -302,10 +309,11 @@ void ReadRun(const toml::table& root, const std::string& path,
                               : r.max_time / 3;
       const double window = (r.fixed_horizon ? r.duration : r.max_time) - from;
       if (*r.timestep > window) {
-        throw ConfigError(Where(path, *s->get("timestep"), "solver.timestep") +
-                          ": " + FormatDouble(*r.timestep) +
-                          " s is longer than the averaging window of the run (" +
-                          FormatDouble(window) + " s)");
+        throw ConfigError(
+            Where(path, *s->get("timestep"), "solver.timestep") + ": " +
+            FormatDouble(*r.timestep) +
+            " s is longer than the averaging window of the run (" +
+            FormatDouble(window) + " s)");
       }
     }
   }
@@ -316,8 +324,9 @@ void ReadRun(const toml::table& root, const std::string& path,
 Experiment LoadExperiment(const std::string& path) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) {
-    throw ConfigError(path + ": cannot read the experiment file (it does not "
-                             "exist or is not a regular file)");
+    throw ConfigError(path +
+                      ": cannot read the experiment file (it does not "
+                      "exist or is not a regular file)");
   }
   Experiment e;
   e.path = path;
@@ -331,8 +340,9 @@ Experiment LoadExperiment(const std::string& path) {
        << err.source().begin.column << ": " << err.description();
     throw ConfigError(os.str());
   }
-  CheckKeys(root, {"name", "description", "model", "gait", "axis", "run",
-                   "steady", "solver"},
+  CheckKeys(root,
+            {"name", "description", "model", "gait", "axis", "run", "steady",
+             "solver"},
             path, "");
   e.name = String(root, "name", fs::path(path).stem().string(), path, "");
   e.description = String(root, "description", "", path, "");
@@ -352,7 +362,8 @@ std::string CanonicalPlan(const Experiment& e) {
   std::ostringstream os;
   os << "preset=" << e.preset << "\nmorphology_file=" << e.morphology_file
      << "\nmodel_file=" << e.model_file << "\n";
-  for (const auto& [k, v] : e.morphology_set) os << "set." << k << "=" << v << "\n";
+  for (const auto& [k, v] : e.morphology_set)
+    os << "set." << k << "=" << v << "\n";
   for (const auto& [k, v] : e.gait) os << "gait." << k << "=" << v << "\n";
   for (const auto& a : e.axes) {
     os << "axis." << a.name << "=";

@@ -43,9 +43,9 @@ namespace finwing::sweep {
 
 struct RunPlan {
   bool fixed_horizon = false;
-  double duration = 30;      // [s] fixed horizon (App. D.2)
-  double average_from = 10;  // [s]
-  double max_time = 30;      // [s] steady-state mode
+  double duration = 30;        // [s] fixed horizon (App. D.2)
+  double average_from = 10;    // [s]
+  double max_time = 30;        // [s] steady-state mode
   double initial_speed = 0.3;  // [m/s] (App. D.2)
   SteadyStateCriterion steady;
   TimestepRule timestep_rule;
@@ -54,8 +54,8 @@ struct RunPlan {
 };
 
 struct Experiment {
-  std::string path;         // the file
-  std::string text;         // its content (part of the fingerprint)
+  std::string path;  // the file
+  std::string text;  // its content (part of the fingerprint)
   std::string name;
   std::string description;
   // The model: a morphology (preset, optionally a TOML morphology file,

@@ -73,7 +73,8 @@ std::map<std::string, std::string> ConfigMap(const std::string& text) {
   std::string token;
   while (ss >> token) {
     const auto eq = token.find('=');
-    if (eq != std::string::npos) out[token.substr(0, eq)] = token.substr(eq + 1);
+    if (eq != std::string::npos)
+      out[token.substr(0, eq)] = token.substr(eq + 1);
   }
   return out;
 }
@@ -84,12 +85,12 @@ constexpr double kDeg = 180 / std::numbers::pi;
 
 const std::vector<std::string>& FishColumns() {
   static const std::vector<std::string> columns = {
-      "omega_hz",       "amp_deg",        "phi0",
-      "mean_speed",     "mean_speed_bl",  "turn_rate",
-      "cost_energy",    "stroke_length",  "strouhal",
-      "mean_power",     "cost_of_transport", "progress_speed",
-      "sim_time",       "average_start",  "timestep",
-      "steps",          "max_tracking_error"};
+      "omega_hz",    "amp_deg",           "phi0",
+      "mean_speed",  "mean_speed_bl",     "turn_rate",
+      "cost_energy", "stroke_length",     "strouhal",
+      "mean_power",  "cost_of_transport", "progress_speed",
+      "sim_time",    "average_start",     "timestep",
+      "steps",       "max_tracking_error"};
   return columns;
 }
 
@@ -105,8 +106,10 @@ FishModels::FishModels(const Experiment& experiment)
       gait_axes_.push_back(static_cast<int>(a));
     } else if (IsMorphologyKey(key)) {
       if (!e.model_file.empty()) {
-        throw ConfigError(at + ": a morphology key, but the model is the MJCF "
-                               "file " + e.model_file +
+        throw ConfigError(at +
+                          ": a morphology key, but the model is the MJCF "
+                          "file " +
+                          e.model_file +
                           "; sweep morphology with [model] preset or "
                           "morphology");
       }
@@ -115,8 +118,9 @@ FishModels::FishModels(const Experiment& experiment)
       std::string keys;
       for (const auto& k : gait::GaitKeys()) keys += k + ", ";
       for (const auto& k : fish::Morphology::Keys()) keys += k + ", ";
-      throw ConfigError(at + ": the model has no such key; a swept key is a "
-                             "gait key or a morphology key: " +
+      throw ConfigError(at +
+                        ": the model has no such key; a swept key is a "
+                        "gait key or a morphology key: " +
                         keys.substr(0, keys.size() - 2));
     }
   }
@@ -133,15 +137,17 @@ FishModels::FishModels(const Experiment& experiment)
   if (e.model_file.empty()) {
     auto preset = fish::Preset(e.preset.empty() ? "text" : e.preset);
     if (!preset) {
-      throw ConfigError(where + ": key 'model.preset': expected text, "
-                                "appendix, carangiform or anguilliform, got '" +
+      throw ConfigError(where +
+                        ": key 'model.preset': expected text, "
+                        "appendix, carangiform or anguilliform, got '" +
                         e.preset + "'");
     }
-    base = e.morphology_file.empty() ? *preset
-                                     : fish::LoadMorphologyFile(e.morphology_file);
+    base = e.morphology_file.empty()
+               ? *preset
+               : fish::LoadMorphologyFile(e.morphology_file);
     if (!e.morphology_set.empty()) {
-      base = fish::WithOverrides(*base, e.morphology_set,
-                                 where + ": [model.set]");
+      base =
+          fish::WithOverrides(*base, e.morphology_set, where + ": [model.set]");
     }
   }
   for (size_t slot = 0; slot < slots; ++slot) {
@@ -160,8 +166,8 @@ FishModels::FishModels(const Experiment& experiment)
         suffix = " " + axis.name + "=" + FormatDouble(v) + suffix;
       }
       label = where + ": model" + suffix;
-      const fish::Morphology morph = fish::WithOverrides(
-          fish::Morphology::TextSet(), values, label);
+      const fish::Morphology morph =
+          fish::WithOverrides(fish::Morphology::TextSet(), values, label);
       fish::FishModelOptions options;
       options.name = e.name;
       options.comment = "finwing sweep " + e.path + suffix;
@@ -170,8 +176,8 @@ FishModels::FishModels(const Experiment& experiment)
       label = e.model_file;
       xml = cli::ReadFile(e.model_file);
     }
-    auto sim = base ? Simulation::FromXml(xml, label)
-                    : Simulation::Load(e.model_file);
+    auto sim =
+        base ? Simulation::FromXml(xml, label) : Simulation::Load(e.model_file);
     // An MJCF model is named with the experiment key that gave it.
     const std::string at =
         base ? label : where + ": key 'model.file': " + label;
@@ -209,7 +215,8 @@ FishModels::~FishModels() {
 size_t FishModels::ModelSlot(size_t index) const {
   const auto pos = grid_.Position(index);
   size_t slot = 0;
-  for (int a : morph_axes_) slot = slot * experiment_.axes[a].values.size() + pos[a];
+  for (int a : morph_axes_)
+    slot = slot * experiment_.axes[a].values.size() + pos[a];
   return slot;
 }
 
@@ -303,8 +310,8 @@ PointResult RunFishGait(const RunPlan& plan, const mjModel* model,
   for (int w = 0; w < mjNWARNING; ++w) {
     if (d->warning[w].number > 0) {
       r.status = "diverged";
-      r.reason = "MuJoCo warning " + std::to_string(w) + " at t = " +
-                 FormatDouble(d->time) + " s";
+      r.reason = "MuJoCo warning " + std::to_string(w) +
+                 " at t = " + FormatDouble(d->time) + " s";
       return r;
     }
   }
@@ -321,9 +328,8 @@ PointResult RunFishGait(const RunPlan& plan, const mjModel* model,
 
 PointResult FishEvaluator::Evaluate(size_t index,
                                     const std::vector<double>& /*point*/) {
-  PointResult r = RunFishGait(models_.experiment().run,
-                              models_.ModelFor(index), models_.SourceFor(index),
-                              models_.GaitFor(index),
+  PointResult r = RunFishGait(models_.experiment().run, models_.ModelFor(index),
+                              models_.SourceFor(index), models_.GaitFor(index),
                               "grid point " + std::to_string(index));
   r.values = models_.SelectColumns(r.values);
   return r;

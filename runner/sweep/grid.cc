@@ -63,10 +63,11 @@ Shard ParseShard(const std::string& text, const std::string& where) {
            ptr == part.data() + part.size();
   };
   if (slash == std::string::npos || !parse(text.substr(0, slash), s.k) ||
-      !parse(text.substr(slash + 1), s.n) || s.n < 1 || s.k < 1 ||
-      s.k > s.n) {
-    throw ConfigError(where + ": expected K/N with 1 <= K <= N (shard K of N), "
-                      "got '" + text + "'");
+      !parse(text.substr(slash + 1), s.n) || s.n < 1 || s.k < 1 || s.k > s.n) {
+    throw ConfigError(where +
+                      ": expected K/N with 1 <= K <= N (shard K of N), "
+                      "got '" +
+                      text + "'");
   }
   return s;
 }

@@ -5,11 +5,11 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
-#include <optional>
 #include <csignal>
+#include <cstdlib>
 #include <exception>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 
@@ -111,8 +111,8 @@ void RunThreads(const Grid& grid, const EvaluatorFactory& factory,
                 const GridRunOptions& o, Journal& journal,
                 const std::vector<size_t>& todo, GridRunReport& report,
                 cli::ProgressBar& progress) {
-  const int threads = std::max(1, std::min<int>(o.threads,
-                                               std::max<size_t>(todo.size(), 1)));
+  const int threads =
+      std::max(1, std::min<int>(o.threads, std::max<size_t>(todo.size(), 1)));
   report.workers = threads;
   std::vector<std::unique_ptr<PointEvaluator>> evaluators;
   for (int t = 0; t < threads; ++t) evaluators.push_back(factory());
@@ -181,11 +181,10 @@ void RunMpiMaster(const GridRunOptions& o, Journal& journal,
       // "<busy seconds>\n<journal line>"
       const size_t nl = text.find('\n');
       const std::string line = text.substr(nl + 1);
-      const auto row =
-          nl == std::string::npos || line.empty()
-              ? std::nullopt
-              : DecodeJournalLine(line.substr(0, line.size() - 1),
-                                  o.result_columns.size());
+      const auto row = nl == std::string::npos || line.empty()
+                           ? std::nullopt
+                           : DecodeJournalLine(line.substr(0, line.size() - 1),
+                                               o.result_columns.size());
       if (!row) {
         error = "rank " + std::to_string(from) + " sent a damaged result";
       } else {
@@ -257,8 +256,8 @@ std::string FormatDouble(double v) {
   return std::string(buf, ptr);
 }
 
-std::vector<std::string> GridCsvHeader(const Grid& grid,
-                                       const std::vector<std::string>& columns) {
+std::vector<std::string> GridCsvHeader(
+    const Grid& grid, const std::vector<std::string>& columns) {
   std::vector<std::string> h{"index"};
   for (const auto& a : grid.axes()) h.push_back(a.name);
   h.insert(h.end(), columns.begin(), columns.end());
@@ -270,8 +269,9 @@ std::vector<std::string> GridCsvHeader(const Grid& grid,
 void WriteGridCsv(const std::string& path, const Grid& grid,
                   const std::vector<std::string>& columns,
                   std::vector<GridRow> rows) {
-  std::sort(rows.begin(), rows.end(),
-            [](const GridRow& a, const GridRow& b) { return a.index < b.index; });
+  std::sort(rows.begin(), rows.end(), [](const GridRow& a, const GridRow& b) {
+    return a.index < b.index;
+  });
   std::string text;
   const auto header = GridCsvHeader(grid, columns);
   for (size_t i = 0; i < header.size(); ++i) {
@@ -317,8 +317,8 @@ GridRunReport RunGrid(const Grid& grid, const EvaluatorFactory& factory,
   if (g_interrupted.load()) {
     throw std::runtime_error(
         "interrupted: " + std::to_string(report.resumed + report.evaluated) +
-        " of " + std::to_string(report.points) + " points are in " +
-        o.out_dir + "/journal.tsv; run the same command again to resume");
+        " of " + std::to_string(report.points) + " points are in " + o.out_dir +
+        "/journal.tsv; run the same command again to resume");
   }
   Finish(grid, o, journal, report);
   report.wall_seconds =

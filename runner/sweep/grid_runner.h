@@ -89,14 +89,14 @@ struct GridRunOptions {
 };
 
 struct GridRunReport {
-  size_t points = 0;      // points of the shard
-  size_t resumed = 0;     // read back from the journal
-  size_t evaluated = 0;   // evaluated by this run
+  size_t points = 0;     // points of the shard
+  size_t resumed = 0;    // read back from the journal
+  size_t evaluated = 0;  // evaluated by this run
   double wall_seconds = 0;
   double busy_seconds = 0;  // sum of the evaluation times of this run
   int workers = 0;          // threads, or MPI worker ranks
   std::map<std::string, size_t> status_counts;
-  bool root = true;         // false on MPI ranks other than 0
+  bool root = true;  // false on MPI ranks other than 0
 };
 
 // Runs the grid as described above. Throws ConfigError for a journal of

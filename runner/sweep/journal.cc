@@ -131,23 +131,25 @@ Journal::Journal(const std::string& path, const std::string& fingerprint,
     const size_t first = text.find('\n');
     const auto got = Unseal(text.substr(0, first));
     if (!got || got->rfind(kMagic, 0) != 0) {
-      throw ConfigError(path + ": not a finwing grid journal (its first line "
+      throw ConfigError(path +
+                        ": not a finwing grid journal (its first line "
                         "is damaged); move it away or choose another --out");
     }
     if (*got != header) {
       throw ConfigError(
-          path + ": this folder holds a sweep of another experiment or with "
-                 "other settings (the journal's fingerprint or columns "
-                 "differ); choose another --out or delete the folder to start "
-                 "afresh");
+          path +
+          ": this folder holds a sweep of another experiment or with "
+          "other settings (the journal's fingerprint or columns "
+          "differ); choose another --out or delete the folder to start "
+          "afresh");
     }
     size_t pos = first + 1;
     size_t good_end = pos;
     while (pos < text.size()) {
       const size_t nl = text.find('\n', pos);
       if (nl == std::string::npos) break;  // torn last line: cut below
-      const auto row = DecodeJournalLine(text.substr(pos, nl - pos),
-                                         columns.size());
+      const auto row =
+          DecodeJournalLine(text.substr(pos, nl - pos), columns.size());
       if (row) {
         rows_.emplace(row->index, *row);
       } else {
@@ -159,15 +161,16 @@ Journal::Journal(const std::string& path, const std::string& fingerprint,
     if (good_end < text.size()) {
       ++dropped_;
       if (::truncate(path.c_str(), static_cast<off_t>(good_end)) != 0) {
-        throw std::runtime_error(path + ": cannot cut the torn last line: " +
-                                 std::strerror(errno));
+        throw std::runtime_error(
+            path + ": cannot cut the torn last line: " + std::strerror(errno));
       }
     }
   }
   fd_ = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
   if (fd_ < 0) {
-    throw std::runtime_error(path + ": cannot open the journal for appending: " +
-                             std::strerror(errno));
+    throw std::runtime_error(
+        path +
+        ": cannot open the journal for appending: " + std::strerror(errno));
   }
 }
 
@@ -184,8 +187,8 @@ void Journal::Append(const GridRow& row, const std::string& line) {
     const ssize_t n = ::write(fd_, line.data() + done, line.size() - done);
     if (n < 0) {
       if (errno == EINTR) continue;
-      throw std::runtime_error(path_ + ": write failed: " +
-                               std::strerror(errno));
+      throw std::runtime_error(path_ +
+                               ": write failed: " + std::strerror(errno));
     }
     done += static_cast<size_t>(n);
   }

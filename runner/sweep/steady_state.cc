@@ -21,9 +21,9 @@ double RemainingChange(double a, double b, double c) {
 cli::SteadyStateHook MakeSteadyStateHook(const SteadyStateCriterion& c,
                                          double period,
                                          SteadyStateTrace* trace) {
-  const int block = std::max(
-      c.min_block_periods,
-      static_cast<int>(std::ceil(c.min_block_time / period - 1e-9)));
+  const int block =
+      std::max(c.min_block_periods,
+               static_cast<int>(std::ceil(c.min_block_time / period - 1e-9)));
   struct State {
     std::vector<double> speed, turn;  // block means
     int passed = 0;
@@ -69,8 +69,8 @@ double ChooseTimestep(double period, double amplitude,
   const double by_dt = std::ceil(period / rule.max_timestep - 1e-9);
   const double by_stroke =
       std::ceil(2 * std::numbers::pi * amplitude / rule.max_stroke_step - 1e-9);
-  const double n = std::max({static_cast<double>(rule.steps_per_period),
-                             by_dt, by_stroke});
+  const double n =
+      std::max({static_cast<double>(rule.steps_per_period), by_dt, by_stroke});
   return period / (n * rule.divisor);
 }
 

@@ -64,10 +64,11 @@ double RemainingChange(double a, double b, double c);
 // mean speeds by less than 0.1 %.
 struct TimestepRule {
   int steps_per_period = 48;
-  double max_timestep = 2e-3;      // [s]
-  double max_stroke_step = 0.03;   // [rad]
+  double max_timestep = 2e-3;     // [s]
+  double max_stroke_step = 0.03;  // [rad]
   int divisor = 1;
 };
-double ChooseTimestep(double period, double amplitude, const TimestepRule& rule);
+double ChooseTimestep(double period, double amplitude,
+                      const TimestepRule& rule);
 
 }  // namespace finwing::sweep
