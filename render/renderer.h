@@ -67,10 +67,10 @@ class Renderer {
   const mjModel* m_;
   RenderSize size_;
   std::unique_ptr<GlContext> gl_;
-  mjvScene scn_;
-  mjvOption opt_;
-  mjrContext con_;
-  mjvCamera cam_;
+  mjvScene scn_{};
+  mjvOption opt_{};
+  mjrContext con_{};
+  mjvCamera cam_{};
   std::unique_ptr<unsigned char[]> pixels_;
 };
 

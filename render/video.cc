@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
 #include <condition_variable>
 #include <cstring>
 #include <deque>
@@ -191,7 +192,7 @@ VideoWriter::VideoWriter(const std::string& path, const VideoSettings& settings)
   v.codec->framerate = rate;
   v.codec->gop_size = settings.keyframe_interval > 0
                           ? settings.keyframe_interval
-                          : 2 * static_cast<int>(settings.fps + 0.5);
+                          : 2 * static_cast<int>(std::lround(settings.fps));
   // x264's frame threads and lookahead split the work by the thread count,
   // which changes the bytes; one thread gives the same file everywhere.
   v.codec->thread_count = 1;

@@ -18,12 +18,10 @@
 namespace finwing::assets {
 namespace {
 
-namespace fs = std::filesystem;
-
 class Assets : public test::TempDirTest {
  protected:
   std::string Write(const std::string& name, const std::string& text) {
-    const std::string path = dir_ + "/" + name;
+    std::string path = dir_ + "/" + name;
     std::ofstream(path) << text;
     return path;
   }

@@ -176,7 +176,8 @@ TEST(Swimming, TurningPathIsACircle) {
 TEST(Swimming, SpeedGrowsWithTailBeatRate) {
   auto sim = Fish(fish::Morphology::TextSet());
   std::vector<double> rate, speed;
-  for (double hz = 5; hz <= 25; hz += 2.5) {
+  for (int k = 0; k <= 8; ++k) {
+    const double hz = 5 + 2.5 * k;
     rate.push_back(hz);
     speed.push_back(Swim(*sim, {{"omega_hz", std::to_string(hz)}}).mean_speed);
   }

@@ -89,7 +89,7 @@ Coefficients Quadrature(const OrnithopterDesign& d, laws::ForceLaw law,
 std::string WriteModel(const OrnithopterDesign& d, const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() / "finwing_orn";
   std::filesystem::create_directories(dir);
-  const std::string path = (dir / name).string();
+  std::string path = (dir / name).string();
   cli::WriteFileAtomic(path, OrnithopterMjcf(d));
   return path;
 }
@@ -171,7 +171,8 @@ TEST(Tunnel, HeldRigidWingIsTheLawIntegratedOverThePlanform) {
     const OrnithopterDesign d = RigidNoTail(law);
     tunnel::TunnelModel model(WriteModel(d, "held_" + law + ".xml"));
     model.Prepare({d.re});
-    for (double alpha_deg = 0; alpha_deg <= 50; alpha_deg += 10) {
+    for (int k = 0; k <= 5; ++k) {
+      const double alpha_deg = 10.0 * k;
       const auto sim = tunnel::RunTunnelPoint(model, alpha_deg * kDeg, d.re,
                                               0.0, tunnel::TunnelSettings{});
       const auto ref = Quadrature(d, LawOf(law), alpha_deg * kDeg, 0.0, 1);

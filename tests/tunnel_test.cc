@@ -23,7 +23,7 @@ constexpr double kDeg = std::numbers::pi / 180;
 const std::string kModel = std::string(FINWING_MODELS_DIR) + "/ornithopter.xml";
 
 std::filesystem::path TempDir(const std::string& name) {
-  const auto dir =
+  auto dir =
       std::filesystem::temp_directory_path() / ("finwing_tunnel_" + name);
   std::filesystem::remove_all(dir);
   return dir;

@@ -351,8 +351,8 @@ class FamilyModel {
 };
 
 struct Problem {
-  const FamilyModel* model;
-  const ReducedConditions* reduced;
+  const FamilyModel* model = nullptr;
+  const ReducedConditions* reduced = nullptr;
   int evaluations = 0;
 };
 

@@ -329,12 +329,13 @@ void OptimizeCommand(const OptimizeOptions& o) {
     for (size_t k = 0; k < tasks.size(); ++k) {
       const auto& r = results[k];
       const auto& s = slices[tasks[k].slice];
-      adaptive.push_back({{"slice", SliceJson(s)},
-                          {"speed_bl", tasks[k].speed},
-                          {"found", r.found},
-                          {"simulations", r.simulations},
-                          {"grid_points", r.grid_points},
-                          {"fraction", double(r.simulations) / r.grid_points}});
+      adaptive.push_back(
+          {{"slice", SliceJson(s)},
+           {"speed_bl", tasks[k].speed},
+           {"found", r.found},
+           {"simulations", r.simulations},
+           {"grid_points", r.grid_points},
+           {"fraction", static_cast<double>(r.simulations) / r.grid_points}});
       for (size_t n = 0; n < r.order.size(); ++n) {
         points << SliceValues(s) << FormatDouble(tasks[k].speed) << "," << n
                << "," << FormatDouble(s.surface.x()[r.order[n].first]) << ","

@@ -8,8 +8,8 @@ namespace finwing::optimize {
 namespace {
 
 struct Problem {
-  GaitOracle* oracle;
-  const RefineRequest* r;
+  GaitOracle* oracle = nullptr;
+  const RefineRequest* r = nullptr;
   int evaluations = 0;
   GaitSample Sample(const std::vector<double>& u) {
     ++evaluations;
