@@ -1,12 +1,12 @@
 #include "assets/output_file.h"
 
 #include <fcntl.h>
-#include <stdlib.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <stdexcept>
 #include <vector>
@@ -16,7 +16,7 @@ namespace finwing::assets {
 OutputFile::OutputFile(std::string path, const std::string& what)
     : path_(std::move(path)), what_(what) {
   if (path_.empty()) throw std::runtime_error(what_ + ": empty output path");
-  struct stat st;
+  struct stat st {};
   if (stat(path_.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) {
     throw std::runtime_error(what_ + " " + path_ +
                              ": is a directory, expected a file name");

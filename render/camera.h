@@ -64,7 +64,7 @@ class Camera {
   CameraSpec spec_;
   int body_ = -1;
   double zoom_ = 1;
-  mjvCamera base_;
+  mjvCamera base_{};
 };
 
 }  // namespace finwing::render

@@ -54,7 +54,7 @@ void RemoveQuietly(const fs::path& path) {
 
 // Makes `dir` unless it is a folder already; `what` names the option.
 void MakeFolder(const std::string& dir, const std::string& what) {
-  struct stat st;
+  struct stat st {};
   if (stat(dir.c_str(), &st) == 0) {
     if (!S_ISDIR(st.st_mode)) {
       throw RenderError(what + " " + dir + ": exists and is not a folder");
@@ -105,7 +105,7 @@ std::string Digest::Hex() const {
 }
 
 VideoParts::VideoParts(const std::string& video) : dir_(video + ".parts") {
-  struct stat st;
+  struct stat st {};
   if (stat(video.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) {
     throw RenderError("--video " + video +
                       ": is a directory, expected a file name");

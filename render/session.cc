@@ -22,6 +22,7 @@ Session::Session(Simulation& sim, const CommonJob& job, int copies)
       scratch(mj_makeData(sim.model())) {
   // The renderer first: a size beyond the off-screen buffer fails before
   // any simulation.
+  // cppcheck-suppress useInitializationList ; after the members it needs
   renderer =
       std::make_unique<Renderer>(sim.model(), job.size, job.samples,
                                  SceneGeoms(sim.model(), copies), job.shadows);

@@ -48,6 +48,7 @@ void JoinVideos(const std::vector<std::string>& parts, const std::string& path,
     AVPacket* packet = av_packet_alloc();
     ~Output() {
       av_packet_free(&packet);
+      // cppcheck-suppress knownConditionTrueFalse ; set by the reader
       if (format) {
         if (format->pb) avio_closep(&format->pb);
         avformat_free_context(format);
@@ -112,12 +113,14 @@ VideoInfo ReadVideoInfo(const std::string& path) {
   if (r < 0)
     throw RenderError(path + ": cannot open video (" + AvError(r) + ")");
   struct Closer {
-    AVFormatContext** f;
+    AVFormatContext** f = nullptr;
     AVCodecContext* c = nullptr;
     AVPacket* p = nullptr;
     AVFrame* fr = nullptr;
     ~Closer() {
+      // cppcheck-suppress knownConditionTrueFalse ; set after construction
       if (fr) av_frame_free(&fr);
+      // cppcheck-suppress knownConditionTrueFalse ; set after construction
       if (p) av_packet_free(&p);
       if (c) avcodec_free_context(&c);
       avformat_close_input(f);

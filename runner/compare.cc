@@ -84,7 +84,7 @@ double RelErr(double value, double reference) {
 }
 
 double CpuSeconds() {
-  timespec ts;
+  timespec ts{};
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
   return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }

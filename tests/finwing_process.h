@@ -21,7 +21,7 @@ inline ProcessResult RunFinwing(const std::string& args) {
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"),
                                              pclose);
   std::string out;
-  std::array<char, 4096> buf;
+  std::array<char, 4096> buf{};
   size_t n;
   while ((n = fread(buf.data(), 1, buf.size(), pipe.get())) > 0) {
     out.append(buf.data(), n);

@@ -3,12 +3,12 @@
 // mpirun -n 3, and from shards merged; the optimal gaits of Sec. 4.2.2; bad
 // input gives one clear message, a non-zero exit and overwrites nothing.
 #include <gtest/gtest.h>
-#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -53,7 +53,7 @@ Result Sh(const std::string& command) {
 // One sweep of the quick experiment per output folder, shared by the tests.
 const std::string& Reference() {
   static const std::string dir = [] {
-    const std::string d = Tmp("ref");
+    std::string d = Tmp("ref");
     const auto r =
         Sh(kBin + " sweep " + kQuick + " --out " + d + " --threads 2 --quiet");
     EXPECT_EQ(r.code, 0) << r.output;
@@ -91,10 +91,9 @@ TEST(SweepCli, KilledPartWayAndRerunGivesTheSameGrid) {
   // Kill once about a third of the points are in the journal.
   const auto deadline =
       std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  size_t lines = 0;
   while (std::chrono::steady_clock::now() < deadline) {
     const std::string j = Read(dir + "/journal.tsv");
-    lines = std::count(j.begin(), j.end(), '\n');
+    const size_t lines = std::count(j.begin(), j.end(), '\n');
     if (lines > 50) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }

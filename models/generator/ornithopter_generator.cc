@@ -260,8 +260,8 @@ std::string OrnithopterMjcf(const OrnithopterDesign& d) {
       foils += (foils.empty() ? "" : ",") + name;
     }
   }
-  std::string tail_foils;
   if (d.tail) {
+    std::string tail_foils;
     const double w = d.tail_span / d.tail_elements;
     for (int k = 0; k < d.tail_elements; ++k) {
       const std::string name = "tail" + std::to_string(k + 1);

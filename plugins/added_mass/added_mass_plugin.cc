@@ -11,10 +11,10 @@ void AddedMassPlugin::Init(const mjModel* m, Config& config,
   where_ = config.where();
   rho_ = plugins.medium(where_).density;
   names_ = config.RequiredList(kFoils);
-  const std::string form =
+  const std::string form_name =
       config.Choice(kForm, "ellipse", {"ellipse", "flat_plate"});
-  form_ = form == "flat_plate" ? laws::AddedMassForm::kFlatPlate
-                               : laws::AddedMassForm::kSlenderEllipse;
+  form_ = form_name == "flat_plate" ? laws::AddedMassForm::kFlatPlate
+                                    : laws::AddedMassForm::kSlenderEllipse;
   config.Finish({kFoils, kForm});
   jacp_.resize(3 * m->nv);
   jacr_.resize(3 * m->nv);
@@ -29,7 +29,7 @@ void AddedMassPlugin::Link(PluginSet& plugins) {
       throw ConfigError(where_ + ": key '" + kFoils + "': '" + name +
                         "' is not a foil instance (finwing:foil:" + name + ")");
     }
-    for (auto* f : foils_) {
+    for (const auto* f : foils_) {
       if (f == foil) {
         throw ConfigError(where_ + ": key '" + kFoils + "': '" + name +
                           "' is listed twice");
@@ -52,7 +52,8 @@ void AddedMassPlugin::Compute(const mjModel* m, mjData* d, Capability cap) {
 void AddedMassPlugin::AddToMassMatrix(const mjModel* m, mjData* d) {
   const int nv = m->nv;
   if (chains_.size() != foils_.size()) {
-    for (auto* foil : foils_) chains_.push_back(DofChain(m, foil->body()));
+    for (const auto* foil : foils_)
+      chains_.push_back(DofChain(m, foil->body()));
   }
   for (size_t k = 0; k < foils_.size(); ++k) {
     FoilPlugin* foil = foils_[k];

@@ -93,7 +93,7 @@ void BalancePlugin::Link(PluginSet& plugins) {
       foils_.push_back(foil);
     }
   }
-  for (auto* foil : foils_) {
+  for (const auto* foil : foils_) {
     if (!InSubtree(model_, foil->body(), sting_)) {
       throw ConfigError(where_ + ": key '" + kFoils + "': foil '" +
                         foil->instance_name() +

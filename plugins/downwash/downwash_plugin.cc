@@ -17,9 +17,10 @@ void DownwashPlugin::Init(const mjModel* /*m*/, Config& config,
   span_given_ = config.Has(kVortexSpan);
   vortex_span_ = config.NumberList(kVortexSpan, {}, n, Range::Positive(), "m",
                                    /*allow_inf=*/true);
-  const std::string form = config.Choice(kForm, "kutta", {"kutta", "eq331"});
-  form_ = form == "eq331" ? laws::DownwashForm::kEquation331
-                          : laws::DownwashForm::kKuttaBiotSavart;
+  const std::string form_name =
+      config.Choice(kForm, "kutta", {"kutta", "eq331"});
+  form_ = form_name == "eq331" ? laws::DownwashForm::kEquation331
+                               : laws::DownwashForm::kKuttaBiotSavart;
   if (config.Has(kReceivers)) receiver_names_ = config.RequiredList(kReceivers);
   config.Finish({kFoils, kCGamma, kVortexSpan, kForm, kReceivers});
 }
@@ -31,7 +32,7 @@ void DownwashPlugin::Link(PluginSet& plugins) {
       throw ConfigError(where_ + ": key '" + kFoils + "': '" + name +
                         "' is not a foil instance (finwing:foil:" + name + ")");
     }
-    for (auto* f : foils_) {
+    for (const auto* f : foils_) {
       if (f == foil) {
         throw ConfigError(where_ + ": key '" + kFoils + "': '" + name +
                           "' is listed twice");
@@ -40,7 +41,7 @@ void DownwashPlugin::Link(PluginSet& plugins) {
     foils_.push_back(foil);
   }
   if (!span_given_) {
-    for (auto* f : foils_) vortex_span_.push_back(f->section().span);
+    for (const auto* f : foils_) vortex_span_.push_back(f->section().span);
   }
   gamma_.assign(foils_.size(), Eigen::Vector3d::Zero());
   receives_.assign(foils_.size(), receiver_names_.empty());

@@ -21,8 +21,8 @@ bool AllAngular(const GaitLayout& layout) {
 // coordinates only) or `si_key`.
 std::vector<double> PerCoordinate(Config& config, const GaitLayout& layout,
                                   const char* deg_key, const char* si_key,
-                                  double fallback, Range deg_range,
-                                  Range si_range) {
+                                  double fallback, const Range& deg_range,
+                                  const Range& si_range) {
   const size_t n = layout.angular.size();
   if (config.Has(deg_key) && config.Has(si_key)) {
     throw ConfigError(config.KeyMessage(si_key, std::string("give either '") +

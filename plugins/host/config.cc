@@ -86,8 +86,9 @@ const std::string& Config::Raw(const std::string& key) {
   return values_.at(key);
 }
 
-double Config::Number(const std::string& key, double fallback, Range range,
-                      const std::string& unit, bool allow_inf) {
+double Config::Number(const std::string& key, double fallback,
+                      const Range& range, const std::string& unit,
+                      bool allow_inf) {
   if (!Has(key)) return fallback;
   const std::string& raw = Raw(key);
   const auto v = ParseNumber(raw, allow_inf);
@@ -100,7 +101,7 @@ double Config::Number(const std::string& key, double fallback, Range range,
   return *v;
 }
 
-double Config::RequiredNumber(const std::string& key, Range range,
+double Config::RequiredNumber(const std::string& key, const Range& range,
                               const std::string& unit, bool allow_inf) {
   if (!Has(key)) {
     throw ConfigError(KeyMessage(
@@ -111,7 +112,7 @@ double Config::RequiredNumber(const std::string& key, Range range,
 
 std::vector<double> Config::NumberList(const std::string& key,
                                        const std::vector<double>& fallback,
-                                       size_t count, Range range,
+                                       size_t count, const Range& range,
                                        const std::string& unit,
                                        bool allow_inf) {
   if (!Has(key)) return fallback;

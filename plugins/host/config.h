@@ -53,15 +53,15 @@ class Config {
   bool Has(const std::string& key) const;
 
   // Numeric keys. `unit` is printed in messages and in Describe output.
-  double Number(const std::string& key, double fallback, Range range,
+  double Number(const std::string& key, double fallback, const Range& range,
                 const std::string& unit, bool allow_inf = false);
-  double RequiredNumber(const std::string& key, Range range,
+  double RequiredNumber(const std::string& key, const Range& range,
                         const std::string& unit, bool allow_inf = false);
   // A comma list of numbers; a single value is repeated `count` times when
   // count > 0; count == 0 accepts any length.
   std::vector<double> NumberList(const std::string& key,
                                  const std::vector<double>& fallback,
-                                 size_t count, Range range,
+                                 size_t count, const Range& range,
                                  const std::string& unit,
                                  bool allow_inf = false);
   std::string String(const std::string& key, const std::string& fallback);

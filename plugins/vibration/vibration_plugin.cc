@@ -46,12 +46,13 @@ void VibrationPlugin::SetInputs(
   }
   for (const auto& [k, v] : overrides) merged[k] = v;
   Config config(where, merged);
-  const double omega = config.RequiredNumber(kOmega, Range::Positive(), "1/s");
-  gait::InputWaveforms inputs =
+  const double new_omega =
+      config.RequiredNumber(kOmega, Range::Positive(), "1/s");
+  gait::InputWaveforms new_inputs =
       gait::ParseInputWaveforms(config, joints_.size());
   config.Finish(Keys(joints_.size()));
-  omega_ = omega;
-  inputs_ = std::move(inputs);
+  omega_ = new_omega;
+  inputs_ = std::move(new_inputs);
   input_keys_ = std::move(merged);
   Rebuild();
 }

@@ -136,36 +136,36 @@ VecX AppendixB12Bias(const Chain& chain, const VecX& q, const VecX& qdot,
     for (int j = i + 1; j <= n2; ++j) {
       after += l(j) * std::sin(phi(i) - phi(j)) * w(j);
     }
-    const int a = 2 + i;
+    const int row = 2 + i;
     if (variant == B12Variant::kAsPrinted) {
-      c[a](2, 2) =
+      c[row](2, 2) =
           l(i) / 2 *
           (m(i) * before - lb * std::sin(phi(i)) * (m(i) + mass_from(i + 1)) +
            after - 2 * before * mass_from(i + 1));
     } else {
-      c[a](2, 2) =
+      c[row](2, 2) =
           l(i) / 2 * (w(i) * before - lb * std::sin(phi(i)) * w(i) - after);
     }
     const double c3 =
         l(i) / 2 * (lb * std::sin(phi(i)) * w(i) + after - before * w(i));
-    c[0](a, a) = -l(i) / 2 * std::cos(phi(i) + th) * w(i);
-    c[1](a, a) = -l(i) / 2 * std::sin(phi(i) + th) * w(i);
-    c[2](a, a) = c3;
-    c[0](2, a) = 2 * c[0](a, a);
-    c[1](2, a) = 2 * c[1](a, a);
-    c[2](2, a) = 2 * c3;
+    c[0](row, row) = -l(i) / 2 * std::cos(phi(i) + th) * w(i);
+    c[1](row, row) = -l(i) / 2 * std::sin(phi(i) + th) * w(i);
+    c[2](row, row) = c3;
+    c[0](2, row) = 2 * c[0](row, row);
+    c[1](2, row) = 2 * c[1](row, row);
+    c[2](2, row) = 2 * c3;
     for (int j = 1; j <= n2; ++j) {
       double v = 0;
       if (j < i) v = -l(i) * l(j) / 2 * std::sin(phi(j) - phi(i)) * w(i);
       if (j > i) v = l(i) * l(j) / 2 * std::sin(phi(i) - phi(j)) * w(j);
-      c[2 + j](a, a) = v;
-      c[2 + j](2, a) = 2 * v;
+      c[2 + j](row, row) = v;
+      c[2 + j](2, row) = 2 * v;
     }
   }
   VecX bias = VecX::Zero(n);
   for (int k = 0; k < n; ++k) {
-    for (int a = 0; a < n; ++a) {
-      for (int b = a; b < n; ++b) bias[k] -= c[k](a, b) * qdot[a] * qdot[b];
+    for (int r = 0; r < n; ++r) {
+      for (int s = r; s < n; ++s) bias[k] -= c[k](r, s) * qdot[r] * qdot[s];
     }
   }
   return bias;

@@ -9,6 +9,8 @@
 
 namespace finwing::optimize {
 
+// NOLINTNEXTLINE(bugprone-exception-escape): moves of strings and vectors
+// do not throw.
 struct GridTable {
   std::string dir;
   nlohmann::json meta;                        // sweep.json

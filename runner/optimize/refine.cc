@@ -55,8 +55,8 @@ RefineResult RefineOptimum(GaitOracle& oracle, const RefineRequest& r) {
   opt.set_maxeval(r.max_evaluations);
   opt.set_initial_step(0.25);
   std::vector<double> u{0.0, 0.0};
-  double value = 0;
   try {
+    double value = 0;
     const nlopt::result res = opt.optimize(u, value);
     out.converged = res > 0 && res != nlopt::MAXEVAL_REACHED;
     out.message = res == nlopt::MAXEVAL_REACHED ? "max evaluations" : "ok";

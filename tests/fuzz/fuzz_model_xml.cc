@@ -17,7 +17,6 @@ namespace {
 
 using finwing::fuzz::AsText;
 using finwing::fuzz::Require;
-using finwing::fuzz::StartsWith;
 
 constexpr const char* kLabel = "fuzz.xml";
 // Inputs above this are not interesting for the parser and slow the search.
