@@ -12,7 +12,9 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-std::vector<double> Sorted(const std::set<double>& s) { return {s.begin(), s.end()}; }
+std::vector<double> Sorted(const std::set<double>& s) {
+  return {s.begin(), s.end()};
+}
 
 size_t Find(const std::vector<double>& v, double x) {
   return std::lower_bound(v.begin(), v.end(), x) - v.begin();
