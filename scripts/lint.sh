@@ -7,6 +7,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD=${LINT_BUILD:-build-lint}
 JOBS=${JOBS:-$(nproc)}
+# Extra clang-tidy checks, added to .clang-tidy's (CI passes
+# -checks=-clang-analyzer-* to stay within its time).
+TIDY_CHECKS=${TIDY_CHECKS:-}
 DIRS='plugins|runner|tests|render|assets|models'
 
 if git rev-parse --is-inside-work-tree >/dev/null 2>&1; then
@@ -28,6 +31,7 @@ cmake -S . -B "$BUILD" -DCMAKE_C_COMPILER=clang-14 \
 
 echo "lint: clang-tidy"
 if ! run-clang-tidy-14 -p "$BUILD" -quiet -j "$JOBS" \
+    ${TIDY_CHECKS:+-checks="$TIDY_CHECKS"} \
     "$PWD/($DIRS)/.*\.cc$" >"$BUILD/clang-tidy.log" 2>&1; then
   grep -E -A3 '(warning|error):' "$BUILD/clang-tidy.log" | sed 's/\x1b\[[0-9;]*m//g'
   echo "lint: clang-tidy found problems (full log: $BUILD/clang-tidy.log)"
