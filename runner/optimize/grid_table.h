@@ -9,8 +9,8 @@
 
 namespace finwing::optimize {
 
-// NOLINTNEXTLINE(bugprone-exception-escape): moves of strings and vectors
-// do not throw.
+// Moves of its strings and vectors do not throw.
+// NOLINTNEXTLINE(bugprone-exception-escape)
 struct GridTable {
   std::string dir;
   nlohmann::json meta;                        // sweep.json

@@ -22,8 +22,8 @@ struct MergeOptions {
   std::vector<std::string> shards;
 };
 
-// NOLINTNEXTLINE(bugprone-exception-escape): its moves only move a json,
-// a string and a map, none of which throws.
+// Its moves only move a json, a string and a map, none of which throws.
+// NOLINTNEXTLINE(bugprone-exception-escape)
 struct ShardData {
   nlohmann::json meta;
   std::string header;
