@@ -2,32 +2,19 @@
 // exit; the bundled fish models are what the generator writes.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-#include <array>
 #include <cstdio>
 #include <filesystem>
-#include <memory>
 #include <string>
+#include <vector>
+
+#include "tests/finwing_process.h"
 
 namespace {
 
-struct Result {
-  int status;
-  std::string output;
-};
+using Result = finwing::testing::ProcessResult;
 
 Result Finwing(const std::string& args) {
-  const std::string command = std::string(FINWING_BIN) + " " + args + " 2>&1";
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"),
-                                             pclose);
-  std::string out;
-  std::array<char, 4096> buf{};
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe.get())) > 0) {
-    out.append(buf.data(), n);
-  }
-  const int status = pclose(pipe.release());
-  return {WEXITSTATUS(status), out};
+  return finwing::testing::RunFinwing(args);
 }
 
 const std::string kTuna = std::string(FINWING_MODELS_DIR) + "/tuna.xml";
