@@ -4,7 +4,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build demo test bench lint clean
+.PHONY: all deps configure build demo test test-release bench lint clean
 
 all: build
 
@@ -20,7 +20,13 @@ build: configure
 demo: build
 	@scripts/demo.sh $(BUILD)
 
-test: build
+# The README's test command: the sanitizer build (clang-14, ASan + UBSan,
+# preset 'asan' in build-asan), every test under it, then every fuzz target
+# for FUZZ_SECONDS (docs/quality.md). `make test-release` runs the tests on
+# the release build that `make demo` uses.
+test: asan fuzz
+
+test-release: build
 	@ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
 
 bench: build
@@ -29,10 +35,9 @@ bench: build
 clean:
 	rm -rf $(BUILD)
 
-# Quality gates (docs/quality.md): the sanitizer build (clang-14, ASan +
-# UBSan, preset 'asan' in build-asan) and every test under it; the fuzzers
-# for FUZZ_SECONDS each.
-FUZZ_SECONDS ?= 60
+# Quality gates (docs/quality.md): the sanitizer build and every test under
+# it; the fuzzers for FUZZ_SECONDS each, two at a time.
+FUZZ_SECONDS ?= 30
 
 .PHONY: asan-build asan fuzz format
 

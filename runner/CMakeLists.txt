@@ -39,8 +39,11 @@ add_library(finwing_runner STATIC
 )
 target_include_directories(finwing_runner PUBLIC
   ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
-target_compile_definitions(finwing_runner PRIVATE
-  FINWING_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The source folder is compiled into the two files that look there, not into
+# every unit: the others then compile to the same objects from any clone
+# (ccache).
+set_source_files_properties(paths.cc plot.cc PROPERTIES
+  COMPILE_DEFINITIONS FINWING_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(finwing_runner
   PUBLIC finwing finwing_models finwing_render finwing_assets finwing_analytic
     finwing_averaging CLI11::CLI11 nlohmann_json::nlohmann_json

@@ -14,6 +14,7 @@ PACKAGES=(
   libssl-dev
   python3 python3-matplotlib python3-numpy
   clang-14 libclang-rt-14-dev clang-tidy-14 clang-format-14 cppcheck llvm-14
+  ccache
 )
 
 missing=()

@@ -30,11 +30,14 @@ cmake -S . -B "$BUILD" -DCMAKE_C_COMPILER=clang-14 \
   -DCMAKE_CXX_COMPILER=clang++-14 -DFINWING_FUZZ=ON >/dev/null
 
 echo "lint: clang-tidy"
-if ! run-clang-tidy-14 -p "$BUILD" -quiet -j "$JOBS" \
-    ${TIDY_CHECKS:+-checks="$TIDY_CHECKS"} \
-    "$PWD/($DIRS)/.*\.cc$" >"$BUILD/clang-tidy.log" 2>&1; then
-  grep -E -A3 '(warning|error):' "$BUILD/clang-tidy.log" | sed 's/\x1b\[[0-9;]*m//g'
-  echo "lint: clang-tidy found problems (full log: $BUILD/clang-tidy.log)"
+# Units unchanged since a clean check are skipped (scripts/clang_tidy_cached.py;
+# TIDY_CACHE=off checks every one).
+tidy_flags=(--jobs "$JOBS")
+[ -n "$TIDY_CHECKS" ] && tidy_flags+=(--checks="$TIDY_CHECKS")
+[ "${TIDY_CACHE:-on}" = off ] && tidy_flags+=(--no-cache)
+if ! scripts/clang_tidy_cached.py "$BUILD" "$PWD" "$PWD/($DIRS)/.*\.cc$" \
+    "${tidy_flags[@]}"; then
+  echo "lint: clang-tidy found problems"
   status=1
 fi
 

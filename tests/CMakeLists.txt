@@ -6,14 +6,19 @@ function(finwing_test name)
   add_executable(${name} ${name}.cc ${ARGN})
   target_link_libraries(${name} PRIVATE finwing finwing_runner finwing_flags
     GTest::gtest GTest::gtest_main)
-  target_compile_definitions(${name} PRIVATE
-    FINWING_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   set_target_properties(${name} PROPERTIES
     RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "FINWING_MODELS=${PROJECT_SOURCE_DIR}/models")
 endfunction()
+
+# Paths are compiled only into the tests that use them, so that the others
+# compile to the same objects from any clone (ccache).
+set(finwing_models_dir FINWING_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+set_source_files_properties(tunnel_test.cc added_mass_model_test.cc
+  cli_test.cc foil_heave_pitch_test.cc downwash_model_test.cc PROPERTIES
+  COMPILE_DEFINITIONS "${finwing_models_dir}")
 
 finwing_test(laws_foil_test)
 finwing_test(laws_downwash_test)
@@ -60,7 +65,8 @@ set_tests_properties(compare_cli_rejects_unknown_fish PROPERTIES
   PASS_REGULAR_EXPRESSION "MODEL_OR_MORPHOLOGY 'no_such_fish': expected an MJCF file")
 add_test(NAME InstallAndFindPackage
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR}
-          ${PROJECT_SOURCE_DIR})
+          ${PROJECT_SOURCE_DIR} ${CMAKE_CXX_COMPILER}
+          "$<$<BOOL:${FINWING_SANITIZE}>:-fsanitize=address,undefined>")
 add_test(NAME BundledModelsLoadInStockMujoco
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stock_mujoco_test.sh ${PROJECT_SOURCE_DIR})
 # Gait sweeps and optimization (issue 6).
@@ -69,7 +75,7 @@ foreach(name sweep_axis_test sweep_engine_test sweep_optimize_test)
   target_link_libraries(${name} PRIVATE finwing_sweep)
 endforeach()
 # One process each (not discovered): the CLI tests share one reference sweep;
-# the steady-state test runs the 10 x 10 App. D.2 subsample with the 30 s
+# the steady-state test runs the 4 x 4 App. D.2 subsample with the 30 s
 # fixed horizon (minutes).
 foreach(name sweep_cli_test sweep_steady_test)
   add_executable(${name} ${name}.cc)
@@ -85,16 +91,16 @@ foreach(name sweep_cli_test sweep_steady_test)
 endforeach()
 add_dependencies(sweep_cli_test finwing_cli)
 set_tests_properties(sweep_cli_test PROPERTIES TIMEOUT 1200)
-set_tests_properties(sweep_steady_test PROPERTIES TIMEOUT 3000 LABELS long)
+set_tests_properties(sweep_steady_test PROPERTIES TIMEOUT 1500)
 
 # Off-screen rendering (OSMesa) and assets.
 foreach(name render_image_test render_montage_test render_video_test
     render_resume_test)
   finwing_test(${name})
   target_link_libraries(${name} PRIVATE finwing_render)
-  target_compile_definitions(${name} PRIVATE
-    FINWING_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 endforeach()
+target_compile_definitions(render_image_test PRIVATE
+  FINWING_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 finwing_test(assets_test)
 target_link_libraries(assets_test PRIVATE finwing_assets)

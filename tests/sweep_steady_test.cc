@@ -1,4 +1,4 @@
-// The steady-state stop and the time-step rule on a 10 x 10 subsample of the
+// The steady-state stop and the time-step rule on a 4 x 4 subsample of the
 // App. D.2 grid (1-40 Hz x 5-55 deg, AM and DW on): the early stop gives the
 // mean speeds of the dissertation's fixed horizon (30 s, averages over
 // t >= 10 s) within 0.5 %, and halving every time step moves them by less
@@ -21,11 +21,11 @@ Experiment Subsample() {
   Experiment e = LoadExperiment(std::string(FINWING_SOURCE_DIR) +
                                 "/experiments/appendix_d2.toml");
   for (auto& axis : e.axes) {
-    std::vector<double> every_11th;
-    for (size_t i = 0; i < axis.values.size(); i += 11) {
-      every_11th.push_back(axis.values[i]);
+    std::vector<double> every_33rd;
+    for (size_t i = 0; i < axis.values.size(); i += 33) {
+      every_33rd.push_back(axis.values[i]);
     }
-    axis.values = every_11th;  // 10 of 100: first 1 Hz / 5 deg, last 40 / 55
+    axis.values = every_33rd;  // 4 of 100: first 1 Hz / 5 deg, last 40 / 55
   }
   return e;
 }

@@ -26,8 +26,8 @@ add_library(finwing_sweep STATIC
 target_link_libraries(finwing_sweep
   PUBLIC finwing_runner
   PRIVATE finwing_flags Threads::Threads NLopt::nlopt)
-target_compile_definitions(finwing_sweep PRIVATE
-  FINWING_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_source_files_properties(../optimize/cmd_plot.cc PROPERTIES
+  COMPILE_DEFINITIONS FINWING_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(FINWING_MPI)
   find_package(MPI REQUIRED COMPONENTS C)
   target_link_libraries(finwing_sweep PRIVATE MPI::MPI_C)
