@@ -92,6 +92,11 @@ endforeach()
 add_dependencies(sweep_cli_test finwing_cli)
 set_tests_properties(sweep_cli_test PROPERTIES TIMEOUT 1200)
 set_tests_properties(sweep_steady_test PROPERTIES TIMEOUT 1500)
+# The two model studies that run fewer cases under the sanitizers.
+if(FINWING_SANITIZE)
+  target_compile_definitions(analytic_compare_test PRIVATE FINWING_SANITIZE=1)
+  target_compile_definitions(sweep_steady_test PRIVATE FINWING_SANITIZE=1)
+endif()
 
 # Off-screen rendering (OSMesa) and assets.
 foreach(name render_image_test render_montage_test render_video_test

@@ -79,19 +79,32 @@ TEST_P(CompareMatrixTest, PluginAndAnalyticModelsAgree) {
   ExpectAgreement({set, links, (switches & 1) != 0, (switches & 2) != 0, gait});
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Matrix, CompareMatrixTest,
-    ::testing::Combine(::testing::Values("text", "appendix"),
-                       ::testing::Values(1, 2, 3),
-                       ::testing::Values(0, 1, 2, 3),
-                       ::testing::Values("slow", "default", "fast")),
-    [](const auto& info) {
-      const int sw = std::get<2>(info.param);
-      return std::get<0>(info.param) + "_L" +
-             std::to_string(std::get<1>(info.param)) +
-             (sw & 1 ? "_AM" : "_noAM") + (sw & 2 ? "_DW" : "_noDW") + "_" +
-             std::get<3>(info.param);
-    });
+// Under the sanitizers (each case some 20 times slower) the corners of the
+// matrix, which run every code path: 3 links, everything on or off, the
+// fast gait (docs/quality.md).
+#ifdef FINWING_SANITIZE
+#define FINWING_LINKS 3
+#define FINWING_SWITCHES 0, 3
+#define FINWING_GAITS "fast"
+#else
+#define FINWING_LINKS 1, 2, 3
+#define FINWING_SWITCHES 0, 1, 2, 3
+#define FINWING_GAITS "slow", "default", "fast"
+#endif
+INSTANTIATE_TEST_SUITE_P(Matrix, CompareMatrixTest,
+                         ::testing::Combine(::testing::Values("text",
+                                                              "appendix"),
+                                            ::testing::Values(FINWING_LINKS),
+                                            ::testing::Values(FINWING_SWITCHES),
+                                            ::testing::Values(FINWING_GAITS)),
+                         [](const auto& info) {
+                           const int sw = std::get<2>(info.param);
+                           return std::get<0>(info.param) + "_L" +
+                                  std::to_string(std::get<1>(info.param)) +
+                                  (sw & 1 ? "_AM" : "_noAM") +
+                                  (sw & 2 ? "_DW" : "_noDW") + "_" +
+                                  std::get<3>(info.param);
+                         });
 
 class TurningTest
     : public ::testing::TestWithParam<std::tuple<std::string, int>> {};

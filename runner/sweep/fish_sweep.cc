@@ -193,12 +193,12 @@ FishModels::FishModels(const Experiment& experiment)
                         "morphology for J_SL and body lengths");
     }
     hashes_[label] = cli::Sha256Hex(xml);
-    models_.push_back(mj_copyModel(nullptr, sim->model()));
+    models_.emplace_back(mj_copyModel(nullptr, sim->model()));
     sources_.push_back(label);
   }
   // Every gait of the grid must parse (names the key and its range).
   for (size_t slot = 0; slot < slots; ++slot) {
-    auto sim = Simulation::FromModel(models_[slot], sources_[slot]);
+    auto sim = Simulation::FromModel(models_[slot].get(), sources_[slot]);
     auto* servo = sim->plugins().All<GaitServoPlugin>()[0];
     for (size_t i = 0; i < grid_.size(); ++i) {
       if (ModelSlot(i) != slot) continue;
@@ -206,10 +206,6 @@ FishModels::FishModels(const Experiment& experiment)
                                      " ([gait] and gait axes)");
     }
   }
-}
-
-FishModels::~FishModels() {
-  for (mjModel* m : models_) mj_deleteModel(m);
 }
 
 size_t FishModels::ModelSlot(size_t index) const {
@@ -221,7 +217,7 @@ size_t FishModels::ModelSlot(size_t index) const {
 }
 
 const mjModel* FishModels::ModelFor(size_t index) const {
-  return models_[ModelSlot(index)];
+  return models_[ModelSlot(index)].get();
 }
 
 const std::string& FishModels::SourceFor(size_t index) const {

@@ -28,7 +28,6 @@ class FishModels {
   // Builds and checks every model and every grid point's gait (so that a bad
   // axis fails before anything runs). Throws ConfigError.
   explicit FishModels(const Experiment& experiment);
-  ~FishModels();
   FishModels(const FishModels&) = delete;
   FishModels& operator=(const FishModels&) = delete;
 
@@ -53,7 +52,11 @@ class FishModels {
   Experiment experiment_;
   Grid grid_;
   std::vector<int> gait_axes_, morph_axes_;
-  std::vector<mjModel*> models_;
+  // Owned here, also when the constructor throws part-way.
+  struct ModelDeleter {
+    void operator()(mjModel* m) const { mj_deleteModel(m); }
+  };
+  std::vector<std::unique_ptr<mjModel, ModelDeleter>> models_;
   std::vector<std::string> sources_;
   std::map<std::string, std::string> hashes_;
   std::vector<std::string> columns_;
