@@ -92,6 +92,9 @@ endforeach()
 add_dependencies(sweep_cli_test finwing_cli)
 set_tests_properties(sweep_cli_test PROPERTIES TIMEOUT 1200)
 set_tests_properties(sweep_steady_test PROPERTIES TIMEOUT 1500)
+# The longest tests first (ctest -j starts them by COST; a clean build folder
+# has no timings of its own), so that the short ones fill the other core.
+set_tests_properties(sweep_cli_test sweep_steady_test PROPERTIES COST 1000)
 # The two model studies that run fewer cases under the sanitizers.
 if(FINWING_SANITIZE)
   target_compile_definitions(analytic_compare_test PRIVATE FINWING_SANITIZE=1)
@@ -169,6 +172,7 @@ add_test(NAME bad_inputs.good_model_validates
   COMMAND finwing_cli validate ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/good/two_foils.xml)
 set_tests_properties(bad_inputs.catalogue bad_inputs.good_model_validates
   PROPERTIES ENVIRONMENT "FINWING_MODELS=${PROJECT_SOURCE_DIR}/models")
+set_tests_properties(bad_inputs.catalogue PROPERTIES COST 500)
 
 # Determinism and resume (tests/determinism): one ctest per line of
 # commands.txt; and the checker's own tests on a small resumable job, which
@@ -185,7 +189,7 @@ foreach(line IN LISTS determinism_lines)
   separate_arguments(check UNIX_COMMAND "${check}")
   add_test(NAME determinism.${name}
     COMMAND Python3::Interpreter ${determinism}/check_command.py ${check})
-  set_tests_properties(determinism.${name} PROPERTIES
+  set_tests_properties(determinism.${name} PROPERTIES COST 600
     ENVIRONMENT "FINWING_MODELS=${PROJECT_SOURCE_DIR}/models")
 endforeach()
 set(writer ${Python3_EXECUTABLE} ${determinism}/resumable_writer.py

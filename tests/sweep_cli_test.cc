@@ -113,8 +113,13 @@ TEST(SweepCli, KilledPartWayAndRerunGivesTheSameGrid) {
 TEST(SweepCli, MpiRanksGiveTheSameRows) {
   if (Sh("command -v mpirun").code != 0) GTEST_SKIP() << "no mpirun";
   const std::string dir = Tmp("mpi");
-  const auto r = Sh("mpirun --allow-run-as-root --oversubscribe -n 3 " + kBin +
-                    " sweep " + kQuick + " --out " + dir + " --quiet");
+  // Open MPI's runtime leaks at exit, also from the components it has
+  // unloaded, which LeakSanitizer cannot name: no leak check in the ranks
+  // (the sanitizer build; the other sweeps check the same code for leaks).
+  const auto r =
+      Sh("ASAN_OPTIONS=\"$ASAN_OPTIONS:detect_leaks=0\" mpirun "
+         "--allow-run-as-root --oversubscribe -n 3 " +
+         kBin + " sweep " + kQuick + " --out " + dir + " --quiet");
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("2 worker ranks"), std::string::npos) << r.output;
   EXPECT_EQ(Read(dir + "/grid.csv"), Read(Reference() + "/grid.csv"));
