@@ -14,8 +14,8 @@ SOURCE_ROOT replaced so that clones in other folders share keys. The next run
 skips a unit whose key is remembered: the same input to clang-tidy gives the
 same clean result. Findings are never remembered. Keys are empty files in
 DIR (default ${XDG_CACHE_HOME:-~/.cache}/finwing/clang-tidy), which can be
-deleted at any time. This is what ctcache does for clang-tidy; checking 155
-units costs about 25 min of CPU on this project, the keys about 1.
+deleted at any time. This is what ctcache does for clang-tidy; checking all
+160 units costs about 26 min of CPU on this project, the keys under 1.
 """
 import argparse
 import concurrent.futures

@@ -15,10 +15,9 @@ endfunction()
 
 # Paths are compiled only into the tests that use them, so that the others
 # compile to the same objects from any clone (ccache).
-set(finwing_models_dir FINWING_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 set_source_files_properties(tunnel_test.cc added_mass_model_test.cc
   cli_test.cc foil_heave_pitch_test.cc downwash_model_test.cc PROPERTIES
-  COMPILE_DEFINITIONS "${finwing_models_dir}")
+  COMPILE_DEFINITIONS FINWING_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 
 finwing_test(laws_foil_test)
 finwing_test(laws_downwash_test)

@@ -17,17 +17,18 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// 4 of the 100 values of each axis: first 1 Hz / 5 deg, last 40 / 55. Under
+// the sanitizers (some 20 times slower) the corners only.
+#ifdef FINWING_SANITIZE
+constexpr size_t kStride = 99;
+#else
+constexpr size_t kStride = 33;
+#endif
+
 Experiment Subsample() {
   Experiment e = LoadExperiment(std::string(FINWING_SOURCE_DIR) +
                                 "/experiments/appendix_d2.toml");
   for (auto& axis : e.axes) {
-    // 4 of 100: first 1 Hz / 5 deg, last 40 / 55. Under the sanitizers
-    // (some 20 times slower) the corners only.
-#ifdef FINWING_SANITIZE
-    constexpr size_t kStride = 99;
-#else
-    constexpr size_t kStride = 33;
-#endif
     std::vector<double> subsample;
     for (size_t i = 0; i < axis.values.size(); i += kStride) {
       subsample.push_back(axis.values[i]);
