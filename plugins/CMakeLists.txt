@@ -1,30 +1,41 @@
-# libfinwing: the plugin host, the force laws and the plugins. Any MuJoCo
-# program can link it (find_package(finwing); target finwing::finwing).
+# libfinwing: finwing's MuJoCo engine plugins (one folder each, registering
+# itself when the library loads), the plugin host and the force laws. Any
+# MuJoCo program can load it (mj_loadPluginLibrary) or link it
+# (find_package(finwing); target finwing::finwing).
 add_library(finwing SHARED
   laws/foil_laws.cc
   laws/downwash.cc
   laws/added_mass.cc
+  laws/prescribed_motion.cc
   host/config.cc
   host/medium.cc
   host/registry.cc
   host/plugin_set.cc
-  host/dispatch.cc
+  host/accelerations.cc
+  host/mujoco_errors.cc
   host/kinematics.cc
-  host/motor_joints.cc
+  host/actuated_joints.cc
   host/simulation.cc
   host/diagnosis.cc
+  medium/register.cc
   foil/foil_plugin.cc
+  foil/register.cc
   downwash/downwash_plugin.cc
+  downwash/register.cc
   added_mass/added_mass_plugin.cc
+  added_mass/register.cc
   damper/damper_plugin.cc
+  damper/register.cc
   balance/balance_plugin.cc
+  balance/register.cc
   gait/waveform.cc
   gait/gait.cc
   gait/crank_rocker.cc
   gait/gait_servo_plugin.cc
   gait/input_waveforms.cc
+  gait/register.cc
   vibration/vibration_plugin.cc
-  register_builtin.cc
+  vibration/register.cc
 )
 add_library(finwing::finwing ALIAS finwing)
 target_include_directories(finwing PUBLIC
@@ -32,7 +43,7 @@ target_include_directories(finwing PUBLIC
   $<INSTALL_INTERFACE:include/finwing>)
 target_link_libraries(finwing
   PUBLIC mujoco::mujoco Eigen3::Eigen
-  PRIVATE finwing_flags Threads::Threads)
+  PRIVATE finwing_flags Threads::Threads ${CMAKE_DL_LIBS})
 set_target_properties(finwing PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 

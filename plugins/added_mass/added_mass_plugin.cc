@@ -15,7 +15,7 @@ void AddedMassPlugin::Init(const mjModel* m, Config& config,
       config.Choice(kForm, "ellipse", {"ellipse", "flat_plate"});
   form_ = form_name == "flat_plate" ? laws::AddedMassForm::kFlatPlate
                                     : laws::AddedMassForm::kSlenderEllipse;
-  config.Finish({kFoils, kForm});
+  config.Finish(Keys());
   jacp_.resize(3 * m->nv);
   jacr_.resize(3 * m->nv);
   normal_row_.resize(m->nv);
@@ -27,7 +27,7 @@ void AddedMassPlugin::Link(PluginSet& plugins) {
     auto* foil = plugins.Find<FoilPlugin>(name);
     if (!foil) {
       throw ConfigError(where_ + ": key '" + kFoils + "': '" + name +
-                        "' is not a foil instance (finwing:foil:" + name + ")");
+                        "' is not a finwing.foil instance");
     }
     for (const auto* f : foils_) {
       if (f == foil) {
@@ -41,20 +41,13 @@ void AddedMassPlugin::Link(PluginSet& plugins) {
   }
 }
 
-void AddedMassPlugin::Compute(const mjModel* m, mjData* d, Capability cap) {
-  if (cap == kMassMatrix) {
-    AddToMassMatrix(m, d);
-  } else {
-    ApplyBiasForces(m, d);
-  }
+void AddedMassPlugin::Compute(const mjModel* m, mjData* d, Capability) {
+  ApplyBiasForces(m, d);
 }
 
-void AddedMassPlugin::AddToMassMatrix(const mjModel* m, mjData* d) {
-  const int nv = m->nv;
-  if (chains_.size() != foils_.size()) {
-    for (const auto* foil : foils_)
-      chains_.push_back(DofChain(m, foil->body()));
-  }
+void AddedMassPlugin::AddMassMatrix(const mjModel* m, const mjData* d,
+                                    Eigen::MatrixXd* a) {
+  const int nv = static_cast<int>(m->nv);
   for (size_t k = 0; k < foils_.size(); ++k) {
     FoilPlugin* foil = foils_[k];
     foil->UpdateFrame(m, d);
@@ -68,15 +61,9 @@ void AddedMassPlugin::AddToMassMatrix(const mjModel* m, mjData* d) {
       spin_row_[i] = s.e3[0] * jacr_[i] + s.e3[1] * jacr_[nv + i] +
                      s.e3[2] * jacr_[2 * nv + i];
     }
-    // qM holds, for dof i, the entries (i, j) for j = i and its ancestors.
-    const laws::AddedMass& a = added_[k];
-    for (int i : chains_[k]) {
-      int adr = m->dof_Madr[i];
-      for (int j = i; j >= 0; j = m->dof_parentid[j], ++adr) {
-        d->qM[adr] += a.m2 * normal_row_[i] * normal_row_[j] +
-                      a.m3 * spin_row_[i] * spin_row_[j];
-      }
-    }
+    const Eigen::Map<const Eigen::VectorXd> n(normal_row_.data(), nv);
+    const Eigen::Map<const Eigen::VectorXd> e(spin_row_.data(), nv);
+    *a += added_[k].m2 * n * n.transpose() + added_[k].m3 * e * e.transpose();
   }
 }
 

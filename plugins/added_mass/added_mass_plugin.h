@@ -1,10 +1,12 @@
 // Added mass of foils (Sec. 3.2.2.1, (3.9)-(3.13)). Class name "added_mass".
 // Per foil, in its frame at its midpoint: nothing along the chord, m_A2 along
-// the normal, m_A3 about the span axis, times the span. The acceleration part
-// J^T A J enters the mass matrix (between mj_crb and mj_factorM); the
-// velocity part (Kirchhoff's equations with the relative velocity to the
-// local flow, free stream plus downwash, (3.11)) enters qfrc_passive.
-//   <text name="finwing:added_mass:am" data="foils=body,fin1"/>
+// the normal, m_A3 about the span axis, times the span. The velocity part
+// (Kirchhoff's equations with the relative velocity to the local flow, free
+// stream plus downwash, (3.11)) enters qfrc_passive here; the acceleration
+// part -J^T A J qacc is supplied by the acceleration solver
+// (plugins/host/accelerations.h), which makes it exact under plain mj_step.
+// MuJoCo plugin "finwing.added_mass":
+//   <instance name="added_mass"><config key="foils" value="body,fin1"/>
 #pragma once
 
 #include <vector>
@@ -15,7 +17,7 @@
 
 namespace finwing {
 
-class AddedMassPlugin : public Plugin {
+class AddedMassPlugin : public Plugin, public AccelerationForce {
  public:
   // Foil instance names. Required. Peduncles are not foils: they have none.
   static constexpr const char* kFoils = "foils";
@@ -25,17 +27,21 @@ class AddedMassPlugin : public Plugin {
   void Init(const mjModel* m, Config& config,
             const PluginSet& plugins) override;
   void Link(PluginSet& plugins) override;
-  unsigned Capabilities() const override { return kPassive | kMassMatrix; }
+  static std::vector<std::string> Keys() { return {kFoils, kForm}; }
+  static constexpr unsigned kCapabilities = kPassive;
+  unsigned Capabilities() const override { return kCapabilities; }
   int Stage() const override { return 2; }
   void Compute(const mjModel* m, mjData* d, Capability capability) override;
   void Describe(std::ostream& os) const override;
+  // J_f^T diag(0, m_A2, m_A3) J_f summed over the foils, (3.10).
+  void AddMassMatrix(const mjModel* m, const mjData* d,
+                     Eigen::MatrixXd* a) override;
 
   const std::vector<FoilPlugin*>& foils() const { return foils_; }
   const std::vector<laws::AddedMass>& coefficients() const { return added_; }
   laws::AddedMassForm form() const { return form_; }
 
  private:
-  void AddToMassMatrix(const mjModel* m, mjData* d);
   void ApplyBiasForces(const mjModel* m, mjData* d);
 
   std::vector<std::string> names_;
@@ -45,7 +51,6 @@ class AddedMassPlugin : public Plugin {
   const PluginSet* plugins_ = nullptr;
   std::vector<FoilPlugin*> foils_;
   std::vector<laws::AddedMass> added_;
-  std::vector<std::vector<int>> chains_;
   std::vector<mjtNum> jacp_, jacr_, normal_row_, spin_row_;
 };
 

@@ -55,13 +55,12 @@ CartFinResult RunCartFin(Simulation& sim, const CartFinSettings& s) {
   sim.Reset();
   servo.SetStateOnPath(m, d);
   sim.Forward(false);
-  std::vector<mjtNum> full(m->nv * m->nv);
-  mj_fullM(m, full.data(), d->qM);
-  r.cart.mass = full[x_dof * m->nv + x_dof];
+  const Eigen::MatrixXd full = sim.MassMatrix();
+  r.cart.mass = full(x_dof, x_dof);
   for (int j = 0; j < m->nv; ++j) {
     if (j != x_dof) {
-      r.coupling = std::max(r.coupling,
-                            std::fabs(full[x_dof * m->nv + j]) / r.cart.mass);
+      r.coupling =
+          std::max(r.coupling, std::fabs(full(x_dof, j)) / r.cart.mass);
     }
   }
   r.cart.section = foils[0]->section();

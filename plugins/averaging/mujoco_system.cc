@@ -4,6 +4,7 @@
 #include <cstring>
 #include <numbers>
 
+#include "plugins/host/accelerations.h"
 #include "plugins/host/config.h"
 
 namespace finwing::averaging {
@@ -19,7 +20,7 @@ MujocoSystem::MujocoSystem(Simulation& sim,
                         "need coordinates q = qpos (hinges and slides only)");
     }
   }
-  if (sim.plugins().Has(kMassMatrix)) {
+  if (sim.plugins().solver().has_added_mass()) {
     throw ConfigError(where +
                       ": a plugin adds to the mass matrix (added "
                       "mass); symmetric products take the Christoffel terms "
@@ -57,10 +58,10 @@ Eigen::MatrixXd MujocoSystem::MassMatrix(const Eigen::VectorXd& q) const {
   std::memcpy(scratch_->qpos, q.data(), sizeof(mjtNum) * n);
   mj_kinematics(m_, scratch_);
   mj_comPos(m_, scratch_);
-  mj_crb(m_, scratch_);
+  mj_makeM(m_, scratch_);
   Eigen::Matrix<mjtNum, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> full(
       n, n);
-  mj_fullM(m_, full.data(), scratch_->qM);
+  mj_fullM(m_, scratch_, full.data());
   return full;
 }
 

@@ -74,7 +74,7 @@ void BalancePlugin::Init(const mjModel* m, Config& config,
   alpha_min_ = range[0] * kDeg;
   alpha_max_ = range[1] * kDeg;
   if (config.Has(kFoils)) foil_names_ = config.RequiredList(kFoils);
-  config.Finish({kSite, kFoils, kModelBody, kArea, kChord, kAlphaRangeDeg});
+  config.Finish(Keys());
   written_.assign(6 * m->nbody, 0.0);
   scratch_.assign(6 * m->nbody, 0.0);
 }
@@ -87,8 +87,7 @@ void BalancePlugin::Link(PluginSet& plugins) {
       auto* foil = plugins.Find<FoilPlugin>(name);
       if (!foil) {
         throw ConfigError(where_ + ": key '" + kFoils + "': '" + name +
-                          "' is not a foil instance (finwing:foil:" + name +
-                          ")");
+                          "' is not a finwing.foil instance");
       }
       foils_.push_back(foil);
     }
@@ -103,7 +102,7 @@ void BalancePlugin::Link(PluginSet& plugins) {
   }
 }
 
-void BalancePlugin::Reset(const mjModel* /*m*/, mjData* /*d*/) {
+void BalancePlugin::Reset() {
   // mj_resetData has cleared xfrc_applied.
   std::fill(written_.begin(), written_.end(), 0.0);
 }

@@ -1,8 +1,8 @@
 // The wind-tunnel balance (Sec. 5.1.2): a six-axis force/torque sensor
 // between the tunnel's strut (the world) and the sting that holds the model.
-// Class name "balance":
-//   <text name="finwing:balance:balance"
-//         data="site=balance model_body=fuselage area=0.0217 chord=0.065"/>
+// MuJoCo plugin "finwing.balance":
+//   <instance name="balance"><config key="site" value="balance"/>
+//     <config key="model_body" value="fuselage"/> ...</instance>
 //
 // Why a plugin: the foil plugins add their loads to qfrc_passive, a vector of
 // generalized forces. MuJoCo's force and torque sensors read cfrc_int, which
@@ -53,10 +53,12 @@ class BalancePlugin : public Plugin {
   void Init(const mjModel* m, Config& config,
             const PluginSet& plugins) override;
   void Link(PluginSet& plugins) override;
-  unsigned Capabilities() const override { return kPassive; }
+  static std::vector<std::string> Keys() { return {kSite, kFoils, kModelBody, kArea, kChord, kAlphaRangeDeg}; }
+  static constexpr unsigned kCapabilities = kPassive;
+  unsigned Capabilities() const override { return kCapabilities; }
   // After the foils (stage 1) have written their loads.
   int Stage() const override { return 2; }
-  void Reset(const mjModel* m, mjData* d) override;
+  void Reset() override;
   void Compute(const mjModel* m, mjData* d, Capability capability) override;
   void Describe(std::ostream& os) const override;
 

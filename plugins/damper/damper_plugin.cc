@@ -11,7 +11,7 @@ void DamperPlugin::Init(const mjModel* m, Config& config,
         kBody, "no moving <body name=\"" + body_name_ + "\">"));
   }
   bd_ = config.RequiredNumber(kBd, Range::NonNegative(), "N m s/rad");
-  config.Finish({kBody, kBd});
+  config.Finish(Keys());
 }
 
 void DamperPlugin::Compute(const mjModel* m, mjData* d, Capability) {

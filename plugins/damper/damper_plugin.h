@@ -1,8 +1,12 @@
 // Rotational damping of a link that is not a foil (a peduncle's b_d,p of
 // (3.49)): moment -b_d omega about the body's z axis, omega the body's
-// absolute angular velocity. Class name "damper":
-//   <text name="finwing:damper:ped1" data="body=ped1 bd=0.01"/>
+// absolute angular velocity. MuJoCo plugin "finwing.damper":
+//   <instance name="ped1"><config key="body" value="ped1"/>
+//     <config key="bd" value="0.01"/></instance>
 #pragma once
+
+#include <string>
+#include <vector>
 
 #include <Eigen/Dense>
 
@@ -17,7 +21,9 @@ class DamperPlugin : public Plugin {
 
   void Init(const mjModel* m, Config& config,
             const PluginSet& plugins) override;
-  unsigned Capabilities() const override { return kPassive; }
+  static std::vector<std::string> Keys() { return {kBody, kBd}; }
+  static constexpr unsigned kCapabilities = kPassive;
+  unsigned Capabilities() const override { return kCapabilities; }
   void Compute(const mjModel* m, mjData* d, Capability capability) override;
   void Describe(std::ostream& os) const override;
 

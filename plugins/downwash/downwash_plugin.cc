@@ -22,7 +22,7 @@ void DownwashPlugin::Init(const mjModel* /*m*/, Config& config,
   form_ = form_name == "eq331" ? laws::DownwashForm::kEquation331
                                : laws::DownwashForm::kKuttaBiotSavart;
   if (config.Has(kReceivers)) receiver_names_ = config.RequiredList(kReceivers);
-  config.Finish({kFoils, kCGamma, kVortexSpan, kForm, kReceivers});
+  config.Finish(Keys());
 }
 
 void DownwashPlugin::Link(PluginSet& plugins) {
@@ -30,7 +30,7 @@ void DownwashPlugin::Link(PluginSet& plugins) {
     auto* foil = plugins.Find<FoilPlugin>(name);
     if (!foil) {
       throw ConfigError(where_ + ": key '" + kFoils + "': '" + name +
-                        "' is not a foil instance (finwing:foil:" + name + ")");
+                        "' is not a finwing.foil instance");
     }
     for (const auto* f : foils_) {
       if (f == foil) {

@@ -3,7 +3,7 @@
 // 0); foil i feels the bound vortices of foils j < i at its quarter-chord
 // point (lift and drag, (3.27)-(3.31)) and at its midpoint (added mass,
 // (3.11)-(3.13)). Computed in order, foil after foil.
-//   <text name="finwing:downwash:dw" data="foils=body,fin1 c_gamma=1"/>
+//   <instance name="downwash"><config key="foils" value="body,fin1"/>
 #pragma once
 
 #include <Eigen/Dense>
@@ -37,7 +37,9 @@ class DownwashPlugin : public Plugin {
   void Init(const mjModel* m, Config& config,
             const PluginSet& plugins) override;
   void Link(PluginSet& plugins) override;
-  unsigned Capabilities() const override { return kPassive; }
+  static std::vector<std::string> Keys() { return {kFoils, kCGamma, kVortexSpan, kForm, kReceivers}; }
+  static constexpr unsigned kCapabilities = kPassive;
+  unsigned Capabilities() const override { return kCapabilities; }
   int Stage() const override { return 0; }
   void Compute(const mjModel* m, mjData* d, Capability capability) override;
   void Describe(std::ostream& os) const override;

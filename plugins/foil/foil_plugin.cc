@@ -59,10 +59,10 @@ void FoilPlugin::Init(const mjModel* m, Config& config,
   section_.cd_linear =
       config.Number(kCdLinear, 0.0, Range::NonNegative(), "m/s");
   bd_ = config.Number(kBd, 0.0, Range::NonNegative(), "N m s/rad");
-  config.Finish({kSite, kChord, kSpan, kLaw, kCl, kCd, kCd0, kCdLinear, kBd});
+  config.Finish(Keys());
 }
 
-void FoilPlugin::Reset(const mjModel* /*m*/, mjData* /*d*/) {
+void FoilPlugin::Reset() {
   state_ = State();
   kinematics_evaluation_ = 0;
 }

@@ -1,8 +1,12 @@
 // Quasi-steady foil (Sec. 3.2.3): lift (3.15), drag (3.16) at the
 // quarter-chord point and rotational damping (3.2.3.3, (3.49)), written into
-// qfrc_passive. Class name "foil"; one instance per foil:
-//   <text name="finwing:foil:fin1" data="site=fin1_qc chord=0.1 cl=6 cd=2"/>
+// qfrc_passive. MuJoCo plugin "finwing.foil": one instance per foil:
+//   <instance name="fin1"><config key="site" value="fin1_qc"/>
+//     <config key="chord" value="0.1"/> ...</instance>
 #pragma once
+
+#include <string>
+#include <vector>
 
 #include <Eigen/Dense>
 #include <cstdint>
@@ -60,9 +64,11 @@ class FoilPlugin : public Plugin {
 
   void Init(const mjModel* m, Config& config,
             const PluginSet& plugins) override;
-  unsigned Capabilities() const override { return kPassive; }
+  static std::vector<std::string> Keys() { return {kSite, kChord, kSpan, kLaw, kCl, kCd, kCd0, kCdLinear, kBd}; }
+  static constexpr unsigned kCapabilities = kPassive;
+  unsigned Capabilities() const override { return kCapabilities; }
   int Stage() const override { return 1; }
-  void Reset(const mjModel* m, mjData* d) override;
+  void Reset() override;
   void Compute(const mjModel* m, mjData* d, Capability capability) override;
   void Describe(std::ostream& os) const override;
 

@@ -3,29 +3,35 @@
 #include <algorithm>
 #include <cmath>
 
-#include "plugins/host/motor_joints.h"
+#include "plugins/host/actuated_joints.h"
 #include "plugins/host/plugin_set.h"
 
 namespace finwing {
 
+std::vector<std::string> GaitServoPlugin::Keys() {
+  std::vector<std::string> keys = {kMapping, kCorrectionRate};
+  for (const auto& k : gait::GaitKeys()) keys.push_back(k);
+  return keys;
+}
+
 void GaitServoPlugin::Init(const mjModel* m, Config& config,
-                           const PluginSet& /*plugins*/) {
+                           const PluginSet& plugins) {
   where_ = config.where();
-  const auto motors = ResolveMotorJoints(m, config, kJoints, "servo");
-  for (const auto& mj : motors) {
-    joint_names_.push_back(mj.name);
-    joints_.push_back(mj.joint);
-    dofs_.push_back(mj.dof);
-    actuators_.push_back(mj.actuator);
-    gear_.push_back(mj.gear);
-    layout_.angular.push_back(mj.hinge);
+  plugins_ = &plugins;
+  const auto joints = ResolveActuatedJoints(m, instance_id(), config, "servo");
+  for (const auto& aj : joints) {
+    joint_names_.push_back(aj.name);
+    joints_.push_back(aj.joint);
+    dofs_.push_back(aj.dof);
+    actuators_.push_back(aj.actuator);
+    gear_.push_back(aj.gear);
+    layout_.angular.push_back(aj.hinge);
   }
   const std::string mapping =
       config.Choice(kMapping, "joint", {"joint", "body_relative"});
   body_relative_ = mapping == "body_relative";
   correction_rate_ = config.Number(kCorrectionRate, 0.02 / m->opt.timestep,
                                    Range::Positive(), "1/s");
-  others_act_ = m->nu > static_cast<int>(actuators_.size());
   if (body_relative_) {
     for (size_t k = 0; k < joints_.size(); ++k) {
       if (!layout_.angular[k]) {
@@ -38,9 +44,9 @@ void GaitServoPlugin::Init(const mjModel* m, Config& config,
         const int prev = m->jnt_bodyid[joints_[k - 1]];
         if (m->body_parentid[body] != prev) {
           throw ConfigError(config.KeyMessage(
-              kJoints, "body_relative needs a chain: joint '" +
-                           joint_names_[k] + "' is not on a child of '" +
-                           joint_names_[k - 1] + "'s body"));
+              kMapping, "body_relative needs a chain: joint '" +
+                            joint_names_[k] + "' is not on a child of '" +
+                            joint_names_[k - 1] + "'s body"));
         }
       }
     }
@@ -49,17 +55,16 @@ void GaitServoPlugin::Init(const mjModel* m, Config& config,
   gait_keys_ = config.Values(gait::GaitKeys());
   gait_ = gait::ParseGait(config, layout_);
   waveforms_ = gait_.Waveforms();
-  std::vector<std::string> known = {kJoints, kMapping, kCorrectionRate};
-  for (const auto& k : gait::GaitKeys()) known.push_back(k);
-  config.Finish(known);
-  const size_t n = joints_.size();
-  f_.resize(m->nv);
-  x_.resize(m->nv);
-  unit_.assign(m->nv, 0.0);
-  minv_col_.resize(m->nv);
-  minv_pp_.resize(n, n);
-  rhs_.resize(n);
-  torques_ = Eigen::VectorXd::Zero(n);
+  config.Finish(Keys());
+  torques_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(joints_.size()));
+}
+
+void GaitServoPlugin::CopySettingsFrom(const Plugin& other) {
+  const auto& o = static_cast<const GaitServoPlugin&>(other);
+  gait_ = o.gait_;
+  gait_keys_ = o.gait_keys_;
+  waveforms_ = gait_.Waveforms();
+  correction_rate_ = o.correction_rate_;
 }
 
 void GaitServoPlugin::SetGait(
@@ -103,44 +108,27 @@ void GaitServoPlugin::SetStateOnPath(const mjModel* m, mjData* d) const {
   }
 }
 
-void GaitServoPlugin::Compute(const mjModel* m, mjData* d, Capability) {
-  const int nv = m->nv;
-  const size_t n = joints_.size();
-  for (size_t k = 0; k < n; ++k) d->ctrl[actuators_[k]] = 0;
-  // f: every generalised force but the servo's (passive, bias, applied,
-  // other actuators).
-  for (int i = 0; i < nv; ++i) {
-    f_[i] = d->qfrc_passive[i] - d->qfrc_bias[i] + d->qfrc_applied[i];
-  }
-  for (int b = 1; b < m->nbody; ++b) {
-    const mjtNum* w = d->xfrc_applied + 6 * b;
-    if (w[0] || w[1] || w[2] || w[3] || w[4] || w[5]) {
-      mj_applyFT(m, d, w, w + 3, d->xipos + 3 * b, b, f_.data());
-    }
-  }
-  if (others_act_) {
-    mj_fwdActuation(m, d);
-    for (int i = 0; i < nv; ++i) f_[i] += d->qfrc_actuator[i];
-  }
-  mj_solveM(m, d, x_.data(), f_.data(), 1);
-  for (size_t c = 0; c < n; ++c) {
-    unit_[dofs_[c]] = 1.0;
-    mj_solveM(m, d, minv_col_.data(), unit_.data(), 1);
-    unit_[dofs_[c]] = 0.0;
-    for (size_t r = 0; r < n; ++r) minv_pp_(r, c) = minv_col_[dofs_[r]];
-  }
+void GaitServoPlugin::CommandedAccelerations(const mjModel* m,
+                                             const mjData* d,
+                                             Eigen::VectorXd* a_cmd) const {
   const auto paths = JointPaths(d->time);
   const double w = correction_rate_;
-  for (size_t k = 0; k < n; ++k) {
+  a_cmd->resize(static_cast<Eigen::Index>(joints_.size()));
+  for (size_t k = 0; k < joints_.size(); ++k) {
     const double q = d->qpos[m->jnt_qposadr[joints_[k]]];
     const double v = d->qvel[dofs_[k]];
-    const double a_cmd = paths[k].accel + w * w * (paths[k].value - q) +
-                         2 * w * (paths[k].rate - v);
-    rhs_[k] = a_cmd - x_[dofs_[k]];
+    (*a_cmd)[static_cast<Eigen::Index>(k)] =
+        paths[k].accel + w * w * (paths[k].value - q) +
+        2 * w * (paths[k].rate - v);
   }
-  torques_ = minv_pp_.ldlt().solve(rhs_);
-  for (size_t k = 0; k < n; ++k)
-    d->ctrl[actuators_[k]] = torques_[k] / gear_[k];
+}
+
+void GaitServoPlugin::Compute(const mjModel* /*m*/, mjData* d, Capability) {
+  const bool silent = plugins_->measuring_other_actuators();
+  for (size_t k = 0; k < actuators_.size(); ++k) {
+    d->actuator_force[actuators_[k]] =
+        silent ? 0.0 : torques_[static_cast<Eigen::Index>(k)] / gear_[k];
+  }
 }
 
 void GaitServoPlugin::Describe(std::ostream& os) const {

@@ -1,17 +1,22 @@
 // The gait servo (Sec. 3.2.5): prescribes chosen joints along periodic paths
-// by feedback inversion (3.55). At every evaluation it computes the joint
-// torques u that give the commanded accelerations of the prescribed
-// coordinates P with the current mass matrix (added mass included), bias,
-// passive and applied forces:
+// by feedback inversion (3.55). At every evaluation the acceleration solver
+// (plugins/host/accelerations.h) finds the joint torques u that give the
+// commanded accelerations of the prescribed coordinates P with the current
+// mass matrix (added mass included), bias, passive, applied and other
+// actuator forces:
 //   qacc_P = [M^-1]_PP u + [M^-1 f]_P = a_cmd
 //   u = ([M^-1]_PP)^-1 (a_cmd - [M^-1 f]_P),  ([M^-1]_PP)^-1 the Schur
 //   complement (3.62),
 // with a_cmd = a_path + w^2 (q_path - q) + 2 w (v_path - v): a critically
-// damped correction at rate w that holds the shape on its path. The torques
-// go to motor actuators (ctrl), so MuJoCo's actuator forces and sensors see
-// them. Class name "gait_servo":
-//   <text name="finwing:gait_servo:gait"
-//         data="joints=ped1,fin1 mapping=body_relative omega_hz=15 ..."/>
+// damped correction at rate w that holds the shape on its path. The servo is
+// an actuator plugin: the torques are the forces of its actuators, so
+// MuJoCo's actuator forces and sensors see them. MuJoCo plugin
+// "finwing.gait_servo":
+//   <plugin plugin="finwing.gait_servo"><instance name="gait">
+//     <config key="mapping" value="body_relative"/>
+//     <config key="omega_hz" value="15"/> ...
+//   <actuator><plugin name="ped1" joint="ped1" instance="gait"/>
+//             <plugin name="fin1" joint="fin1" instance="gait"/>
 #pragma once
 
 #include <Eigen/Dense>
@@ -24,11 +29,10 @@
 
 namespace finwing {
 
-class GaitServoPlugin : public Plugin {
+class GaitServoPlugin : public Plugin, public PrescribedDofs {
  public:
-  // Prescribed joints (hinge or slide), in order. Required. Each needs a
-  // motor actuator on it.
-  static constexpr const char* kJoints = "joints";
+  // The prescribed joints (hinge or slide) are those of the instance's plugin
+  // actuators, in the order of <actuator>.
   // body_relative: the paths are body-relative angles (3.2)/(3.7) of a chain
   // of peduncle/fin pairs, joint k following phi_k - phi_(k-1); joint: the
   // paths are the joint coordinates themselves. Default joint.
@@ -39,13 +43,24 @@ class GaitServoPlugin : public Plugin {
   // cancels over each period, while a stiff correction feeds the path into
   // the truncation error (docs/physics.md, "Gait servo").
   static constexpr const char* kCorrectionRate = "correction_rate";
-  // The gait keys of plugins/gait/gait.h follow in the same text.
+  // The gait keys of plugins/gait/gait.h follow.
+  static std::vector<std::string> Keys();
+  static constexpr unsigned kCapabilities = kActuator;
 
   void Init(const mjModel* m, Config& config,
             const PluginSet& plugins) override;
-  unsigned Capabilities() const override { return kControl; }
+  unsigned Capabilities() const override { return kCapabilities; }
+  // Writes the forces of the last solve into actuator_force.
   void Compute(const mjModel* m, mjData* d, Capability capability) override;
   void Describe(std::ostream& os) const override;
+  void CopySettingsFrom(const Plugin& other) override;
+
+  // PrescribedDofs.
+  const std::vector<int>& dofs() const override { return dofs_; }
+  const std::vector<int>& actuators() const override { return actuators_; }
+  void CommandedAccelerations(const mjModel* m, const mjData* d,
+                              Eigen::VectorXd* a_cmd) const override;
+  void SetForces(const Eigen::VectorXd& tau) override { torques_ = tau; }
 
   // Replace the gait; `overrides` (key=value) are merged over the model's
   // gait keys and parsed strictly, `where` naming their origin in messages
@@ -67,8 +82,6 @@ class GaitServoPlugin : public Plugin {
   void SetStateOnPath(const mjModel* m, mjData* d) const;
 
   const std::vector<int>& joint_ids() const { return joints_; }
-  const std::vector<int>& dofs() const { return dofs_; }
-  const std::vector<int>& actuators() const { return actuators_; }
   bool body_relative() const { return body_relative_; }
   double correction_rate() const { return correction_rate_; }
   // Torques of the last evaluation [N m or N], per prescribed joint.
@@ -79,17 +92,14 @@ class GaitServoPlugin : public Plugin {
   std::vector<int> joints_, dofs_, actuators_;
   std::vector<double> gear_;
   bool body_relative_ = false;
-  bool others_act_ = false;  // other actuators exist
   double correction_rate_ = 0;
   gait::GaitLayout layout_;
   gait::Gait gait_;
   std::map<std::string, std::string> gait_keys_;
   std::vector<std::unique_ptr<gait::Waveform>> waveforms_;
   std::string where_;
-  // Scratch.
-  std::vector<mjtNum> f_, x_, unit_, minv_col_;
-  Eigen::MatrixXd minv_pp_;
-  Eigen::VectorXd rhs_, torques_;
+  const PluginSet* plugins_ = nullptr;
+  Eigen::VectorXd torques_;
 };
 
 }  // namespace finwing

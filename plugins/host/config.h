@@ -1,5 +1,6 @@
-// Strict key=value configuration of a plugin instance, read from an MJCF
-// <custom><text name="finwing:CLASS:INSTANCE" data="key=value ..."/>.
+// Strict key=value configuration of a plugin instance, read from its MJCF
+// <instance><config key="..." value="..."/> elements (or from "key=value"
+// text given on the command line).
 // Every key is read once through a typed accessor that states its unit and
 // range; Finish() rejects keys nobody read. Errors name the file, the text
 // element and the key.
@@ -45,7 +46,7 @@ std::vector<std::string> SplitList(const std::string& text, char sep = ',');
 class Config {
  public:
   // `where` locates the configuration for messages, e.g.
-  // "models/tuna.xml: <text name=\"finwing:foil:fin1\">".
+  // "models/tuna.xml: finwing.foil instance 'fin1'".
   Config(std::string where, const std::string& data);
   Config(std::string where, std::map<std::string, std::string> values);
 

@@ -49,9 +49,6 @@ std::string DescribeWarning(const mjModel* m, int warning, int info) {
          << "\">; constraints were dropped. Likely cause: njmax too small for "
             "the contacts, limits and equalities of the model";
       break;
-    case mjWARN_VGEOMFULL:
-      os << "more visual geoms than the scene holds (" << info << ")";
-      break;
     case mjWARN_BADQPOS:
       os << "the position of " << DescribeQpos(m, info)
          << " is not finite or too large";

@@ -13,7 +13,7 @@ Medium Medium::FromConfig(Config& config) {
   m.viscosity =
       config.Number(kViscosity, m.viscosity, Range::Positive(), "m^2/s");
   m.allow_mujoco_fluid = config.Bool(kAllowMujocoFluid, false);
-  config.Finish({kDensity, kVelocity, kViscosity, kAllowMujocoFluid});
+  config.Finish(Keys());
   return m;
 }
 

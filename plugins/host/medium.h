@@ -1,9 +1,12 @@
-// The fluid medium of a model: <text name="finwing:medium" data="...">.
+// The fluid medium of a model: the one instance of MuJoCo plugin
+// "finwing.medium" (keys density, velocity, viscosity, allow_mujoco_fluid).
 #pragma once
 
 #include <Eigen/Dense>
 #include <limits>
 #include <ostream>
+#include <string>
+#include <vector>
 
 #include "plugins/host/config.h"
 
@@ -24,6 +27,9 @@ struct Medium {
   double viscosity = std::numeric_limits<double>::quiet_NaN();
   bool allow_mujoco_fluid = false;
 
+  static std::vector<std::string> Keys() {
+    return {kDensity, kVelocity, kViscosity, kAllowMujocoFluid};
+  }
   static Medium FromConfig(Config& config);
   void Describe(std::ostream& os) const;
 };

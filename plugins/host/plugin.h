@@ -1,12 +1,16 @@
-// The plugin class: the shape of MuJoCo's later mjpPlugin (init / compute /
-// destroy, named instances, key=value configuration) so that a port to the
-// engine-plugin API of MuJoCo >= 2.3 is a thin adapter.
+// The plugin class behind each of finwing's MuJoCo engine plugins. MuJoCo
+// creates the instances (mjpPlugin.init, one per <instance> and mjData);
+// finwing builds one C++ object per instance, configured strictly from the
+// instance's <config> keys, and evaluates all instances of one mjData
+// together, in stage order (plugins/host/plugin_set.h).
 #pragma once
 
 #include <mujoco/mujoco.h>
 
+#include <Eigen/Dense>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "plugins/host/config.h"
 
@@ -14,45 +18,82 @@ namespace finwing {
 
 class PluginSet;
 
-// What a plugin computes; mirrors mjtPluginCapabilityBit.
+// What a plugin computes.
 enum Capability : unsigned {
-  kPassive = 1u << 0,     // adds to qfrc_passive (from mjcb_passive)
-  kMassMatrix = 1u << 1,  // adds to qM between mj_crb and mj_factorM
-  kControl = 1u << 2,     // writes ctrl before mj_fwdActuation
+  kPassive = 1u << 0,   // adds to qfrc_passive (mj_passive)
+  kActuator = 1u << 1,  // writes actuator_force of its plugin actuators
 };
 
 class Plugin {
  public:
-  virtual ~Plugin() = default;  // mjpPlugin.destroy
+  virtual ~Plugin() = default;
 
-  // mjpPlugin.init: read the configuration strictly and resolve names in the
-  // model. Throw ConfigError on any bad value. `plugins` gives the medium and
-  // the instances initialised before this one.
+  // Read the configuration strictly and resolve names in the model. Throw
+  // ConfigError on any bad value. `plugins` gives the medium and the
+  // instances initialised before this one.
   virtual void Init(const mjModel* m, Config& config,
                     const PluginSet& plugins) = 0;
   // Called once every instance is initialised, to find the instances this one
   // works with (the downwash plugin finds its foils).
   virtual void Link(PluginSet& /*plugins*/) {}
   virtual unsigned Capabilities() const = 0;
-  // Evaluation order within a capability: lower first. Flow (downwash) runs
+  // Evaluation order of the passive forces: lower first. Flow (downwash) runs
   // before the forces that use it.
   virtual int Stage() const { return 0; }
-  virtual void Reset(const mjModel* /*m*/, mjData* /*d*/) {}
-  // mjpPlugin.compute for one capability bit.
+  virtual void Reset() {}
+  // Takes over the settings another instance of the same class changed at
+  // run time (a gait set by SetGait), when MuJoCo copies an mjData.
+  virtual void CopySettingsFrom(const Plugin& /*other*/) {}
   virtual void Compute(const mjModel* m, mjData* d, Capability capability) = 0;
   // The resolved parameters with their units, one per line (finwing validate).
   virtual void Describe(std::ostream& os) const = 0;
 
+  // The MuJoCo plugin name ("finwing.foil"), the instance name and its index
+  // in mjModel.plugin.
   const std::string& class_name() const { return class_name_; }
   const std::string& instance_name() const { return instance_name_; }
-  void SetNames(std::string class_name, std::string instance_name) {
+  int instance_id() const { return instance_id_; }
+  void SetNames(std::string class_name, std::string instance_name,
+                int instance_id) {
     class_name_ = std::move(class_name);
     instance_name_ = std::move(instance_name);
+    instance_id_ = instance_id;
   }
 
  private:
   std::string class_name_;
   std::string instance_name_;
+  int instance_id_ = -1;
+};
+
+}  // namespace finwing
+
+namespace finwing {
+
+// A plugin whose force has a part proportional to the accelerations,
+// -A(q) qacc (the added mass): the acceleration solver moves that part to
+// the left of the equations of motion, (M + A) qacc = f.
+class AccelerationForce {
+ public:
+  virtual ~AccelerationForce() = default;
+  // Adds A(q) (nv x nv, symmetric) to `a`. Needs the positions computed.
+  virtual void AddMassMatrix(const mjModel* m, const mjData* d,
+                             Eigen::MatrixXd* a) = 0;
+};
+
+// A plugin that prescribes the accelerations of some dofs and supplies the
+// generalized forces on them that achieve it (the gait servo).
+class PrescribedDofs {
+ public:
+  virtual ~PrescribedDofs() = default;
+  virtual const std::vector<int>& dofs() const = 0;
+  // The actuators through which the forces act (one per dof).
+  virtual const std::vector<int>& actuators() const = 0;
+  // The commanded accelerations of dofs(), at the current state and time.
+  virtual void CommandedAccelerations(const mjModel* m, const mjData* d,
+                                      Eigen::VectorXd* a_cmd) const = 0;
+  // The generalized forces on dofs() that the solver found.
+  virtual void SetForces(const Eigen::VectorXd& tau) = 0;
 };
 
 }  // namespace finwing

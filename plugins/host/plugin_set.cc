@@ -3,105 +3,198 @@
 #include <algorithm>
 #include <cstring>
 
+#include "plugins/host/accelerations.h"
 #include "plugins/host/registry.h"
 
 namespace finwing {
 namespace {
 
-int CapabilityIndex(Capability c) {
-  switch (c) {
-    case kPassive:
-      return 0;
-    case kMassMatrix:
-      return 1;
-    case kControl:
-      return 2;
-  }
-  return 0;
+thread_local std::string tls_source;
+thread_local std::string tls_last_init_error;
+
+// What d->plugin_data[i] holds for a finwing instance.
+struct Handle {
+  std::shared_ptr<PluginSet> set;
+  Plugin* plugin = nullptr;
+};
+
+Handle* HandleOf(const mjData* d, int instance) {
+  return reinterpret_cast<Handle*>(d->plugin_data[instance]);
 }
 
-std::string TextElement(const std::string& source, const std::string& name) {
-  return source + ": <text name=\"" + name + "\">";
+int FirstFinwingInstance(const mjModel* m) {
+  for (int i = 0; i < m->nplugin; ++i) {
+    if (FindPluginClass(m->plugin[i])) return i;
+  }
+  return -1;
 }
+
+std::string InstanceName(const mjModel* m, int instance) {
+  return m->names + m->name_pluginadr[instance];
+}
+
+// The configuration of one instance: every declared key that has a value.
+Config InstanceConfig(const mjModel* m, int instance, const PluginClass& cls,
+                      const std::string& where) {
+  std::map<std::string, std::string> values;
+  for (const auto& key : cls.keys) {
+    const char* v = mj_getPluginConfig(m, instance, key.c_str());
+    if (v && v[0]) values[key] = v;
+  }
+  return Config(where, std::move(values));
+}
+
+// The medium instance: its Describe prints the medium.
+class MediumInstance : public Plugin {
+ public:
+  explicit MediumInstance(const Medium& medium) : medium_(medium) {}
+  void Init(const mjModel*, Config&, const PluginSet&) override {}
+  unsigned Capabilities() const override { return 0; }
+  void Compute(const mjModel*, mjData*, Capability) override {}
+  void Describe(std::ostream& os) const override { medium_.Describe(os); }
+
+ private:
+  Medium medium_;
+};
 
 }  // namespace
 
-std::unique_ptr<PluginSet> PluginSet::FromModel(const mjModel* m,
-                                                const std::string& source) {
-  auto set = std::make_unique<PluginSet>();
-  set->source_ = source;
-  const size_t prefix_len = std::strlen(kTextPrefix);
-  for (int i = 0; i < m->ntext; ++i) {
-    if (std::strcmp(m->names + m->name_textadr[i], kMediumText) != 0) continue;
-    Config config(TextElement(source, kMediumText),
-                  m->text_data + m->text_adr[i]);
+ScopedModelSource::ScopedModelSource(const std::string& source)
+    : previous_(tls_source) {
+  tls_source = source;
+}
+ScopedModelSource::~ScopedModelSource() { tls_source = previous_; }
+
+std::string TakeLastInitError() {
+  std::string e;
+  e.swap(tls_last_init_error);
+  return e;
+}
+
+PluginSet::PluginSet() = default;
+PluginSet::~PluginSet() = default;
+
+int PluginSet::InitInstance(const mjModel* m, mjData* d, int instance) {
+  try {
+    const int first = FirstFinwingInstance(m);
+    std::shared_ptr<PluginSet> set =
+        instance == first ? Build(m) : HandleOf(d, first)->set;
+    auto* handle = new Handle{set, nullptr};
+    for (const auto& p : set->instances_) {
+      if (p->instance_id() == instance) handle->plugin = p.get();
+    }
+    d->plugin_data[instance] = reinterpret_cast<uintptr_t>(handle);
+    return 0;
+  } catch (const std::exception& e) {
+    tls_last_init_error = e.what();
+    mju_warning("%s", e.what());
+    return -1;
+  }
+}
+
+void PluginSet::DestroyInstance(mjData* d, int instance) {
+  delete HandleOf(d, instance);
+  d->plugin_data[instance] = 0;
+}
+
+void PluginSet::CopyInstance(mjData* dest, const mjModel* /*m*/,
+                             const mjData* src, int instance) {
+  const Handle* from = HandleOf(src, instance);
+  Handle* to = HandleOf(dest, instance);
+  if (from && to && from->plugin && to->plugin) {
+    to->plugin->CopySettingsFrom(*from->plugin);
+  }
+}
+
+void PluginSet::ResetInstance(void* plugin_data) {
+  auto* handle = static_cast<Handle*>(plugin_data);
+  if (handle && handle->plugin) handle->plugin->Reset();
+}
+
+void PluginSet::ComputeInstance(const mjModel* m, mjData* d, int instance,
+                                int capability) {
+  Handle* handle = HandleOf(d, instance);
+  if (!handle) return;
+  if (capability & mjPLUGIN_PASSIVE &&
+      instance == handle->set->last_instance_) {
+    handle->set->ComputePassive(m, d);
+  }
+  if (capability & mjPLUGIN_ACTUATOR && handle->plugin) {
+    handle->plugin->Compute(m, d, kActuator);
+  }
+}
+
+PluginSet* PluginSet::Of(const mjModel* m, const mjData* d) {
+  const int first = FirstFinwingInstance(m);
+  if (first < 0) return nullptr;
+  const Handle* handle = HandleOf(d, first);
+  return handle ? handle->set.get() : nullptr;
+}
+
+std::shared_ptr<PluginSet> PluginSet::Build(const mjModel* m) {
+  std::shared_ptr<PluginSet> set(new PluginSet());
+  set->source_ = !tls_source.empty()
+                     ? tls_source
+                     : "model '" + std::string(m->names) + "'";
+  // The medium first: the foils read it when they are configured.
+  for (int i = 0; i < m->nplugin; ++i) {
+    const PluginClass* cls = FindPluginClass(m->plugin[i]);
+    if (!cls) continue;
+    if (set->first_instance_ < 0) set->first_instance_ = i;
+    set->last_instance_ = i;
+    if (cls->name != "finwing.medium") continue;
+    const std::string where = set->source_ + ": " + cls->name + " instance '" +
+                              InstanceName(m, i) + "'";
+    if (set->medium_) {
+      throw ConfigError(where + ": a model has one finwing.medium instance");
+    }
+    Config config = InstanceConfig(m, i, *cls, where);
     set->medium_ = Medium::FromConfig(config);
+    auto medium = std::make_unique<MediumInstance>(*set->medium_);
+    medium->SetNames(cls->name, InstanceName(m, i), i);
+    set->instances_.push_back(std::move(medium));
   }
-  for (int i = 0; i < m->ntext; ++i) {
-    const std::string name = m->names + m->name_textadr[i];
-    if (name.rfind(kTextPrefix, 0) != 0 || name == kMediumText ||
-        name == kMorphologyText) {
-      continue;
-    }
-    const std::string data = m->text_data + m->text_adr[i];
-    const std::string where = TextElement(source, name);
-    const std::string rest = name.substr(prefix_len);
-    const auto colon = rest.find(':');
-    if (colon == std::string::npos || colon == 0 || colon + 1 == rest.size()) {
-      throw ConfigError(where +
-                        ": expected the name finwing:CLASS:INSTANCE or "
-                        "finwing:medium");
-    }
-    const std::string class_name = rest.substr(0, colon);
-    const std::string instance = rest.substr(colon + 1);
-    auto plugin = Registry::Global().Create(class_name);
-    if (!plugin) {
-      std::string known;
-      for (const auto& c : Registry::Global().ClassNames()) {
-        known += (known.empty() ? "" : ", ") + c;
-      }
-      throw ConfigError(where + ": unknown plugin class '" + class_name +
-                        "' (known: " + known + ")");
-    }
-    if (set->FindAny(instance)) {
-      throw ConfigError(where + ": instance name '" + instance +
-                        "' is used twice");
-    }
-    plugin->SetNames(class_name, instance);
-    set->instances_.push_back(std::move(plugin));
-    Config config(where, data);
-    set->instances_.back()->Init(m, config, *set);
+  for (int i = 0; i < m->nplugin; ++i) {
+    const PluginClass* cls = FindPluginClass(m->plugin[i]);
+    if (cls && cls->name != "finwing.medium") set->Configure(m, i, cls->name);
   }
-  // No medium is fine for plugins that need no fluid (the vibration
-  // controller); those that do ask for it in Init through medium(user).
   if (set->medium_ && !set->medium_->allow_mujoco_fluid &&
       (m->opt.density > 0 || m->opt.viscosity > 0)) {
     throw ConfigError(
-        source +
+        set->source_ +
         ": <option density/viscosity> turns on MuJoCo's own fluid model as "
         "well as finwing's; set density=\"0\" viscosity=\"0\" in <option>, or "
-        "allow_mujoco_fluid=true in <text name=\"finwing:medium\"> to apply "
-        "both");
+        "the key allow_mujoco_fluid=true of the finwing.medium instance to "
+        "apply both");
   }
   for (auto& p : set->instances_) p->Link(*set);
   for (auto& p : set->instances_) {
-    for (Capability c : {kPassive, kMassMatrix, kControl}) {
-      if (p->Capabilities() & c) {
-        set->by_capability_[CapabilityIndex(c)].push_back(p.get());
-      }
-    }
+    if (p->Capabilities() & kPassive) set->passive_.push_back(p.get());
   }
-  for (auto& list : set->by_capability_) {
-    std::stable_sort(list.begin(), list.end(), [](Plugin* a, Plugin* b) {
-      return a->Stage() < b->Stage();
-    });
-  }
+  std::stable_sort(set->passive_.begin(), set->passive_.end(),
+                   [](Plugin* a, Plugin* b) { return a->Stage() < b->Stage(); });
+  set->solver_ = std::make_unique<AccelerationSolver>(m, *set);
   return set;
+}
+
+void PluginSet::Configure(const mjModel* m, int instance,
+                          const std::string& class_name) {
+  const PluginClass* cls = FindPluginClass(class_name);
+  const std::string name = InstanceName(m, instance);
+  const std::string where =
+      source_ + ": " + class_name + " instance '" + name + "'";
+  auto plugin = cls->factory();
+  plugin->SetNames(class_name, name, instance);
+  instances_.push_back(std::move(plugin));
+  Config config = InstanceConfig(m, instance, *cls, where);
+  instances_.back()->Init(m, config, *this);
 }
 
 const Medium& PluginSet::medium(const std::string& user) const {
   if (!medium_) {
-    throw ConfigError(user + ": needs <text name=\"finwing:medium\">");
+    throw ConfigError(user +
+                      ": needs the medium: a finwing.medium instance in "
+                      "<extension>");
   }
   return *medium_;
 }
@@ -113,19 +206,14 @@ Plugin* PluginSet::FindAny(const std::string& instance) const {
   return nullptr;
 }
 
-bool PluginSet::Has(Capability capability) const {
-  return !by_capability_[CapabilityIndex(capability)].empty();
+void PluginSet::ComputePassive(const mjModel* m, mjData* d) {
+  ++evaluation_;
+  for (Plugin* p : passive_) p->Compute(m, d, kPassive);
+  solver_->Solve(m, d);
 }
 
-void PluginSet::Compute(const mjModel* m, mjData* d, Capability capability) {
-  if (capability == kPassive) ++evaluation_;
-  for (Plugin* p : by_capability_[CapabilityIndex(capability)]) {
-    p->Compute(m, d, capability);
-  }
-}
-
-void PluginSet::Reset(const mjModel* m, mjData* d) {
-  for (auto& p : instances_) p->Reset(m, d);
+void PluginSet::Reset() {
+  for (auto& p : instances_) p->Reset();
 }
 
 }  // namespace finwing

@@ -1,4 +1,10 @@
-// The plugin instances of one model, built from its finwing:* custom texts.
+// The finwing plugin instances of one mjData. MuJoCo initialises each
+// instance through mjpPlugin.init; the first finwing instance of a model
+// builds the whole set (every instance configured, then linked) and the
+// others join it. In mj_passive, the last finwing instance evaluates all
+// passive forces in stage order and then solves for the accelerations with
+// the added mass and the gait servo (plugins/host/accelerations.h), so that
+// plain mj_step moves the model as the full equations of motion say.
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -14,20 +20,48 @@
 
 namespace finwing {
 
-// Name prefix of the custom texts that configure finwing.
-inline constexpr const char* kTextPrefix = "finwing:";
-inline constexpr const char* kMediumText = "finwing:medium";
-// The fish morphology the model was generated from (read by the runner and
+class AccelerationSolver;
+
+// The fish morphology a model was generated from, kept as metadata in
+// <custom><text name="finwing:morphology" data="..."/> (read by the runner and
 // the analytic model, not by plugins).
 inline constexpr const char* kMorphologyText = "finwing:morphology";
+inline constexpr const char* kPluginPrefix = "finwing.";
+
+// While alive, configuration messages of models built on this thread name
+// `source` (usually the file name); otherwise they name the model.
+class ScopedModelSource {
+ public:
+  explicit ScopedModelSource(const std::string& source);
+  ~ScopedModelSource();
+  ScopedModelSource(const ScopedModelSource&) = delete;
+  ScopedModelSource& operator=(const ScopedModelSource&) = delete;
+
+ private:
+  std::string previous_;
+};
+
+// The message of the last instance set that failed to build on this thread
+// (MuJoCo itself only says "plugin->init failed"); empty after Take.
+std::string TakeLastInitError();
 
 class PluginSet {
  public:
-  // Reads every <text name="finwing:CLASS:INSTANCE" data="..."/> of m and the
-  // medium <text name="finwing:medium">. `source` (usually the file name)
-  // prefixes every message. Throws ConfigError.
-  static std::unique_ptr<PluginSet> FromModel(const mjModel* m,
-                                              const std::string& source);
+  // mjpPlugin callbacks (plugins/host/registry.cc).
+  static int InitInstance(const mjModel* m, mjData* d, int instance);
+  static void DestroyInstance(mjData* d, int instance);
+  static void CopyInstance(mjData* dest, const mjModel* m, const mjData* src,
+                           int instance);
+  static void ResetInstance(void* plugin_data);
+  static void ComputeInstance(const mjModel* m, mjData* d, int instance,
+                              int capability);
+
+  // The set of d; nullptr when m has no finwing plugin.
+  static PluginSet* Of(const mjModel* m, const mjData* d);
+
+  // Builds every finwing instance of m. Throws ConfigError.
+  static std::shared_ptr<PluginSet> Build(const mjModel* m);
+  ~PluginSet();
 
   const std::string& source() const { return source_; }
   bool has_medium() const { return medium_.has_value(); }
@@ -51,21 +85,40 @@ class PluginSet {
     return out;
   }
 
-  bool Has(Capability capability) const;
-  // Runs every instance with the capability, in stage order.
-  void Compute(const mjModel* m, mjData* d, Capability capability);
-  void Reset(const mjModel* m, mjData* d);
+  // Every passive force of finwing, in stage order, then the accelerations
+  // with added mass and the servo's torques.
+  void ComputePassive(const mjModel* m, mjData* d);
+  void Reset();
 
   // Incremented before each passive evaluation; plugins use it to know
   // whether a cached quantity belongs to the current evaluation.
   uint64_t evaluation() const { return evaluation_; }
 
+  // True while finwing's hooked stepper runs on this data: the mass matrix
+  // then holds the added mass, and the passive forces hold no -A a term.
+  bool hooked() const { return hooked_; }
+  void set_hooked(bool hooked) { hooked_ = hooked; }
+  // True while the acceleration solver evaluates the other actuators; the
+  // servo then writes no force.
+  bool measuring_other_actuators() const { return measuring_others_; }
+  void set_measuring_other_actuators(bool on) { measuring_others_ = on; }
+  AccelerationSolver& solver() { return *solver_; }
+  const AccelerationSolver& solver() const { return *solver_; }
+
  private:
+  PluginSet();
+  void Configure(const mjModel* m, int instance, const std::string& class_name);
+
   std::string source_;
   std::optional<Medium> medium_;
   std::vector<std::unique_ptr<Plugin>> instances_;
-  std::vector<Plugin*> by_capability_[3];
+  std::vector<Plugin*> passive_;  // in stage order
+  int first_instance_ = -1;       // lowest index of a finwing instance
+  int last_instance_ = -1;        // highest: evaluates the passive forces
   uint64_t evaluation_ = 0;
+  bool hooked_ = false;
+  bool measuring_others_ = false;
+  std::unique_ptr<AccelerationSolver> solver_;
 };
 
 }  // namespace finwing

@@ -1,4 +1,7 @@
-// The registry of plugin classes: a name per class and a factory.
+// finwing's plugin classes as MuJoCo engine plugins: each class registers
+// itself with mjp_registerPlugin from its folder (register.cc, run when the
+// plugin library loads), under the name "finwing.CLASS", with its
+// configuration keys and what it computes.
 #pragma once
 
 #include <functional>
@@ -12,29 +15,34 @@ namespace finwing {
 
 using PluginFactory = std::function<std::unique_ptr<Plugin>()>;
 
-class Registry {
- public:
-  // The process-wide registry, with the built-in plugins registered.
-  static Registry& Global();
-
-  void Add(const std::string& class_name, PluginFactory factory);
-  template <class T>
-  void Add(const std::string& class_name) {
-    Add(class_name, [] { return std::make_unique<T>(); });
-  }
-  // nullptr when the class is unknown.
-  std::unique_ptr<Plugin> Create(const std::string& class_name) const;
-  std::vector<std::string> ClassNames() const;
-
- private:
-  struct Entry {
-    std::string name;
-    PluginFactory factory;
-  };
-  std::vector<Entry> entries_;
+struct PluginClass {
+  std::string name;               // "finwing.foil"
+  std::vector<std::string> keys;  // every configuration key it accepts
+  unsigned capabilities = 0;      // Capability bits
+  PluginFactory factory;
+  int slot = -1;                  // MuJoCo's registry slot
 };
 
-// Registers finwing's own plugins (plugins/register_builtin.cc).
-void RegisterBuiltinPlugins(Registry& registry);
+// Registers a class with MuJoCo and with finwing. Throws std::logic_error
+// when MuJoCo refuses it (a name taken by another plugin).
+void RegisterPluginClass(PluginClass plugin_class);
+
+template <class T>
+void RegisterPluginClass(const std::string& name) {
+  RegisterPluginClass(PluginClass{name, T::Keys(), T::kCapabilities,
+                                  [] { return std::make_unique<T>(); }});
+}
+
+// The finwing class registered at MuJoCo's slot `slot`; nullptr for other
+// plugins.
+const PluginClass* FindPluginClass(int slot);
+// The finwing class named `name`; nullptr when there is none.
+const PluginClass* FindPluginClass(const std::string& name);
+// "finwing.added_mass, finwing.balance, ...".
+std::string PluginClassNames();
+
+// The absolute path of the shared library that holds finwing's plugins, for
+// other MuJoCo programs to load (mj_loadPluginLibrary).
+std::string PluginLibraryPath();
 
 }  // namespace finwing

@@ -7,7 +7,9 @@
 #include <iterator>
 #include <sstream>
 
+#include "plugins/host/accelerations.h"
 #include "plugins/host/diagnosis.h"
+#include "plugins/host/registry.h"
 
 namespace finwing {
 namespace {
@@ -22,26 +24,45 @@ void AddScaled(mjtNum* res, const mjtNum* vec, mjtNum scale, int n) {
 }
 
 struct HookedScope {
-  explicit HookedScope(Attachment* a) : attachment(a) {
-    attachment->set_hooked(true);
-  }
-  ~HookedScope() { attachment->set_hooked(false); }
+  explicit HookedScope(PluginSet* p) : plugins(p) { plugins->set_hooked(true); }
+  ~HookedScope() { plugins->set_hooked(false); }
   HookedScope(const HookedScope&) = delete;
   HookedScope& operator=(const HookedScope&) = delete;
-  Attachment* attachment;
+  PluginSet* plugins;
 };
 
-mjModel* LoadModel(const std::string& path, mjVFS* vfs,
+// The message of a model that did not load: finwing's own when one of its
+// plugin instances refused its configuration, a hint to the plugin library
+// when the model names a finwing plugin that is not registered.
+std::string LoadMessage(const std::string& label, const std::string& error) {
+  const std::string finwing = TakeLastInitError();
+  if (!finwing.empty()) return finwing;
+  const std::string marker = "plugin finwing.";
+  const auto at = error.find(marker);
+  if (at != std::string::npos) {
+    const auto start = at + std::strlen("plugin ");
+    const auto end = error.find_first_of(" \n", start);
+    const std::string name = error.substr(start, end - start);
+    return label + ": " + error + "\n'" + name +
+           "' is not one of finwing's plugins (" + PluginClassNames() +
+           "). The plugin library is " + PluginLibraryPath() + ".";
+  }
+  return label + ": " + error;
+}
+
+mjModel* LoadModel(const std::string& path, const mjVFS* vfs,
                    const std::string& label) {
   InstallMujocoHandlers();
-  char error[1024] = "";
+  ScopedModelSource source(label);
+  TakeLastInitError();
+  char error[2048] = "";
   mjModel* m = nullptr;
   try {
     m = mj_loadXML(path.c_str(), vfs, error, sizeof(error));
   } catch (const MujocoError& e) {
-    throw ConfigError(label + ": " + e.what());
+    throw ConfigError(LoadMessage(label, e.what()));
   }
-  if (!m) throw ConfigError(label + ": " + error);
+  if (!m) throw ConfigError(LoadMessage(label, error));
   return m;
 }
 
@@ -67,28 +88,26 @@ std::unique_ptr<Simulation> Simulation::Load(const std::string& path) {
 std::unique_ptr<Simulation> Simulation::FromXml(const std::string& xml,
                                                 const std::string& label,
                                                 const std::string& base_dir) {
-  // Before any MuJoCo call: its default error handler exits the process.
   InstallMujocoHandlers();
   if (xml.empty()) throw ConfigError(label + ": the model text is empty");
-  auto vfs = std::make_unique<mjVFS>();
-  mj_defaultVFS(vfs.get());
+  mjVFS vfs;
+  mj_defaultVFS(&vfs);
   const char* kName = "finwing_model.xml";
-  if (mj_makeEmptyFileVFS(vfs.get(), kName, static_cast<int>(xml.size()))) {
+  if (mj_addBufferVFS(&vfs, kName, xml.data(), static_cast<int>(xml.size()))) {
+    mj_deleteVFS(&vfs);
     throw ConfigError(label + ": cannot create the in-memory file");
   }
-  const int index = mj_findFileVFS(vfs.get(), kName);
-  std::memcpy(vfs->filedata[index], xml.data(), xml.size());
   // MuJoCo finds the text in the VFS by its base name and reads the files it
   // references from the directory of the name it was given.
   const std::string path = base_dir.empty() ? kName : base_dir + "/" + kName;
   mjModel* m = nullptr;
   try {
-    m = LoadModel(path, vfs.get(), label);
+    m = LoadModel(path, &vfs, label);
   } catch (...) {
-    mj_deleteVFS(vfs.get());
+    mj_deleteVFS(&vfs);
     throw;
   }
-  mj_deleteVFS(vfs.get());
+  mj_deleteVFS(&vfs);
   return std::make_unique<Simulation>(m, label);
 }
 
@@ -99,15 +118,58 @@ std::unique_ptr<Simulation> Simulation::FromModel(const mjModel* m,
 }
 
 Simulation::Simulation(mjModel* owned_model, const std::string& source)
-    : m_(owned_model) {
+    : m_(owned_model), source_(source) {
   InstallMujocoHandlers();
-  try {
-    plugins_ = PluginSet::FromModel(m_, source);
-  } catch (...) {
+  if (m_->opt.integrator != mjINT_EULER && m_->opt.integrator != mjINT_RK4) {
     mj_deleteModel(m_);
-    throw;
+    throw ConfigError(source +
+                      ": <option integrator=\"implicit\"> is not supported "
+                      "by finwing's plugins; use Euler or RK4");
   }
-  if (plugins_->Has(kMassMatrix)) {
+  {
+    ScopedModelSource scope(source);
+    TakeLastInitError();
+    try {
+      d_ = mj_makeData(m_);
+    } catch (const MujocoError& e) {
+      mj_deleteModel(m_);
+      const std::string finwing = TakeLastInitError();
+      throw ConfigError(finwing.empty() ? source + ": " + e.what() : finwing);
+    }
+  }
+  plugins_ = PluginSet::Of(m_, d_);
+  if (!plugins_) {
+    ScopedModelSource scope(source);
+    no_plugins_ = PluginSet::Build(m_);
+    plugins_ = no_plugins_.get();
+  }
+  const int n = static_cast<int>(m_->nq + m_->nv + m_->na);
+  for (int i = 0; i < 4; ++i) {
+    rk_x_[i].resize(n);
+    rk_f_[i].resize(m_->nv + m_->na);
+  }
+  rk_dx_.resize(2 * m_->nv + m_->na);
+}
+
+Simulation::~Simulation() {
+  if (d_) mj_deleteData(d_);
+  no_plugins_.reset();
+  if (m_) mj_deleteModel(m_);
+}
+
+Integrator Simulation::integrator() const {
+  return m_->opt.integrator == mjINT_EULER ? Integrator::kEuler
+                                           : Integrator::kRK4;
+}
+
+void Simulation::set_integrator(Integrator integrator) {
+  m_->opt.integrator =
+      integrator == Integrator::kEuler ? mjINT_EULER : mjINT_RK4;
+}
+
+void Simulation::set_stepper(Stepper stepper) {
+  stepper_ = stepper;
+  if (stepper == Stepper::kHooked && plugins_->solver().has_added_mass()) {
     // MuJoCo treats the mass matrix of "simple" bodies (inertial frame at
     // the joints, axis-aligned) as diagonal and skips their off-diagonal
     // entries when factoring and solving. Added mass at an offset point
@@ -115,63 +177,53 @@ Simulation::Simulation(mjModel* owned_model, const std::string& source)
     for (int b = 0; b < m_->nbody; ++b) m_->body_simple[b] = 0;
     for (int i = 0; i < m_->nv; ++i) m_->dof_simplenum[i] = 0;
   }
-  d_ = mj_makeData(m_);
-  attachment_ = std::make_unique<Attachment>(m_, d_, plugins_.get());
-  switch (m_->opt.integrator) {
-    case mjINT_EULER:
-      integrator_ = Integrator::kEuler;
-      break;
-    case mjINT_RK4:
-      integrator_ = Integrator::kRK4;
-      break;
-    default:
-      mj_deleteData(d_);
-      mj_deleteModel(m_);
-      throw ConfigError(source +
-                        ": <option integrator=\"implicit\"> is not supported "
-                        "with finwing's hooked pipeline; use Euler or RK4");
-  }
-  const int n = m_->nq + m_->nv + m_->na;
-  for (int i = 0; i < 4; ++i) {
-    rk_x_[i].resize(n);
-    rk_f_[i].resize(m_->nv + m_->na);
-  }
-  rk_dx_.resize(2 * m_->nv + m_->na);
-  plugins_->Reset(m_, d_);
-}
-
-Simulation::~Simulation() {
-  attachment_.reset();
-  plugins_.reset();
-  if (d_) mj_deleteData(d_);
-  if (m_) mj_deleteModel(m_);
 }
 
 void Simulation::Forward(bool sensors) {
-  HookedScope scope(attachment_.get());
+  if (stepper_ == Stepper::kHooked) {
+    HookedForward(sensors);
+  } else {
+    mj_forwardSkip(m_, d_, mjSTAGE_NONE, sensors ? 0 : 1);
+  }
+}
+
+Eigen::MatrixXd Simulation::MassMatrix() {
+  const auto nv = static_cast<Eigen::Index>(m_->nv);
+  Eigen::MatrixXd full(nv, nv);
+  mj_fullM(m_, d_, full.data());  // symmetric: row or column major alike
+  // The hooked forward pass has put the added mass into MuJoCo's matrix.
+  if (stepper_ == Stepper::kMuJoCo && plugins_->solver().has_added_mass()) {
+    full += plugins_->solver().AddedMassMatrix(m_, d_);
+  }
+  return full;
+}
+
+void Simulation::HookedForward(bool sensors) {
+  HookedScope scope(plugins_);
   const mjModel* m = m_;
   mjData* d = d_;
-  // Position stage, as mj_fwdPosition, with the mass-matrix hook.
-  mj_kinematics(m, d);
-  mj_comPos(m, d);
-  mj_camlight(m, d);
-  mj_tendon(m, d);
-  mj_crb(m, d);
-  plugins_->Compute(m, d, kMassMatrix);
-  mj_factorM(m, d);
-  mj_collision(m, d);
-  mj_makeConstraint(m, d);
-  mj_transmission(m, d);
-  mj_projectConstraint(m, d);
+  // Position stage, with the added mass in the mass matrix before MuJoCo
+  // factors it.
+  mj_fwdPosition(m, d);
+  AccelerationSolver& solver = plugins_->solver();
+  if (solver.has_added_mass()) {
+    const Eigen::MatrixXd& a = solver.AddedMassMatrix(m, d);
+    for (int i = 0; i < m->nv; ++i) {
+      const int adr = m->M_rowadr[i];
+      for (int k = adr; k < adr + m->M_rownnz[i]; ++k) {
+        d->M[k] += a(i, m->M_colind[k]);
+      }
+    }
+    mj_factorM(m, d);
+    if (d->nefc) mj_projectConstraint(m, d);
+  }
   if (sensors) mj_sensorPos(m, d);
   if (mjENABLED(mjENBL_ENERGY)) mj_energyPos(m, d);
-  // Velocity stage: mj_passive inside calls mjcb_passive -> plugins.
+  // Velocity stage: the plugins' passive forces hold no -A a term.
   mj_fwdVelocity(m, d);
   if (sensors) mj_sensorVel(m, d);
   if (mjENABLED(mjENBL_ENERGY)) mj_energyVel(m, d);
-  // Acceleration stage: the servo sets ctrl after any user control callback.
   if (mjcb_control) mjcb_control(m, d);
-  plugins_->Compute(m, d, kControl);
   mj_fwdActuation(m, d);
   mj_fwdAcceleration(m, d);
   mj_fwdConstraint(m, d);
@@ -180,10 +232,16 @@ void Simulation::Forward(bool sensors) {
 
 void Simulation::Step() {
   try {
-    if (integrator_ == Integrator::kEuler) {
-      StepEuler();
+    Forward(true);
+    CheckWarnings("forward");
+    CheckFinite("forward");
+    if (observer_) observer_();
+    if (integrator() == Integrator::kEuler) {
+      mj_Euler(m_, d_);
+    } else if (stepper_ == Stepper::kHooked) {
+      StepHookedRK4();
     } else {
-      StepRK4();
+      mj_RungeKutta(m_, d_, 4);
     }
   } catch (const MujocoError& e) {
     throw SimulationError(source() + ": t = " + std::to_string(d_->time) +
@@ -194,25 +252,12 @@ void Simulation::Step() {
   CheckFinite("step");
 }
 
-void Simulation::StepEuler() {
-  Forward(true);
-  CheckWarnings("forward");
-  CheckFinite("forward");
-  if (observer_) observer_();
-  mj_Euler(m_, d_);
-}
-
-void Simulation::StepRK4() {
+void Simulation::StepHookedRK4() {
   const mjModel* m = m_;
   mjData* d = d_;
   const int nq = m->nq, nv = m->nv, na = m->na;
   const mjtNum h = m->opt.timestep;
   const mjtNum t0 = d->time;
-
-  Forward(true);
-  CheckWarnings("forward");
-  CheckFinite("forward");
-  if (observer_) observer_();
   auto store_state = [&](std::vector<mjtNum>& x) {
     std::memcpy(x.data(), d->qpos, sizeof(mjtNum) * nq);
     std::memcpy(x.data() + nq, d->qvel, sizeof(mjtNum) * nv);
@@ -241,7 +286,7 @@ void Simulation::StepRK4() {
     AddScaled(rk_x_[i].data() + nq, dx + nv, h, nv + na);
     load_state(rk_x_[i]);
     d->time = t0 + kRkC[i - 1] * h;
-    Forward(false);
+    HookedForward(false);
     store_rate(rk_f_[i]);
   }
   std::fill(rk_dx_.begin(), rk_dx_.end(), 0.0);
@@ -256,7 +301,7 @@ void Simulation::StepRK4() {
   if (na) {
     AddScaled(d->act, dx + 2 * nv, h, na);
     for (int i = 0; i < na; ++i) {
-      const int u = i + m->nu - na;
+      const int u = static_cast<int>(i + m->nu - na);
       if (m->actuator_actlimited[u]) {
         const mjtNum* range = m->actuator_actrange + 2 * u;
         d->act[i] = mju_clip(d->act[i], range[0], range[1]);
@@ -290,7 +335,7 @@ void Simulation::CheckFinite(const char* stage) const {
      << (index >= 0 ? DescribeDof(m_, index) : DescribeQpos(m_, -1 - index));
   os << " is not finite or exceeds 1e12. Likely cause: the time step "
      << m_->opt.timestep << " s is too large for the fastest motion ";
-  if (plugins_->Has(kMassMatrix)) {
+  if (plugins_->solver().has_added_mass()) {
     os << "(added mass makes light links stiff)";
   } else {
     os << "(a large force or gait rate)";
@@ -315,7 +360,6 @@ void Simulation::CheckWarnings(const char* stage) {
 void Simulation::Reset() {
   mj_resetData(m_, d_);
   std::fill(std::begin(warnings_seen_), std::end(warnings_seen_), 0);
-  plugins_->Reset(m_, d_);
 }
 
 }  // namespace finwing

@@ -1,24 +1,38 @@
-// The simulation object: owns the mjModel, the mjData and the plugin
-// instances, and steps them through a forward pass with the plugin hooks
-// (added mass inside the mass matrix, the gait servo before actuation).
+// The simulation object: owns the mjModel and the mjData (whose plugin
+// instances MuJoCo creates), and steps them with plain mj_step semantics:
+// mj_forward, then MuJoCo's Euler or RK4. The hooked stepper (added mass
+// inside MuJoCo's mass matrix) is kept for models with active constraints,
+// where only it gives the constraint solver the added mass.
 #pragma once
 
 #include <mujoco/mujoco.h>
 
+#include <Eigen/Dense>
 #include <functional>
 #include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "plugins/host/dispatch.h"
+#include "plugins/host/mujoco_errors.h"
 #include "plugins/host/plugin_set.h"
 
 namespace finwing {
 
 enum class Integrator {
-  kEuler,  // semi-implicit Euler (MuJoCo's mj_Euler on the hooked pass)
-  kRK4,    // classical 4th-order Runge-Kutta, every stage hooked
+  kEuler,  // MuJoCo's semi-implicit Euler (mj_Euler)
+  kRK4,    // classical 4th-order Runge-Kutta (MuJoCo's mj_RungeKutta)
+};
+
+enum class Stepper {
+  // mj_forward, then mj_Euler / mj_RungeKutta: exactly what mj_step does.
+  // The plugins supply the added mass as a passive force (accelerations.h).
+  kMuJoCo,
+  // finwing's own forward pass with the added mass inside MuJoCo's mass
+  // matrix (between mj_makeM and mj_factorM), and its own RK4 on it. Gives
+  // the same motion to round-off on unconstrained models; with active
+  // constraints only it gives the constraint solver the added mass.
+  kHooked,
 };
 
 // A run that diverged: the message names the time, the joint and the likely
@@ -58,15 +72,20 @@ class Simulation {
   const mjData* data() const { return d_; }
   PluginSet& plugins() { return *plugins_; }
   const PluginSet& plugins() const { return *plugins_; }
-  const std::string& source() const { return plugins_->source(); }
+  const std::string& source() const { return source_; }
 
-  Integrator integrator() const { return integrator_; }
-  void set_integrator(Integrator integrator) { integrator_ = integrator; }
+  Integrator integrator() const;
+  void set_integrator(Integrator integrator);
+  Stepper stepper() const { return stepper_; }
+  void set_stepper(Stepper stepper);
   double timestep() const { return m_->opt.timestep; }
   void set_timestep(double dt) { m_->opt.timestep = dt; }
 
-  // The hooked forward pass (mj_forward with the plugin hooks).
+  // mj_forward, or the hooked forward pass under Stepper::kHooked.
   void Forward(bool sensors = true);
+  // The mass matrix at the current positions with the added mass, M + A
+  // (nv x nv); valid after Forward.
+  Eigen::MatrixXd MassMatrix();
   // One time step with the chosen integrator. Throws SimulationError when the
   // state stops being finite or MuJoCo raises a warning (mjData.warning).
   void Step();
@@ -80,23 +99,19 @@ class Simulation {
     observer_ = std::move(observer);
   }
 
-  // Passive evaluations that bypassed the hooked pipeline (see Attachment).
-  long unhooked_evaluations() const {
-    return attachment_->unhooked_evaluations();
-  }
-
  private:
-  void StepEuler();
-  void StepRK4();
+  void HookedForward(bool sensors);
+  void StepHookedRK4();
   void CheckFinite(const char* stage) const;
   // Throws SimulationError for a warning raised since the last check.
   void CheckWarnings(const char* stage);
 
   mjModel* m_ = nullptr;
   mjData* d_ = nullptr;
-  std::unique_ptr<PluginSet> plugins_;
-  std::unique_ptr<Attachment> attachment_;
-  Integrator integrator_ = Integrator::kRK4;
+  std::string source_;
+  PluginSet* plugins_ = nullptr;  // owned by d_'s plugin instances
+  std::shared_ptr<PluginSet> no_plugins_;  // a model without finwing plugins
+  Stepper stepper_ = Stepper::kMuJoCo;
   // mjData.warning[i].number when CheckWarnings last looked.
   int warnings_seen_[mjNWARNING] = {};
   std::function<void()> observer_;

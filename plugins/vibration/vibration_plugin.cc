@@ -5,7 +5,7 @@
 namespace finwing {
 namespace {
 
-std::vector<std::string> Keys(size_t m) {
+std::vector<std::string> InputKeys(size_t m) {
   std::vector<std::string> keys = gait::InputWaveformKeys(m);
   keys.push_back(VibrationPlugin::kOmega);
   return keys;
@@ -13,10 +13,21 @@ std::vector<std::string> Keys(size_t m) {
 
 }  // namespace
 
+std::vector<std::string> VibrationPlugin::Keys() {
+  std::vector<std::string> keys = {kKp, kKd, kTarget, kBias};
+  for (const auto& k : InputKeys(kMaxJoints)) keys.push_back(k);
+  return keys;
+}
+
 void VibrationPlugin::Init(const mjModel* m, Config& config,
                            const PluginSet& /*plugins*/) {
-  joints_ = ResolveMotorJoints(m, config, kJoints, "vibration controller");
+  joints_ = ResolveActuatedJoints(m, instance_id(), config,
+                                  "vibration controller");
   const size_t n = joints_.size();
+  if (n > kMaxJoints) {
+    throw ConfigError(config.where() + ": drives " + std::to_string(n) +
+                      " joints; at most " + std::to_string(kMaxJoints));
+  }
   kp_ = config.NumberList(kKp, std::vector<double>(n, 0.0), n,
                           Range::NonNegative(), "N/m or N m/rad");
   kd_ = config.NumberList(kKd, std::vector<double>(n, 0.0), n,
@@ -25,11 +36,11 @@ void VibrationPlugin::Init(const mjModel* m, Config& config,
                               Range::Any(), "m or rad");
   bias_ = config.NumberList(kBias, std::vector<double>(n, 0.0), n, Range::Any(),
                             "N or N m");
-  input_keys_ = config.Values(Keys(n));
+  input_keys_ = config.Values(InputKeys(n));
   omega_ = config.RequiredNumber(kOmega, Range::Positive(), "1/s");
   inputs_ = gait::ParseInputWaveforms(config, n);
-  std::vector<std::string> known = {kJoints, kKp, kKd, kTarget, kBias};
-  for (const auto& k : Keys(n)) known.push_back(k);
+  std::vector<std::string> known = {kKp, kKd, kTarget, kBias};
+  for (const auto& k : InputKeys(n)) known.push_back(k);
   config.Finish(known);
   Rebuild();
 }
@@ -50,7 +61,7 @@ void VibrationPlugin::SetInputs(
       config.RequiredNumber(kOmega, Range::Positive(), "1/s");
   gait::InputWaveforms new_inputs =
       gait::ParseInputWaveforms(config, joints_.size());
-  config.Finish(Keys(joints_.size()));
+  config.Finish(InputKeys(joints_.size()));
   omega_ = new_omega;
   inputs_ = std::move(new_inputs);
   input_keys_ = std::move(merged);
@@ -83,11 +94,20 @@ void VibrationPlugin::Compute(const mjModel* /*m*/, mjData* d, Capability) {
                                     ? VibrationalForces(d->time)
                                     : std::vector<double>(joints_.size(), 0.0);
   for (size_t k = 0; k < joints_.size(); ++k) {
-    const MotorJoint& j = joints_[k];
+    const ActuatedJoint& j = joints_[k];
     forces_[k] = bias_[k] - kp_[k] * (d->qpos[j.qpos] - target_[k]) -
                  kd_[k] * d->qvel[j.dof] + v[k];
-    d->ctrl[j.actuator] = forces_[k] / j.gear;
+    d->actuator_force[j.actuator] = forces_[k] / j.gear;
   }
+}
+
+void VibrationPlugin::CopySettingsFrom(const Plugin& other) {
+  const auto& o = static_cast<const VibrationPlugin&>(other);
+  omega_ = o.omega_;
+  inputs_ = o.inputs_;
+  input_keys_ = o.input_keys_;
+  vibration_on_ = o.vibration_on_;
+  Rebuild();
 }
 
 void VibrationPlugin::Describe(std::ostream& os) const {

@@ -4,11 +4,12 @@
 // with v_k the zero-mean, T-periodic input waveforms of Ch. 2
 // (plugins/gait/input_waveforms.h) and omega = 1/epsilon of Theorem 1.8.
 // For the two-link mechanism on a cart, joints=cart,link1 with kp = k_pc,
-// k_p1, kd = k_dc, 0, target = x_d, theta_d1 and bias = 0, tau_s. The forces
-// go to motor actuators (ctrl). Class name "vibration":
-//   <text name="finwing:vibration:inputs"
-//         data="joints=cart,link1 kp=5,10 kd=2,0 target=0,-0.349 bias=0,1
-//               omega=30 shape=square b=... phi=..."/>
+// k_p1, kd = k_dc, 0, target = x_d, theta_d1 and bias = 0, tau_s. It is an
+// actuator plugin: the forces are those of its actuators. MuJoCo plugin
+// "finwing.vibration":
+//   <instance name="inputs"><config key="kp" value="5,10"/> ...
+//   <actuator><plugin joint="cart" instance="inputs"/>
+//             <plugin joint="link1" instance="inputs"/>
 #pragma once
 
 #include <map>
@@ -17,15 +18,15 @@
 #include <vector>
 
 #include "plugins/gait/input_waveforms.h"
-#include "plugins/host/motor_joints.h"
+#include "plugins/host/actuated_joints.h"
 #include "plugins/host/plugin.h"
 
 namespace finwing {
 
 class VibrationPlugin : public Plugin {
  public:
-  // Input joints (hinge or slide), each with a motor. Required.
-  static constexpr const char* kJoints = "joints";
+  // The input joints (hinge or slide) are those of the instance's plugin
+  // actuators, in the order of <actuator>.
   // Feedback gains per joint: kp [N/m or N m/rad], kd [N s/m or N m s/rad],
   // [0, inf), default 0.
   static constexpr const char* kKp = "kp";
@@ -38,13 +39,18 @@ class VibrationPlugin : public Plugin {
   static constexpr const char* kOmega = "omega";
   // The input-waveform keys (shape, v_period, b, phi, ...) follow.
 
+  // Every key, for up to kMaxJoints joints.
+  static constexpr size_t kMaxJoints = 16;
+  static std::vector<std::string> Keys();
+  static constexpr unsigned kCapabilities = kActuator;
+
   void Init(const mjModel* m, Config& config,
             const PluginSet& plugins) override;
-  unsigned Capabilities() const override { return kControl; }
-  // Before the gait servo, which counts other actuators as given forces.
-  int Stage() const override { return -1; }
+  unsigned Capabilities() const override { return kCapabilities; }
+  // Writes the forces into actuator_force.
   void Compute(const mjModel* m, mjData* d, Capability capability) override;
   void Describe(std::ostream& os) const override;
+  void CopySettingsFrom(const Plugin& other) override;
 
   // Replace the waveforms and omega: `overrides` (key=value) are merged over
   // the model's waveform keys and parsed strictly; `where` names their
@@ -55,7 +61,7 @@ class VibrationPlugin : public Plugin {
   void set_vibration_enabled(bool on) { vibration_on_ = on; }
   bool vibration_enabled() const { return vibration_on_; }
 
-  const std::vector<MotorJoint>& joints() const { return joints_; }
+  const std::vector<ActuatedJoint>& joints() const { return joints_; }
   const gait::InputWaveforms& inputs() const { return inputs_; }
   double omega() const { return omega_; }
   // Times t in [0, T / omega) where a vibrational input jumps (square
@@ -70,7 +76,7 @@ class VibrationPlugin : public Plugin {
 
  private:
   void Rebuild();
-  std::vector<MotorJoint> joints_;
+  std::vector<ActuatedJoint> joints_;
   std::vector<double> kp_, kd_, target_, bias_;
   double omega_ = 0;
   gait::InputWaveforms inputs_;

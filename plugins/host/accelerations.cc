@@ -1,0 +1,129 @@
+#include "plugins/host/accelerations.h"
+
+#include <algorithm>
+
+#include "plugins/host/plugin_set.h"
+#include "plugins/laws/prescribed_motion.h"
+
+namespace finwing {
+
+AccelerationSolver::AccelerationSolver(const mjModel* m,
+                                       const PluginSet& plugins)
+    : plugins_(&plugins) {
+  size_t servo_actuators = 0;
+  for (const auto& p : plugins.instances()) {
+    if (auto* a = dynamic_cast<AccelerationForce*>(p.get())) {
+      added_mass_.push_back(a);
+    }
+    if (auto* s = dynamic_cast<PrescribedDofs*>(p.get())) {
+      prescribed_.push_back(s);
+      dofs_.insert(dofs_.end(), s->dofs().begin(), s->dofs().end());
+      servo_actuators += s->actuators().size();
+    }
+  }
+  other_actuators_ = static_cast<size_t>(m->nu) > servo_actuators;
+  const int nv = static_cast<int>(m->nv);
+  bias_.resize(nv);
+  column_.resize(nv);
+  mass_.resize(nv, nv);
+  added_.resize(nv, nv);
+  f_.resize(nv);
+  a_cmd_.resize(static_cast<Eigen::Index>(dofs_.size()));
+  qacc_ = Eigen::VectorXd::Zero(nv);
+}
+
+const Eigen::MatrixXd& AccelerationSolver::AddedMassMatrix(const mjModel* m,
+                                                           const mjData* d) {
+  added_.setZero();
+  for (AccelerationForce* a : added_mass_) a->AddMassMatrix(m, d, &added_);
+  return added_;
+}
+
+void AccelerationSolver::SmoothForce(const mjModel* m, mjData* d) {
+  const int nv = static_cast<int>(m->nv);
+  // qfrc_bias of this evaluation is computed after mj_passive: recompute it.
+  mj_rne(m, d, 0, bias_.data());
+  for (int i = 0; i < nv; ++i) {
+    f_[i] = d->qfrc_passive[i] - bias_[i] + d->qfrc_applied[i];
+  }
+  for (int b = 1; b < static_cast<int>(m->nbody); ++b) {
+    const mjtNum* w = d->xfrc_applied + 6 * b;
+    if (w[0] || w[1] || w[2] || w[3] || w[4] || w[5]) {
+      mj_applyFT(m, d, w, w + 3, d->xipos + 3 * b, b, f_.data());
+    }
+  }
+  if (other_actuators_) {
+    // The other actuators' forces, from MuJoCo's own actuation stage; the
+    // servo writes none meanwhile.
+    auto* set = const_cast<PluginSet*>(plugins_);
+    set->set_measuring_other_actuators(true);
+    mj_fwdActuation(m, d);
+    set->set_measuring_other_actuators(false);
+    for (int i = 0; i < nv; ++i) f_[i] += d->qfrc_actuator[i];
+  }
+}
+
+void AccelerationSolver::Solve(const mjModel* m, mjData* d) {
+  if (!active()) return;
+  const int nv = static_cast<int>(m->nv);
+  SmoothForce(m, d);
+  Eigen::Index offset = 0;
+  for (PrescribedDofs* s : prescribed_) {
+    Eigen::VectorXd a;
+    s->CommandedAccelerations(m, d, &a);
+    a_cmd_.segment(offset, a.size()) = a;
+    offset += a.size();
+  }
+  const bool hooked = plugins_->hooked();
+  laws::MassInverse mass_inverse;
+  Eigen::LDLT<Eigen::MatrixXd> ldlt;
+  if (hooked) {
+    // finwing's hooked stepper: MuJoCo's factor already holds M + A.
+    mass_inverse = [&](const Eigen::MatrixXd& rhs) {
+      Eigen::MatrixXd x(rhs.rows(), rhs.cols());
+      for (Eigen::Index c = 0; c < rhs.cols(); ++c) {
+        mj_solveM(m, d, x.col(c).data(), rhs.col(c).data(), 1);
+      }
+      return x;
+    };
+  } else {
+    mj_fullM(m, d, mass_.data());  // symmetric: row or column major alike
+    if (has_added_mass()) mass_ += AddedMassMatrix(m, d);
+    ldlt.compute(mass_);
+    mass_inverse = [&](const Eigen::MatrixXd& rhs) {
+      return Eigen::MatrixXd(ldlt.solve(rhs));
+    };
+  }
+  const laws::PrescribedMotion motion =
+      laws::SolvePrescribedMotion(mass_inverse, f_, dofs_, a_cmd_);
+  qacc_ = motion.qacc;
+  offset = 0;
+  for (PrescribedDofs* s : prescribed_) {
+    const auto n = static_cast<Eigen::Index>(s->dofs().size());
+    s->SetForces(motion.tau.segment(offset, n));
+    offset += n;
+  }
+  if (!hooked && has_added_mass()) {
+    const Eigen::VectorXd reaction = added_ * qacc_;
+    for (int i = 0; i < nv; ++i) d->qfrc_passive[i] -= reaction[i];
+    WarnOnceIfConstrained(m, d);
+  }
+}
+
+void AccelerationSolver::WarnOnceIfConstrained(const mjModel* /*m*/,
+                                               const mjData* d) {
+  if (warned_ || d->nefc == 0) return;
+  warned_ = true;
+  mju_warning(
+      "finwing: %s: %d constraint rows are active (contacts, joint limits or "
+      "equalities) in a model with added mass. MuJoCo's constraint solver "
+      "sees its rigid-body mass matrix without the added mass, so the "
+      "constraint forces and the constrained motion are those of a body "
+      "without the fluid's inertia; the unconstrained motion stays exact. "
+      "finwing's hooked stepper (finwing::Simulation, Stepper::kHooked) "
+      "includes the "
+      "added mass in the constraint solve.",
+      plugins_->source().c_str(), static_cast<int>(d->nefc));
+}
+
+}  // namespace finwing

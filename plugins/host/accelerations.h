@@ -1,0 +1,51 @@
+// The accelerations of a model with added mass or a gait servo, made right
+// under plain mj_step. MuJoCo solves M qacc = qfrc_smooth with its own mass
+// matrix M, which no plugin can change. At the end of the passive stage this
+// solver finds the accelerations a* of the full equations
+//   (M + A) a* = f + E_P tau,   a*_P = a_cmd,
+// where A is the added mass in joint coordinates, f every other smooth force
+// (passive, -bias, applied, the other actuators) and tau the servo's forces
+// on its dofs P; it then adds -A a* to qfrc_passive and hands tau to the
+// servo's actuators. MuJoCo's own qacc = M^-1 (f - A a* + E_P tau) is then a*
+// exactly, at any mass ratio and with no lag (docs/physics.md, "Added mass
+// under mj_step").
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Dense>
+#include <vector>
+
+#include "plugins/host/plugin.h"
+
+namespace finwing {
+
+class AccelerationSolver {
+ public:
+  AccelerationSolver(const mjModel* m, const PluginSet& plugins);
+
+  bool active() const { return !added_mass_.empty() || !prescribed_.empty(); }
+  bool has_added_mass() const { return !added_mass_.empty(); }
+  // Runs at the end of the passive stage (PluginSet::ComputePassive).
+  void Solve(const mjModel* m, mjData* d);
+  // A(q), the added mass in joint coordinates (nv x nv).
+  const Eigen::MatrixXd& AddedMassMatrix(const mjModel* m, const mjData* d);
+  // The accelerations of the last Solve.
+  const Eigen::VectorXd& qacc() const { return qacc_; }
+
+ private:
+  void SmoothForce(const mjModel* m, mjData* d);
+  void WarnOnceIfConstrained(const mjModel* m, const mjData* d);
+
+  const PluginSet* plugins_;
+  std::vector<AccelerationForce*> added_mass_;
+  std::vector<PrescribedDofs*> prescribed_;
+  std::vector<int> dofs_;       // every prescribed dof, in order
+  bool other_actuators_ = false;  // actuators that no servo drives
+  bool warned_ = false;
+  std::vector<mjtNum> bias_, column_;
+  Eigen::MatrixXd mass_, added_;
+  Eigen::VectorXd f_, a_cmd_, qacc_;
+};
+
+}  // namespace finwing

@@ -1,0 +1,11 @@
+// Registers MuJoCo plugin "finwing.medium", the fluid around the model
+// (plugins/host/medium.h): pure configuration, read by the other plugins.
+#include <mujoco/mjplugin.h>
+
+#include "plugins/host/medium.h"
+#include "plugins/host/registry.h"
+
+mjPLUGIN_LIB_INIT(finwing_medium) {
+  finwing::RegisterPluginClass(
+      finwing::PluginClass{"finwing.medium", finwing::Medium::Keys(), 0, {}});
+}
