@@ -1,10 +1,11 @@
 # The two commands of the README: `make demo` and `make test`. Both install
-# the missing Debian packages first (scripts/install-deps.sh).
+# what is missing first (scripts/install-deps.sh: Debian packages and .venv/
+# with the pinned Python packages, MuJoCo's wheel among them).
 BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build demo test test-release bench lint clean
+.PHONY: all deps configure build demo test check bench lint clean
 
 all: build
 
@@ -20,20 +21,20 @@ build: configure
 demo: build
 	@scripts/demo.sh $(BUILD)
 
-# The README's test command: the sanitizer build (clang-14, ASan + UBSan,
-# preset 'asan' in build-asan), every test under it, then every fuzz target
-# for FUZZ_SECONDS (docs/quality.md). `make test-release` runs the tests on
-# the release build that `make demo` uses.
-test: asan fuzz
-
-test-release: build
+# The README's test command: the release build that `make demo` uses and
+# every test on it (C++ and Python). `make check` adds the quality gates:
+# the sanitizer build with every test under it, the fuzzers and the lint
+# (docs/quality.md).
+test: build
 	@ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
+
+check: asan fuzz lint
 
 bench: build
 	@$(BUILD)/bin/finwing bench
 
 clean:
-	rm -rf $(BUILD)
+	rm -rf $(BUILD) build-asan
 
 # Quality gates (docs/quality.md): the sanitizer build and every test under
 # it; the fuzzers for FUZZ_SECONDS each, two at a time.

@@ -8,6 +8,8 @@ file(STRINGS ${PROJECT_SOURCE_DIR}/scripts/requirements.txt pin
   REGEX "^mujoco==")
 string(REGEX REPLACE "^mujoco==" "" FINWING_MUJOCO_VERSION "${pin}")
 
+set(FINWING_PYTHON ${PROJECT_SOURCE_DIR}/.venv/bin/python CACHE FILEPATH
+  "The Python of finwing's scripts and tests, with the mujoco wheel")
 set(MUJOCO_ROOT "" CACHE PATH
   "A MuJoCo ${FINWING_MUJOCO_VERSION} release (include/, lib/); empty: the wheel in .venv/")
 if(MUJOCO_ROOT)
@@ -16,8 +18,6 @@ if(MUJOCO_ROOT)
     ${MUJOCO_ROOT}/lib/libmujoco.so)
   set(origin "MUJOCO_ROOT=${MUJOCO_ROOT}")
 else()
-  set(FINWING_PYTHON ${PROJECT_SOURCE_DIR}/.venv/bin/python CACHE FILEPATH
-    "The Python whose mujoco wheel finwing builds against")
   execute_process(
     COMMAND ${FINWING_PYTHON} -c
       "import mujoco, os; print(os.path.dirname(mujoco.__file__))"

@@ -24,14 +24,9 @@ void AddValidateCommand(CLI::App& app) {
                 << " plugin instances, timestep " << m->opt.timestep << " s, "
                 << (sim->integrator() == Integrator::kRK4 ? "RK4" : "Euler")
                 << ")\n";
-      if (plugins.has_medium()) {
-        std::cout << "medium (finwing:medium):\n";
-        plugins.medium(file).Describe(std::cout);
-      }
       for (const auto& p : plugins.instances()) {
-        std::cout << p->class_name() << " '" << p->instance_name()
-                  << "' (finwing:" << p->class_name() << ":"
-                  << p->instance_name() << "):\n";
+        std::cout << p->class_name() << " instance '" << p->instance_name()
+                  << "':\n";
         p->Describe(std::cout);
       }
     }

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "plugins/host/config.h"
+#include "plugins/host/registry.h"
 #include "plugins/host/simulation.h"
 #include "runner/commands.h"
 #include "runner/provenance.h"
@@ -17,6 +18,14 @@ int main(int argc, char** argv) try {
                mj_versionString() + ")"};
   app.set_version_flag("--version", std::string(finwing::kVersion) + " (" +
                                         finwing::kGitRevision + ")");
+  // The library other MuJoCo programs load to get finwing's plugins.
+  app.add_flag_callback(
+      "--plugin-library",
+      [] {
+        std::cout << finwing::PluginLibraryPath() << "\n";
+        throw CLI::Success();
+      },
+      "Print the absolute path of finwing's MuJoCo plugin library and exit");
   app.require_subcommand(1);
   finwing::cli::SetCommandLine(argc, argv);
   finwing::cli::AddModelCommand(app);

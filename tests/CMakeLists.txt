@@ -15,7 +15,7 @@ endfunction()
 
 # Paths are compiled only into the tests that use them, so that the others
 # compile to the same objects from any clone (ccache).
-set_source_files_properties(tunnel_test.cc added_mass_model_test.cc
+set_source_files_properties(tunnel_test.cc added_mass_model_test.cc plain_step_test.cc
   cli_test.cc foil_heave_pitch_test.cc downwash_model_test.cc PROPERTIES
   COMPILE_DEFINITIONS FINWING_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 
@@ -39,13 +39,18 @@ add_test(NAME BundledModelsAreGenerated
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bundled_models_test.sh
           $<TARGET_FILE:finwing_cli> ${PROJECT_SOURCE_DIR})
 
-add_executable(host_callback_test host_callback_test.cc)
-target_link_libraries(host_callback_test PRIVATE finwing finwing_flags
-  GTest::gtest)
-target_include_directories(host_callback_test PRIVATE ${PROJECT_SOURCE_DIR})
-set_target_properties(host_callback_test PROPERTIES
-  RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
-gtest_discover_tests(host_callback_test DISCOVERY_TIMEOUT 60)
+# Plain mj_step on finwing's engine plugins against the hooked stepper, and
+# the law of prescribed motion.
+finwing_test(plain_step_test)
+finwing_test(laws_prescribed_motion_test)
+
+# finwing's plugins in the wheel's own Python bindings, and strict XML of
+# every shipped and generated model (pytest, in the pinned .venv).
+add_test(NAME python.pytest
+  COMMAND ${FINWING_PYTHON} -m pytest -q -p no:cacheprovider
+    ${CMAKE_CURRENT_SOURCE_DIR}/python)
+set_tests_properties(python.pytest PROPERTIES
+  ENVIRONMENT "FINWING=$<TARGET_FILE:finwing_cli>" COST 200)
 
 # The analytic model and its comparison with the plugin model (issue 5).
 foreach(t analytic_mass_matrix_test analytic_model_test
@@ -66,8 +71,6 @@ add_test(NAME InstallAndFindPackage
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR}
           ${PROJECT_SOURCE_DIR} ${CMAKE_CXX_COMPILER}
           "$<$<BOOL:${FINWING_SANITIZE}>:-fsanitize=address,undefined>")
-add_test(NAME BundledModelsLoadInStockMujoco
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stock_mujoco_test.sh ${PROJECT_SOURCE_DIR})
 # Gait sweeps and optimization (issue 6).
 foreach(name sweep_axis_test sweep_engine_test sweep_optimize_test)
   finwing_test(${name})

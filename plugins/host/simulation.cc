@@ -168,15 +168,21 @@ void Simulation::set_integrator(Integrator integrator) {
 }
 
 void Simulation::set_stepper(Stepper stepper) {
-  stepper_ = stepper;
   if (stepper == Stepper::kHooked && plugins_->solver().has_added_mass()) {
-    // MuJoCo treats the mass matrix of "simple" bodies (inertial frame at
-    // the joints, axis-aligned) as diagonal and skips their off-diagonal
-    // entries when factoring and solving. Added mass at an offset point
-    // couples those dofs, so no body may stay simple.
-    for (int b = 0; b < m_->nbody; ++b) m_->body_simple[b] = 0;
-    for (int i = 0; i < m_->nv; ++i) m_->dof_simplenum[i] = 0;
+    // MuJoCo stores the mass matrix of "simple" bodies (inertial frame at
+    // the joints, axis-aligned) as diagonal: no entry exists for the
+    // coupling that added mass at an offset point brings.
+    for (int b = 1; b < m_->nbody; ++b) {
+      if (m_->body_simple[b] && m_->body_dofnum[b] > 1) {
+        throw ConfigError(
+            source_ + ": body '" + std::string(m_->names + m_->name_bodyadr[b]) +
+            "' has its centre of mass and principal axes on its joints, so "
+            "MuJoCo stores its mass matrix as diagonal and the hooked stepper "
+            "cannot add the added mass's coupling; use the default stepper");
+      }
+    }
   }
+  stepper_ = stepper;
 }
 
 void Simulation::Forward(bool sensors) {

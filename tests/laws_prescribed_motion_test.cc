@@ -1,0 +1,70 @@
+// The law of prescribed motion (plugins/laws/prescribed_motion.h): the
+// solution satisfies the equations it solves, for any SPD mass matrix.
+#include "plugins/laws/prescribed_motion.h"
+
+#include <gtest/gtest.h>
+
+namespace finwing::laws {
+namespace {
+
+Eigen::MatrixXd RandomSpd(int n, unsigned seed) {
+  std::srand(seed);
+  const Eigen::MatrixXd r = Eigen::MatrixXd::Random(n, n);
+  return r * r.transpose() + n * Eigen::MatrixXd::Identity(n, n);
+}
+
+MassInverse DenseInverse(const Eigen::MatrixXd& m) {
+  return [m](const Eigen::MatrixXd& rhs) {
+    return Eigen::MatrixXd(m.ldlt().solve(rhs));
+  };
+}
+
+TEST(PrescribedMotion, SatisfiesTheEquationsAndThePrescription) {
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    const int n = 7;
+    const Eigen::MatrixXd m = RandomSpd(n, seed);
+    const Eigen::VectorXd f = Eigen::VectorXd::Random(n);
+    const std::vector<int> dofs = {2, 5, 6};
+    const Eigen::VectorXd a_cmd = Eigen::VectorXd::Random(3);
+    const PrescribedMotion p = SolvePrescribedMotion(DenseInverse(m), f, dofs,
+                                                     a_cmd);
+    Eigen::VectorXd applied = f;
+    for (int k = 0; k < 3; ++k) applied[dofs[k]] += p.tau[k];
+    EXPECT_LT((m * p.qacc - applied).norm(), 1e-10 * applied.norm());
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(p.qacc[dofs[k]], a_cmd[k], 1e-12);
+  }
+}
+
+TEST(PrescribedMotion, NoPrescribedDofIsTheFreeMotion) {
+  const Eigen::MatrixXd m = RandomSpd(5, 3);
+  const Eigen::VectorXd f = Eigen::VectorXd::Random(5);
+  const PrescribedMotion p =
+      SolvePrescribedMotion(DenseInverse(m), f, {}, Eigen::VectorXd());
+  EXPECT_LT((p.qacc - m.ldlt().solve(f)).norm(), 1e-12);
+  EXPECT_EQ(p.tau.size(), 0);
+}
+
+TEST(PrescribedMotion, AllDofsPrescribedIsInverseDynamics) {
+  // tau = M a_cmd - f when every dof is prescribed.
+  const Eigen::MatrixXd m = RandomSpd(4, 9);
+  const Eigen::VectorXd f = Eigen::VectorXd::Random(4);
+  const Eigen::VectorXd a_cmd = Eigen::VectorXd::Random(4);
+  const PrescribedMotion p =
+      SolvePrescribedMotion(DenseInverse(m), f, {0, 1, 2, 3}, a_cmd);
+  EXPECT_LT((p.tau - (m * a_cmd - f)).norm(), 1e-10);
+}
+
+TEST(PrescribedMotion, ForcesDoNoWorkAgainstAFreeDof) {
+  // A prescribed dof decoupled from the rest: the free dof moves as if alone.
+  Eigen::MatrixXd m = Eigen::MatrixXd::Zero(2, 2);
+  m(0, 0) = 2.0;
+  m(1, 1) = 3.0;
+  const Eigen::VectorXd f = Eigen::Vector2d(4.0, 1.0);
+  const PrescribedMotion p = SolvePrescribedMotion(
+      DenseInverse(m), f, {1}, Eigen::VectorXd::Constant(1, 5.0));
+  EXPECT_NEAR(p.qacc[0], 2.0, 1e-14);
+  EXPECT_NEAR(p.tau[0], 3.0 * 5.0 - 1.0, 1e-13);
+}
+
+}  // namespace
+}  // namespace finwing::laws
