@@ -20,7 +20,7 @@ struct Format {
 };
 
 // assimp's exporter ids; "objnomtl" keeps OBJ to one file, "stlb" is the
-// binary STL MuJoCo 2.2.2 reads.
+// binary STL MuJoCo reads.
 constexpr Format kFormats[] = {
     {".obj", "objnomtl"}, {".stl", "stlb"},    {".ply", "plyb"},
     {".glb", "glb2"},     {".dae", "collada"},
@@ -113,8 +113,7 @@ void WriteMesh(const Mesh& mesh, const std::string& path) {
   }
   if (!format) {
     throw MeshError(path + ": cannot write '" + ext + "' meshes; use one of " +
-                    WritableExtensions() +
-                    " (MuJoCo 2.2.2 reads .obj and .stl)");
+                    WritableExtensions() + " (MuJoCo reads .obj and .stl)");
   }
   CheckManifold(mesh, path);
   // A one-mesh scene with the default material; aiScene frees what it owns

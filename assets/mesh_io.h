@@ -1,5 +1,5 @@
 // Meshes read with assimp (OBJ, STL, PLY, glTF/GLB, DAE, FBX, 3DS, ... all
-// that assimp reads) and written with assimp to the files MuJoCo 2.2.2 reads
+// that assimp reads) and written with assimp to the files MuJoCo reads
 // (OBJ without a material file, binary STL) and to PLY, GLB and DAE.
 #pragma once
 

@@ -58,4 +58,9 @@ set_target_properties(mujoco::mujoco PROPERTIES
   IMPORTED_SONAME libmujoco.so.${FINWING_MUJOCO_VERSION}
   INTERFACE_INCLUDE_DIRECTORIES ${include_dir})
 get_filename_component(FINWING_MUJOCO_LIBDIR ${library} DIRECTORY)
+set(FINWING_MUJOCO_LIBRARY ${library})
+set(FINWING_MUJOCO_INCLUDE_DIR ${include_dir})
+# Programs and libraries find libmujoco and libfinwing without environment
+# variables, in the build tree and once installed.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../lib;${FINWING_MUJOCO_LIBDIR}")
 message(STATUS "finwing: MuJoCo ${FINWING_MUJOCO_VERSION} from ${origin}")

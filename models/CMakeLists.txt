@@ -1,6 +1,7 @@
 # The bundled MJCF models are data; models/generator writes the fish models.
 find_package(tomlplusplus REQUIRED)
 add_library(finwing_models STATIC
+  generator/mjcf_common.cc
   generator/morphology.cc
   generator/fish_generator.cc
   generator/planform.cc

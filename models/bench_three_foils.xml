@@ -1,15 +1,49 @@
 <!-- Benchmark: a three-link flag of three foils hinged to the world in a
-     free stream (flow towards -x, the links trail behind the pole). Loads in
-     stock MuJoCo; finwing's plugins are configured in <custom>. -->
+     free stream (flow towards -x, the links trail behind the pole);
+     finwing's plugins are configured in <extension>. -->
 <mujoco model="bench_three_foils">
   <compiler angle="radian"/>
   <option timestep="0.0005" integrator="RK4" gravity="0 0 0"/>
-  <custom>
-    <text name="finwing:medium" data="density=1000 velocity=-1,0,0 viscosity=1e-6"/>
-    <text name="finwing:foil:link1" data="site=link1_qc chord=0.1 span=0.1 cl=1 cd=2 cd_linear=0.1"/>
-    <text name="finwing:foil:link2" data="site=link2_qc chord=0.1 span=0.1 cl=1 cd=2 cd_linear=0.1"/>
-    <text name="finwing:foil:link3" data="site=link3_qc chord=0.1 span=0.1 cl=1 cd=2 cd_linear=0.1"/>
-  </custom>
+  <!-- This model uses finwing's engine plugins (finwing.*), which live in
+       finwing's plugin library libfinwing.so. The finwing program loads it
+       itself; any other MuJoCo program must load it first: in C with
+       mj_loadPluginLibrary, in Python with mujoco.mj_loadPluginLibrary. The
+       finwing option plugin-library prints its absolute path. -->
+  <extension>
+    <plugin plugin="finwing.medium">
+      <instance name="medium">
+        <config key="density" value="1000"/>
+        <config key="velocity" value="-1,0,0"/>
+        <config key="viscosity" value="1e-6"/>
+      </instance>
+    </plugin>
+    <plugin plugin="finwing.foil">
+      <instance name="link1">
+        <config key="site" value="link1_qc"/>
+        <config key="chord" value="0.1"/>
+        <config key="span" value="0.1"/>
+        <config key="cl" value="1"/>
+        <config key="cd" value="2"/>
+        <config key="cd_linear" value="0.1"/>
+      </instance>
+      <instance name="link2">
+        <config key="site" value="link2_qc"/>
+        <config key="chord" value="0.1"/>
+        <config key="span" value="0.1"/>
+        <config key="cl" value="1"/>
+        <config key="cd" value="2"/>
+        <config key="cd_linear" value="0.1"/>
+      </instance>
+      <instance name="link3">
+        <config key="site" value="link3_qc"/>
+        <config key="chord" value="0.1"/>
+        <config key="span" value="0.1"/>
+        <config key="cl" value="1"/>
+        <config key="cd" value="2"/>
+        <config key="cd_linear" value="0.1"/>
+      </instance>
+    </plugin>
+  </extension>
   <default>
     <joint type="hinge" axis="0 0 1" damping="0.001"/>
     <geom type="box" pos="-0.05 0 0" size="0.05 0.004 0.05" contype="0" conaffinity="0"/>

@@ -13,18 +13,45 @@
      does not couple into x. Foil: Table 3.2 coefficients C_L = 1.5, C_D =
      C_D,linear = 0.5; rho = 2, l = 1, unit span (rho l = 2); the free stream
      v_inf = (-0.15, 0) flows towards -x, so the chord axis b1 (+x of the
-     site) faces it. Loads in stock MuJoCo. -->
+     site) faces it. -->
 <mujoco model="cart_fin">
   <compiler angle="radian"/>
   <option timestep="0.002" integrator="RK4" gravity="0 0 0"/>
+  <!-- This model uses finwing's engine plugins (finwing.*), which live in
+       finwing's plugin library libfinwing.so. The finwing program loads it
+       itself; any other MuJoCo program must load it first: in C with
+       mj_loadPluginLibrary, in Python with mujoco.mj_loadPluginLibrary. The
+       finwing option plugin-library prints its absolute path. -->
+  <extension>
+    <plugin plugin="finwing.medium">
+      <instance name="medium">
+        <config key="density" value="2"/>
+        <config key="velocity" value="-0.15,0,0"/>
+      </instance>
+    </plugin>
+    <plugin plugin="finwing.foil">
+      <instance name="fin">
+        <config key="site" value="fin_qc"/>
+        <config key="chord" value="1"/>
+        <config key="span" value="1"/>
+        <config key="cl" value="1.5"/>
+        <config key="cd" value="0.5"/>
+        <config key="cd_linear" value="0.5"/>
+      </instance>
+    </plugin>
+    <plugin plugin="finwing.gait_servo">
+      <instance name="gait">
+        <config key="mapping" value="joint"/>
+        <config key="omega_rad_s" value="1"/>
+        <config key="amp" value="1.5,0.5235987755982988"/>
+        <config key="phase_deg" value="180,270"/>
+        <config key="mean" value="0,0"/>
+      </instance>
+    </plugin>
+  </extension>
   <visual>
     <global offwidth="1280" offheight="720"/>
   </visual>
-  <custom>
-    <text name="finwing:medium" data="density=2 velocity=-0.15,0,0"/>
-    <text name="finwing:foil:fin" data="site=fin_qc chord=1 span=1 cl=1.5 cd=0.5 cd_linear=0.5"/>
-    <text name="finwing:gait_servo:gait" data="joints=y,theta mapping=joint omega_rad_s=1 amp=1.5,0.5235987755982988 phase_deg=180,270 mean=0,0"/>
-  </custom>
   <worldbody>
     <light pos="0 0 10" dir="0 0 -1" directional="true"/>
     <body name="cart">
@@ -44,7 +71,7 @@
     </body>
   </worldbody>
   <actuator>
-    <motor name="y" joint="y"/>
-    <motor name="theta" joint="theta"/>
+    <plugin name="y" joint="y" plugin="finwing.gait_servo" instance="gait"/>
+    <plugin name="theta" joint="theta" plugin="finwing.gait_servo" instance="gait"/>
   </actuator>
 </mujoco>

@@ -117,10 +117,12 @@ bool AddArrows(Renderer& renderer, const std::vector<VectorSample>& samples,
     mjvGeom* g = renderer.AddDecor();
     if (!g) return false;
     Style(g, ColourOf(s.kind));
-    mjv_makeConnector(g, mjGEOM_ARROW, width, from.x(), from.y(), from.z(),
-                      to.x(), to.y(), to.z());
-    // MuJoCo 2.2.2 draws an arrow of size[2] = L as a shaft to L/3 and a
-    // head to L/2 (render_gl3.c); double it so the tip lands at `to`.
+    const mjtNum from_xyz[3] = {from.x(), from.y(), from.z()};
+    const mjtNum to_xyz[3] = {to.x(), to.y(), to.z()};
+    mjv_connector(g, mjGEOM_ARROW, width, from_xyz, to_xyz);
+    // MuJoCo's classic renderer draws an arrow of size[2] = L as a shaft to
+    // L/3 and a head to L/2 (render_gl3.c); double it so the tip lands at
+    // `to`.
     g->size[2] *= 2;
   }
   return true;
@@ -135,8 +137,9 @@ bool AddTrail(Renderer& renderer, const std::vector<Eigen::Vector3d>& points,
     mjvGeom* g = renderer.AddDecor();
     if (!g) return false;
     Style(g, kTrailRgba);
-    mjv_makeConnector(g, mjGEOM_CAPSULE, width, a.x(), a.y(), a.z(), b.x(),
-                      b.y(), b.z());
+    const mjtNum a_xyz[3] = {a.x(), a.y(), a.z()};
+    const mjtNum b_xyz[3] = {b.x(), b.y(), b.z()};
+    mjv_connector(g, mjGEOM_CAPSULE, width, a_xyz, b_xyz);
   }
   return true;
 }

@@ -15,6 +15,7 @@ configure_file(version.h.in ${CMAKE_BINARY_DIR}/generated/runner/version.h)
 
 add_library(finwing_runner STATIC
   cmd_validate.cc
+  bare_model.cc
   cmd_bench.cc
   cmd_model.cc
   cmd_model_ornithopter.cc

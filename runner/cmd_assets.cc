@@ -124,7 +124,7 @@ void AddAssetsCommand(CLI::App& app) {
 
   auto* convert = cmd->add_subcommand(
       "convert", "Read any mesh assimp reads, write " + formats +
-                     " (MuJoCo 2.2.2 reads .obj and .stl)");
+                     " (MuJoCo reads .obj and .stl)");
   struct ConvertArgs {
     std::string in, out;
     double scale = 1;

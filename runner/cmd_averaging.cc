@@ -232,11 +232,12 @@ void AveragingCommand(const AveragingOptions& o) {
   if (!o.out.empty() && !o.no_simulate) {
     auto plugins = sim->plugins().All<VibrationPlugin>();
     if (plugins.size() != 1) {
-      throw ConfigError(o.model +
-                        ": the simulation needs exactly one "
-                        "vibration plugin (finwing:vibration:NAME), found " +
-                        std::to_string(plugins.size()) +
-                        "; use --no-simulate for the conditions alone");
+      throw ConfigError(
+          o.model +
+          ": the simulation needs exactly one "
+          "vibration plugin (an instance of finwing.vibration), found " +
+          std::to_string(plugins.size()) +
+          "; use --no-simulate for the conditions alone");
     }
     vibration = plugins[0];
     omega = o.omega > 0 ? o.omega : vibration->omega();

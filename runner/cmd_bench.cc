@@ -8,8 +8,10 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include "plugins/host/simulation.h"
+#include "runner/bare_model.h"
 #include "runner/commands.h"
 #include "runner/gait_run.h"
 #include "runner/io.h"
@@ -52,11 +54,34 @@ double Median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-std::string WithoutServo(std::string xml) {
-  const auto start = xml.find("<text name=\"finwing:gait_servo:");
-  if (start == std::string::npos) return xml;
-  const auto end = xml.find("/>", start) + 2;
-  return xml.erase(start, end - start);
+// The model without its gait servo: the <plugin plugin="finwing.gait_servo">
+// element of <extension> goes, and its plugin actuators become plain motors
+// (same names, so the actuatorfrc sensors stay valid). Works on the
+// generator's layout, one element a line.
+std::string WithoutServo(const std::string& xml) {
+  const std::string servo = " plugin=\"finwing.gait_servo\"";
+  std::istringstream in(xml);
+  std::string out, line;
+  bool in_servo = false;
+  while (std::getline(in, line)) {
+    if (line.find("<plugin" + servo + ">") != std::string::npos) {
+      in_servo = true;
+    }
+    if (in_servo) {
+      if (line.find("</plugin>") != std::string::npos) in_servo = false;
+      continue;
+    }
+    const auto begin = line.find("<plugin ");
+    const auto at = line.find(servo + " instance=", begin);
+    if (begin != std::string::npos && at != std::string::npos) {
+      const auto end = line.find("/>", at);
+      line = line.substr(0, begin) + "<motor" +
+             line.substr(begin + 7, at - begin - 7) + "/>" +
+             (end == std::string::npos ? "" : line.substr(end + 2));
+    }
+    out += line + "\n";
+  }
+  return out;
 }
 
 struct Result {
@@ -70,9 +95,9 @@ Result RunCase(const BenchCase& c, int steps, int repeats) {
   const std::string path = BundledModel(c.model);
   std::string xml = ReadFile(path);
   if (c.strip_servo) xml = WithoutServo(xml);
-  auto sim = Simulation::FromXml(
-      xml, path, std::filesystem::path(path).parent_path().string());
-  mjModel* bare_m = mj_copyModel(nullptr, sim->model());
+  const std::string dir = std::filesystem::path(path).parent_path().string();
+  auto sim = Simulation::FromXml(xml, path, dir);
+  mjModel* bare_m = CompileWithoutPlugins(xml, path, dir);
   mjData* bare_d = mj_makeData(bare_m);
   const double dt = bare_m->opt.timestep;
   std::function<void()> plugin_work, bare_work;

@@ -268,9 +268,14 @@ double MassMatrixRelError(Simulation& sim, const fish::Morphology& morph,
     d->qpos[m->jnt_qposadr[j]] = q_mj[c];
     dof[c] = m->jnt_dofadr[j];
   }
+  // MuJoCo's mass matrix holds the added mass only after the hooked forward
+  // pass (Stepper::kHooked).
+  const Stepper stepper = sim.stepper();
+  sim.set_stepper(Stepper::kHooked);
   sim.Forward(false);
+  sim.set_stepper(stepper);
   std::vector<mjtNum> full(m->nv * m->nv);
-  mj_fullM(m, full.data(), d->qM);
+  mj_fullM(m, d, full.data());
   Eigen::MatrixXd M_mj(n, n);
   for (int r = 0; r < n; ++r) {
     for (int c = 0; c < n; ++c) M_mj(r, c) = full[dof[r] * m->nv + dof[c]];
@@ -371,10 +376,16 @@ std::string EllipsoidReferenceXml(const fish::Morphology& morphology,
   const std::string nu =
       std::isnan(m.viscosity) ? "0" : std::to_string(m.viscosity);
   std::string line;
+  bool skip = false, in_medium = false;
   while (std::getline(in, line)) {
-    // MuJoCo's fluid forces replace the foils and dampers.
-    if (line.find("\"finwing:foil:") != std::string::npos ||
-        line.find("\"finwing:damper:") != std::string::npos) {
+    // MuJoCo's fluid forces replace the foils and dampers: their <plugin>
+    // elements of <extension> go (the generator writes one element a line).
+    if (line.find("<plugin plugin=\"finwing.foil\">") != std::string::npos ||
+        line.find("<plugin plugin=\"finwing.damper\">") != std::string::npos) {
+      skip = true;
+    }
+    if (skip) {
+      if (line.find("</plugin>") != std::string::npos) skip = false;
       continue;
     }
     auto replace = [&line](const std::string& from, const std::string& to) {
@@ -384,8 +395,13 @@ std::string EllipsoidReferenceXml(const fish::Morphology& morphology,
     replace("density=\"0\" viscosity=\"0\"", "density=\"" +
                                                  std::to_string(m.density) +
                                                  "\" viscosity=\"" + nu + "\"");
-    if (line.find("\"finwing:medium\"") != std::string::npos) {
-      replace("\"/>", " allow_mujoco_fluid=true\"/>");
+    if (line.find("<plugin plugin=\"finwing.medium\">") != std::string::npos) {
+      in_medium = true;
+    }
+    if (in_medium && line.find("</instance>") != std::string::npos) {
+      out << line.substr(0, line.find('<'))
+          << "  <config key=\"allow_mujoco_fluid\" value=\"true\"/>\n";
+      in_medium = false;
     }
     replace("<geom contype=\"0\" conaffinity=\"0\" group=\"1\"/>",
             "<geom contype=\"0\" conaffinity=\"0\" group=\"1\" "

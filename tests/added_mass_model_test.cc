@@ -4,7 +4,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <numbers>
 #include <random>
 
@@ -18,7 +17,8 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 const char* kAddedMass =
-    R"(<text name="finwing:added_mass:am" data="foils=wing"/>)";
+    R"(<plugin plugin="finwing.added_mass"><instance name="am">)"
+    R"(<config key="foils" value="wing"/></instance></plugin>)";
 
 // A foil with no lift or drag: every passive force is the added mass's.
 std::unique_ptr<Simulation> PlainFoil(
@@ -65,10 +65,15 @@ TEST(AddedMassModel, TranslationAndRotationAccelerations) {
   EXPECT_NEAR(normal->data()->qvel[0], F / (m + m2) * normal->data()->time,
               1e-12);
   auto spin = Simulation::FromXml(
-      R"(<mujoco><option timestep="0.001" integrator="RK4"/><custom>
-      <text name="finwing:medium" data="density=1000"/>
-      <text name="finwing:foil:wing" data="site=wing_qc chord=0.2 cl=0 cd=0"/>
-      <text name="finwing:added_mass:am" data="foils=wing"/></custom>
+      R"(<mujoco><option timestep="0.001" integrator="RK4"/><extension>
+      <plugin plugin="finwing.medium"><instance name="medium">
+        <config key="density" value="1000"/></instance></plugin>
+      <plugin plugin="finwing.foil"><instance name="wing">
+        <config key="site" value="wing_qc"/><config key="chord" value="0.2"/>
+        <config key="cl" value="0"/><config key="cd" value="0"/>
+      </instance></plugin>
+      <plugin plugin="finwing.added_mass"><instance name="am">
+        <config key="foils" value="wing"/></instance></plugin></extension>
       <worldbody><body name="wing"><joint name="theta" type="hinge"
       axis="0 0 1"/><inertial pos="0 0 0" mass="2" diaginertia="0.025 0.025 0.05"/>
       <site name="wing_qc" pos="0.05 0 0"/></body></worldbody></mujoco>)",
@@ -79,7 +84,7 @@ TEST(AddedMassModel, TranslationAndRotationAccelerations) {
 }
 
 TEST(AddedMassModel, MujocoEllipsoidModelLacksTheAccelerationTerm) {
-  // The contrast that motivates the plugin: MuJoCo 2.2.2's ellipsoid fluid
+  // The contrast that motivates the plugin: MuJoCo's ellipsoid fluid
   // model, a plate pushed from rest along its normal, accelerates at F/m.
   const std::string xml = R"(<mujoco><option density="1000" viscosity="0"
     gravity="0 0 0"/><worldbody><body><joint type="slide" axis="0 1 0"/>
@@ -88,9 +93,7 @@ TEST(AddedMassModel, MujocoEllipsoidModelLacksTheAccelerationTerm) {
   char error[1000];
   mjVFS vfs;
   mj_defaultVFS(&vfs);
-  mj_makeEmptyFileVFS(&vfs, "e.xml", static_cast<int>(xml.size()));
-  std::memcpy(vfs.filedata[mj_findFileVFS(&vfs, "e.xml")], xml.data(),
-              xml.size());
+  mj_addBufferVFS(&vfs, "e.xml", xml.data(), static_cast<int>(xml.size()));
   mjModel* m = mj_loadXML("e.xml", &vfs, error, sizeof(error));
   mj_deleteVFS(&vfs);
   ASSERT_NE(m, nullptr) << error;
@@ -272,8 +275,12 @@ TEST(AddedMassModel, KirchhoffFormEqualsLagrangianOfEq310) {
 
 TEST(AddedMassModel, MassMatrixIsSpdAndMujocoPlusJtAJ) {
   auto sim = Simulation::Load(std::string(FINWING_MODELS_DIR) + "/tuna.xml");
+  // The hooked forward pass puts the added mass into MuJoCo's mass matrix.
+  sim->set_stepper(Stepper::kHooked);
   const mjModel* m = sim->model();
   mjData* d = sim->data();
+  // The copy keeps the plugin instances, but plain mj_forward leaves its
+  // mass matrix MuJoCo's own.
   mjModel* bare_m = mj_copyModel(nullptr, m);
   mjData* bare_d = mj_makeData(bare_m);
   const auto* am = sim->plugins().All<AddedMassPlugin>()[0];
@@ -287,8 +294,8 @@ TEST(AddedMassModel, MassMatrixIsSpdAndMujocoPlusJtAJ) {
     sim->Forward();
     mj_forward(bare_m, bare_d);
     Eigen::MatrixXd M(nv, nv), M0(nv, nv);
-    mj_fullM(m, M.data(), d->qM);
-    mj_fullM(bare_m, M0.data(), bare_d->qM);
+    mj_fullM(m, d, M.data());
+    mj_fullM(bare_m, bare_d, M0.data());
     // Independent J^T A J at each foil's midpoint.
     Eigen::MatrixXd expected = M0;
     for (size_t k = 0; k < am->foils().size(); ++k) {

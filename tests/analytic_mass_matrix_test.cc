@@ -1,5 +1,5 @@
 // The analytic mass matrix (Jacobian form of (3.8), added mass (3.9)-(3.10))
-// against MuJoCo's (d->qM after finwing's hooked forward pass, mapped to the
+// against MuJoCo's (d->M after finwing's hooked forward pass, mapped to the
 // dissertation's coordinates) and against the closed forms of App. B.1.1.
 #include <gtest/gtest.h>
 

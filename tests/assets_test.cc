@@ -1,6 +1,6 @@
 // Meshes: assimp round trips keep vertex count, bounds and area; measuring
 // a rectangular plate gives its chord, span and area exactly; generated
-// foils and bodies are closed, outward and loadable by MuJoCo 2.2.2; empty
+// foils and bodies are closed, outward and loadable by MuJoCo; empty
 // and non-manifold files are clear errors.
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>

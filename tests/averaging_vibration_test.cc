@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <sstream>
 #include <string>
 
 #include "plugins/averaging/mujoco_system.h"
@@ -15,6 +16,7 @@
 #include "plugins/averaging/waveform_optimizer.h"
 #include "plugins/host/simulation.h"
 #include "plugins/vibration/vibration_plugin.h"
+#include "tests/test_models.h"
 
 namespace finwing::averaging {
 namespace {
@@ -24,17 +26,35 @@ std::string ModelPath(const std::string& file) {
   return std::string(dir ? dir : "models") + "/" + file;
 }
 
+// The two-link cart with the vibration instance "v" configured by `data`
+// ("k=v ..."); its joints=a,b names the joints of the instance's plugin
+// actuators (gear 2 on the cart), in that order.
 std::string TwoLinkWith(const std::string& data) {
+  std::string config, actuators;
+  std::istringstream in(data);
+  std::string token;
+  while (in >> token) {
+    if (token.rfind("joints=", 0) != 0) {
+      config += " " + token;
+      continue;
+    }
+    std::istringstream joints(token.substr(7));
+    std::string joint;
+    while (std::getline(joints, joint, ',')) {
+      actuators += "<plugin joint=\"" + joint + "\"" +
+                   (joint == "cart" ? " gear=\"2\"" : "") +
+                   " plugin=\"finwing.vibration\" instance=\"v\"/>";
+    }
+  }
   std::string xml =
-      "<mujoco><custom><text name=\"finwing:vibration:v\" data=\"" + data +
-      "\"/></custom><worldbody><body name=\"cart\">"
+      "<mujoco><extension>" + test::Plugin("vibration", "v", config) +
+      "</extension><worldbody><body name=\"cart\">"
       "<joint name=\"cart\" type=\"slide\" axis=\"1 0 0\"/>"
       "<geom size=\"0.1\" mass=\"1\"/><body name=\"link\">"
       "<joint name=\"link\" type=\"hinge\" axis=\"0 0 1\"/>"
       "<geom type=\"capsule\" fromto=\"0 0 0 1 0 0\" size=\"0.02\" "
-      "mass=\"1\"/></body></body></worldbody><actuator>"
-      "<motor joint=\"cart\" gear=\"2\"/><motor joint=\"link\"/>"
-      "</actuator></mujoco>";
+      "mass=\"1\"/></body></body></worldbody><actuator>" +
+      actuators + "</actuator></mujoco>";
   return xml;
 }
 

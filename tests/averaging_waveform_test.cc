@@ -205,7 +205,7 @@ TEST(InputWaveforms, KeysRoundTrip) {
 TEST(InputWaveforms, BadKeysNameTheKeyAndRange) {
   auto message = [](const std::string& data, size_t m) {
     try {
-      Config c("model.xml: <text name=\"finwing:vibration:v\">", data);
+      Config c("model.xml: finwing.vibration instance 'v'", data);
       gait::ParseInputWaveforms(c, m);
       c.Finish(gait::InputWaveformKeys(m));
     } catch (const ConfigError& e) {

@@ -12,6 +12,9 @@ namespace finwing {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
+// The downwash form of the bundled tuna, and the literal (3.31).
+constexpr const char* kKutta = R"(<config key="form" value="kutta"/>)";
+constexpr const char* kEq331 = R"(<config key="form" value="eq331"/>)";
 
 std::string Tuna() {
   return cli::ReadFile(std::string(FINWING_MODELS_DIR) + "/tuna.xml");
@@ -41,8 +44,7 @@ void SetState(Simulation& sim) {
 
 TEST(DownwashModel, FinFeelsTheBodysVortexAsComputedByHand) {
   // Same model with form=eq331 to check (3.31) literally.
-  auto sim = LoadTuna(Replace(Tuna(), "form=kutta\"/>", "form=eq331\"/>"),
-                      "tuna331.xml");
+  auto sim = LoadTuna(Replace(Tuna(), kKutta, kEq331), "tuna331.xml");
   SetState(*sim);
   const auto* body = sim->plugins().Find<FoilPlugin>("body");
   const auto* fin = sim->plugins().Find<FoilPlugin>("fin1");
@@ -65,8 +67,7 @@ TEST(DownwashModel, FinFeelsTheBodysVortexAsComputedByHand) {
 
 TEST(DownwashModel, DefaultFormIsHalfOfEquation331) {
   auto kutta = LoadTuna(Tuna(), "tuna.xml");
-  auto eq331 = LoadTuna(Replace(Tuna(), "form=kutta\"/>", "form=eq331\"/>"),
-                        "tuna331.xml");
+  auto eq331 = LoadTuna(Replace(Tuna(), kKutta, kEq331), "tuna331.xml");
   SetState(*kutta);
   SetState(*eq331);
   const auto w_k =
@@ -78,10 +79,12 @@ TEST(DownwashModel, DefaultFormIsHalfOfEquation331) {
 
 TEST(DownwashModel, ZeroCirculationCoefficientEqualsNoDownwash) {
   const std::string xml = Tuna();
-  auto off = LoadTuna(Replace(xml, "c_gamma=1,1 vortex", "c_gamma=0,0 vortex"),
+  auto off = LoadTuna(Replace(xml, R"(<config key="c_gamma" value="1,1"/>)",
+                              R"(<config key="c_gamma" value="0,0"/>)"),
                       "off.xml");
-  const auto start = xml.find("<text name=\"finwing:downwash:downwash\"");
-  const auto end = xml.find("/>", start) + 2;
+  // The tuna without its downwash instance.
+  const auto start = xml.find("<plugin plugin=\"finwing.downwash\">");
+  const auto end = xml.find("</plugin>", start) + 9;
   auto none = LoadTuna(xml.substr(0, start) + xml.substr(end), "none.xml");
   auto on = LoadTuna(xml, "on.xml");
   SetState(*off);

@@ -34,13 +34,14 @@ void ExpectError(const std::string& foil, const std::vector<std::string>& parts,
 
 TEST(BadInput, MissingSite) {
   ExpectError("site=nope chord=0.1 cl=1 cd=1",
-              {"finwing:foil:wing", "'site'", "nope"});
+              {"finwing.foil instance 'wing'", "'site'", "nope"});
   ExpectError("chord=0.1 cl=1 cd=1", {"'site'", "missing"});
 }
 
 TEST(BadInput, UnknownKey) {
+  // MuJoCo's compiler refuses a key the plugin does not declare.
   ExpectError("site=wing_qc chord=0.1 cl=1 cd=1 colour=red",
-              {"'colour'", "unknown key", "chord"});
+              {"unrecognized attribute 'plugin:colour'", "finwing.foil"});
 }
 
 TEST(BadInput, NonPositiveChordOrSpan) {
@@ -57,15 +58,18 @@ TEST(BadInput, NanInfinityOrText) {
   ExpectError("site=wing_qc chord=0.1 cl=one cd=1", {"'cl'", "one"});
   ExpectError("site=wing_qc chord=0.1m cl=1 cd=1", {"'chord'", "0.1m"});
   ExpectError("site=wing_qc chord=0.1 cl=1 cd=1",
-              {"'density'", "finwing:medium"}, "density=NaN");
+              {"'density'", "finwing.medium instance 'medium'"}, "density=NaN");
   ExpectError("site=wing_qc chord=0.1 cl=1 cd=1", {"'velocity'"},
               "density=1000 velocity=1,2");
 }
 
-TEST(BadInput, MalformedTokens) {
-  ExpectError("site=wing_qc chord 0.1", {"key=value"});
+TEST(BadInput, MalformedConfiguration) {
+  // A <config> without a value, the same key twice in one instance
+  // (MuJoCo's own checks).
+  ExpectError("site=wing_qc chord 0.1",
+              {"required attribute missing: 'value'"});
   ExpectError("site=wing_qc chord=0.1 chord=0.2 cl=1 cd=1",
-              {"'chord'", "twice"});
+              {"duplicate config key", "chord"});
   ExpectError("site=wing_qc chord=0.1 cl=1 cd=1 law=magic",
               {"'law'", "allen", "magic"});
   ExpectError("site=wing_qc chord=0.1 law=dickinson cl=1",
@@ -73,24 +77,25 @@ TEST(BadInput, MalformedTokens) {
 }
 
 TEST(BadInput, DuplicatedInstanceName) {
-  // The same instance name in two classes, and the same text name twice
+  // The same instance name in two plugins, and twice in one plugin
   // (MuJoCo's own check).
-  ExpectError("site=wing_qc chord=0.1 cl=1 cd=1", {"wing", "twice"},
-              "density=1000",
-              R"(<text name="finwing:added_mass:wing" data="foils=wing"/>)");
-  ExpectError("site=wing_qc chord=0.1 cl=1 cd=1", {"wing"}, "density=1000",
-              R"(<text name="finwing:foil:wing" data="site=wing_qc"/>)");
+  ExpectError("site=wing_qc chord=0.1 cl=1 cd=1", {"repeated name 'wing'"},
+              "density=1000", test::Plugin("added_mass", "wing", "foils=wing"));
+  ExpectError("site=wing_qc chord=0.1 cl=1 cd=1", {"repeated name 'wing'"},
+              "density=1000", test::Plugin("foil", "wing", "site=wing_qc"));
 }
 
-TEST(BadInput, UnknownClassAndMissingMedium) {
-  ExpectError("site=wing_qc chord=0.1 cl=1 cd=1", {"'rudder'", "known"},
-              "density=1000", R"(<text name="finwing:rudder:r" data="x=1"/>)");
-  const std::string no_medium = R"(<mujoco><custom>
-    <text name="finwing:foil:wing" data="site=s chord=0.1 cl=1 cd=1"/>
-    </custom><worldbody><body><joint type="slide"/><geom size="0.1"/>
+TEST(BadInput, UnknownPluginAndMissingMedium) {
+  ExpectError("site=wing_qc chord=0.1 cl=1 cd=1",
+              {"finwing.rudder", "not found"}, "density=1000",
+              test::Plugin("rudder", "r", "x=1"));
+  const std::string no_medium =
+      "<mujoco><extension>" +
+      test::Plugin("foil", "wing", "site=s chord=0.1 cl=1 cd=1") +
+      R"(</extension><worldbody><body><joint type="slide"/><geom size="0.1"/>
     <site name="s"/></body></worldbody></mujoco>)";
   const std::string msg = LoadError(no_medium);
-  EXPECT_NE(msg.find("finwing:medium"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("finwing.medium"), std::string::npos) << msg;
 }
 
 TEST(BadInput, MujocoFluidModelAlsoOn) {

@@ -42,7 +42,7 @@ std::string PlateInAStream() {
   return test::OneFoilModel(
       "xyz", "site=wing_qc chord=0.5 span=1 cl=6 cd=2 cd_linear=1",
       "density=1000 velocity=-2,0.3,0",
-      R"(<text name="finwing:added_mass:am" data="foils=wing"/>)", "",
+      test::Plugin("added_mass", "am", "foils=wing"), "",
       /*mass=*/1.0, /*izz=*/0.01);
 }
 
@@ -128,11 +128,13 @@ TEST(NumericalSafety, MujocoErrorInsideTheStepBecomesSimulationError) {
   auto sim = Simulation::FromXml(
       test::OneFoilModel("xyz", "site=wing_qc chord=0.1 cl=1 cd=1"),
       "stack.xml");
-  const int nstack = sim->data()->nstack;
-  sim->data()->pstack = nstack - 1;
+  // The stack grows down from the end of MuJoCo's arena towards the arena's
+  // used part: mark all the free bytes as taken by the stack.
+  mjData* d = sim->data();
+  d->pstack = d->narena - d->parena;
   double t = -1;
   ExpectMentions(StepUntilError(*sim, 1, &t),
-                 {"stack.xml", "t = 0", "MuJoCo error", "Stack overflow"});
+                 {"stack.xml", "t = 0", "MuJoCo error", "stack overflow"});
   sim->Reset();
   EXPECT_EQ(StepUntilError(*sim, 10, &t), "");
 }

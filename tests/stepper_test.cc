@@ -16,8 +16,7 @@ std::vector<double> FinalState(Integrator integrator, double dt, double t_end) {
       test::OneFoilModel(
           "xyz", "site=wing_qc chord=0.2 cl=1.2 cd=0 cd_linear=0.3",
           "density=1000 velocity=-1,0.2,0",
-          R"(<text name="finwing:added_mass:am" data="foils=wing"/>)", "", 2.0,
-          0.05),
+          test::Plugin("added_mass", "am", "foils=wing"), "", 2.0, 0.05),
       "order.xml");
   sim->set_integrator(integrator);
   sim->set_timestep(dt);
@@ -61,11 +60,10 @@ TEST(Steppers, SemiImplicitEulerIsFirstOrder) {
 TEST(Steppers, DivergenceStopsWithTimeJointAndCause) {
   // A light foil with an absurd time step under Euler blows up.
   auto sim = Simulation::FromXml(
-      test::OneFoilModel(
-          "xyz", "site=wing_qc chord=0.5 cl=6 cd=2 cd_linear=50",
-          "density=1000 velocity=-5,0,0",
-          R"(<text name="finwing:added_mass:am" data="foils=wing"/>)", "", 0.01,
-          1e-4),
+      test::OneFoilModel("xyz", "site=wing_qc chord=0.5 cl=6 cd=2 cd_linear=50",
+                         "density=1000 velocity=-5,0,0",
+                         test::Plugin("added_mass", "am", "foils=wing"), "",
+                         0.01, 1e-4),
       "diverge.xml");
   sim->set_integrator(Integrator::kEuler);
   sim->set_timestep(0.5);

@@ -1,18 +1,47 @@
 // Small MJCF models built in the tests.
 #pragma once
 
+#include <sstream>
 #include <string>
 
 namespace finwing::test {
 
+// "k=v k2=v2" as <config key="k" value="v"/><config key="k2" value="v2"/>;
+// a token without '=' becomes <config key="TOKEN"/>, without the value
+// MuJoCo requires (a malformed configuration on purpose).
+inline std::string Config(const std::string& data) {
+  std::istringstream in(data);
+  std::string token, out;
+  while (in >> token) {
+    const auto eq = token.find('=');
+    if (eq == std::string::npos) {
+      out += "<config key=\"" + token + "\"/>";
+    } else {
+      out += "<config key=\"" + token.substr(0, eq) + "\" value=\"" +
+             token.substr(eq + 1) + "\"/>";
+    }
+  }
+  return out;
+}
+
+// One instance `name` of finwing's plugin `cls` ("foil", "added_mass", ...)
+// configured by `data` ("k=v ..."), as a <plugin> element of <extension>.
+inline std::string Plugin(const std::string& cls, const std::string& name,
+                          const std::string& data) {
+  return "<plugin plugin=\"finwing." + cls + "\"><instance name=\"" + name +
+         "\">" + Config(data) + "</instance></plugin>";
+}
+
 // One foil body with the given joints ("x", "y", "z" hinge at the site, or
 // any combination), quarter-chord site at the body origin, chord axis +x.
-// `foil` is the data of <text name="finwing:foil:wing">, `medium` that of
-// finwing:medium; `extra_custom` is appended inside <custom>.
+// `foil` is the configuration of the foil instance "wing" and `medium` that
+// of the finwing.medium instance "medium" ("k=v ..."; an empty `medium`
+// leaves the medium out); `extra_plugins` (e.g. Plugin("added_mass", "am",
+// "foils=wing")) is appended inside <extension>.
 inline std::string OneFoilModel(const std::string& joints,
                                 const std::string& foil,
                                 const std::string& medium = "density=1000",
-                                const std::string& extra_custom = "",
+                                const std::string& extra_plugins = "",
                                 const std::string& option = "",
                                 double mass = 1.0, double izz = 0.01) {
   std::string j;
@@ -31,14 +60,14 @@ inline std::string OneFoilModel(const std::string& joints,
   return R"(<mujoco model="one_foil">
   <option timestep="0.001" integrator="RK4" gravity="0 0 0" )" +
          option + R"(/>
-  <custom>
-    <text name="finwing:medium" data=")" +
-         medium + R"("/>
-    <text name="finwing:foil:wing" data=")" +
-         foil + R"("/>
-    )" + extra_custom +
+  <extension>
+    )" + (medium.empty() ? "" : Plugin("medium", "medium", medium)) +
          R"(
-  </custom>
+    )" + Plugin("foil", "wing", foil) +
+         R"(
+    )" + extra_plugins +
+         R"(
+  </extension>
   <worldbody>
     <body name="wing">
       )" +

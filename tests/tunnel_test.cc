@@ -120,21 +120,53 @@ TEST(Trim, FindsTheLevelFlightOfKnownCoefficients) {
             std::string::npos);
 }
 
-TEST(MjcfText, ReplacesOneDataAttributeAndKeepsTheRest) {
+TEST(MjcfText, ReplacesOneInstanceConfigurationAndKeepsTheRest) {
   const std::string xml =
-      "<mujoco><custom>\n"
-      "  <text name=\"finwing:medium\" data=\"density=1 velocity=0,0,0\"/>\n"
-      "  <text data=\"site=a name=x\" name=\"finwing:foil:a\"/>\n"
-      "</custom><asset><texture name=\"t\"/></asset></mujoco>\n";
-  EXPECT_EQ(CustomTextData(xml, "finwing:foil:a", "x"), "site=a name=x");
-  auto data = ParseData(CustomTextData(xml, "finwing:medium", "x"));
-  data["velocity"] = "3,0,0";
+      "<mujoco>\n"
+      "  <!-- <extension><plugin plugin=\"finwing.medium\"> -->\n"
+      "  <extension>\n"
+      "    <plugin plugin=\"finwing.medium\">\n"
+      "      <instance name=\"water\">\n"
+      "        <config key=\"density\" value=\"1\"/>\n"
+      "        <config key=\"velocity\" value=\"0,0,0\"/>\n"
+      "      </instance>\n"
+      "    </plugin>\n"
+      "    <plugin plugin=\"finwing.foil\">\n"
+      "      <instance name=\"a\">\n"
+      "        <config value=\"a&amp;b\" key=\"site\"/>\n"
+      "      </instance>\n"
+      "      <instance name=\"b\"/>\n"
+      "    </plugin>\n"
+      "  </extension>\n"
+      "  <asset><texture name=\"t\"/></asset>\n"
+      "</mujoco>\n";
+  EXPECT_EQ(InstanceConfig(xml, "finwing.foil", "a", "x").at("site"), "a&b");
+  EXPECT_TRUE(InstanceConfig(xml, "finwing.foil", "b", "x").empty());
+  // An empty instance name: the plugin's only instance.
+  auto medium = InstanceConfig(xml, "finwing.medium", "", "x");
+  EXPECT_EQ(medium.size(), 2u);
+  EXPECT_EQ(medium.at("density"), "1");
+  medium["velocity"] = "3,0,0";
   const std::string out =
-      WithCustomTextData(xml, "finwing:medium", FormatData(data), "x");
-  EXPECT_NE(out.find("data=\"density=1 velocity=3,0,0\""), std::string::npos);
-  EXPECT_EQ(out.substr(out.find("<text data")),
-            xml.substr(xml.find("<text data")));
-  EXPECT_THROW(CustomTextData(xml, "finwing:nothing", "x"), ConfigError);
+      WithInstanceConfig(xml, "finwing.medium", "", medium, "x");
+  EXPECT_NE(out.find("      <instance name=\"water\">\n"
+                     "        <config key=\"density\" value=\"1\"/>\n"
+                     "        <config key=\"velocity\" value=\"3,0,0\"/>\n"
+                     "      </instance>\n"),
+            std::string::npos)
+      << out;
+  EXPECT_EQ(out.substr(out.find("    <plugin plugin=\"finwing.foil\">")),
+            xml.substr(xml.find("    <plugin plugin=\"finwing.foil\">")));
+  EXPECT_EQ(out.substr(0, out.find("  <extension>")),
+            xml.substr(0, xml.find("  <extension>")));
+  // A self-closing instance gets its configuration.
+  const std::string b =
+      WithInstanceConfig(xml, "finwing.foil", "b", {{"site", "s"}}, "x");
+  EXPECT_EQ(InstanceConfig(b, "finwing.foil", "b", "x").at("site"), "s");
+  EXPECT_THROW(InstanceConfig(xml, "finwing.foil", "", "x"), ConfigError);
+  EXPECT_THROW(InstanceConfig(xml, "finwing.foil", "nothing", "x"),
+               ConfigError);
+  EXPECT_THROW(InstanceConfig(xml, "finwing.downwash", "", "x"), ConfigError);
 }
 
 TEST(TunnelSweep, ResumesAndRewritesTheSameTable) {

@@ -1,7 +1,10 @@
 // Writes the MJCF model of a multi-link fish from its morphology: planar
 // joints on the root (slide x, slide y, hinge z at the nose), hinges between
-// links, the foil / downwash / added-mass / gait-servo plugins configured in
-// <custom>, motor actuators and sensors. The file loads in stock MuJoCo.
+// links, the instances of finwing's engine plugins (medium, foils, dampers,
+// downwash, added mass, gait servo) in <extension>, the gait servo's plugin
+// actuators on the peduncle and fin joints, and sensors. The morphology is
+// kept as metadata in <custom><text name="finwing:morphology">. Any MuJoCo
+// program loads the file once it has loaded finwing's plugin library.
 #pragma once
 
 #include <string>
@@ -20,7 +23,8 @@ struct FishModelOptions {
   // file; empty: primitive geoms.
   std::string body_mesh;
   std::string fin_mesh;
-  // A comment placed at the top of the file (e.g. the command that made it).
+  // A comment placed at the top of the file (e.g. the command that made it);
+  // written with mjcf::CommentText, so "--" is allowed.
   std::string comment;
 };
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "models/generator/mjcf_common.h"
 #include "plugins/balance/balance_plugin.h"
 #include "plugins/gait/gait.h"
 #include "plugins/gait/gait_servo_plugin.h"
@@ -42,7 +43,7 @@ TunnelModel::TunnelModel(const std::string& path) : path_(path) {
   if (balances.size() != 1) {
     throw ConfigError(path +
                       ": the tunnel needs exactly one balance plugin "
-                      "(<text name=\"finwing:balance:...\">) at the "
+                      "(an instance of finwing.balance) at the "
                       "mount; found " +
                       std::to_string(balances.size()) +
                       " (make the model with `finwing model ornithopter`)");
@@ -58,7 +59,7 @@ TunnelModel::TunnelModel(const std::string& path) : path_(path) {
   const Medium& medium = sim->plugins().medium(path);
   if (std::isnan(medium.viscosity)) {
     throw ConfigError(path +
-                      ": <text name=\"finwing:medium\"> has no "
+                      ": the finwing.medium instance has no "
                       "viscosity; U = Re nu / c needs it");
   }
   area_ = balance.area();
@@ -74,7 +75,7 @@ TunnelModel::TunnelModel(const std::string& path) : path_(path) {
   // The held wings rest at the time-mean of their path (the Fourier mean,
   // exact by the rectangle rule over one period).
   const GaitServoPlugin& servo = *servos[0];
-  servo_text_ = "finwing:gait_servo:" + servo.instance_name();
+  servo_instance_ = servo.instance_name();
   constexpr int kSamples = 4096;
   const double period = servo.gait().period();
   std::vector<double> mean(servo.joint_ids().size(), 0.0);
@@ -84,13 +85,13 @@ TunnelModel::TunnelModel(const std::string& path) : path_(path) {
   }
   for (double& v : mean) v /= kSamples;
   rest_ = mean.front();
-  auto data = ParseData(CustomTextData(xml_, servo_text_, path));
+  auto data = InstanceConfig(xml_, mjcf::kGaitServo, servo_instance_, path);
   for (const auto& key : gait::GaitKeys()) data.erase(key);
   data[gait::kShape] = "sine";
   data[gait::kOmegaHz] = "1";
   data[gait::kAmp] = "0";
   data[gait::kMean] = List(mean);
-  servo_text_data_ = FormatData(data);
+  servo_config_ = data;
 }
 
 TunnelModel::~TunnelModel() {
@@ -101,14 +102,15 @@ TunnelModel::~TunnelModel() {
 void TunnelModel::Prepare(const std::vector<double>& re_values) {
   for (double re : re_values) {
     if (flapping_.count(re)) continue;
-    auto medium = ParseData(CustomTextData(xml_, "finwing:medium", path_));
+    auto medium = InstanceConfig(xml_, mjcf::kMedium, "", path_);
     medium["velocity"] = sweep::FormatDouble(Speed(re)) + ",0,0";
     const std::string xml =
-        WithCustomTextData(xml_, "finwing:medium", FormatData(medium), path_);
+        WithInstanceConfig(xml_, mjcf::kMedium, "", medium, path_);
     const std::string label = path_ + " (Re = " + sweep::FormatDouble(re) + ")";
     flapping_[re] = Compile(xml, label);
     held_[re] =
-        Compile(WithCustomTextData(xml, servo_text_, servo_text_data_, path_),
+        Compile(WithInstanceConfig(xml, mjcf::kGaitServo, servo_instance_,
+                                   servo_config_, path_),
                 label + ", held");
   }
 }

@@ -49,8 +49,8 @@ class TunnelModel {
   std::string path_, xml_, sha256_;
   double area_ = 0, chord_ = 0, density_ = 0, viscosity_ = 0;
   double alpha_min_ = 0, alpha_max_ = 0, mass_ = 0, rest_ = 0;
-  std::string servo_text_;       // name of the servo's <text>
-  std::string servo_text_data_;  // its data for the held wings
+  std::string servo_instance_;                       // the gait servo's name
+  std::map<std::string, std::string> servo_config_;  // its keys, held wings
   std::map<double, mjModel*> flapping_, held_;
 };
 

@@ -19,7 +19,7 @@ using finwing::fuzz::AsText;
 using finwing::fuzz::Require;
 using finwing::fuzz::StartsWith;
 
-constexpr const char* kWhere = "fuzz.xml: <text name=\"finwing:foil:f\">";
+constexpr const char* kWhere = "fuzz.xml: finwing.foil instance 'f'";
 
 // Runs one accessor; a ConfigError must name the file and, when the key is
 // given, the key.

@@ -1,10 +1,11 @@
-// Fuzzes gait specifications (gait::ParseGait: the gait_servo text of a
-// model and `--gait key=value` on the command line) over layouts of one to
-// eight coordinates, hinges or slides, fish pairs or not. The first input
-// byte picks the layout, the second which coordinates are hinges, the rest
-// is the key=value text. A gait that parses must give finite paths, and its
-// canonical text (Gait::ToString) must parse back to the same canonical
-// text; a bad one must be a ConfigError naming where the text came from.
+// Fuzzes gait specifications (gait::ParseGait: the finwing.gait_servo
+// configuration of a model and `--gait key=value` on the command line) over
+// layouts of one to eight coordinates, hinges or slides, fish pairs or not.
+// The first input byte picks the layout, the second which coordinates are
+// hinges, the rest is the key=value text. A gait that parses must give finite
+// paths, and its canonical text (Gait::ToString) must parse back to the same
+// canonical text; a bad one must be a ConfigError naming where the text came
+// from.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -19,7 +20,7 @@ using finwing::fuzz::AsText;
 using finwing::fuzz::Require;
 using finwing::fuzz::StartsWith;
 
-constexpr const char* kWhere = "fuzz.xml: <text name=\"finwing:gait_servo:s\">";
+constexpr const char* kWhere = "fuzz.xml: finwing.gait_servo instance 's'";
 
 // Parses `text`; nullopt-like false when it is a ConfigError (checked).
 bool Parse(const std::string& text, const finwing::gait::GaitLayout& layout,

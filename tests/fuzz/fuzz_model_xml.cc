@@ -1,9 +1,9 @@
 // Fuzzes a whole model file through Simulation::FromXml: MuJoCo's XML parser
-// and compiler, then finwing's reading of every <text name="finwing:...">,
-// the plugins' Init/Link, a few hooked steps and Describe. Any input must
-// load, or fail with a ConfigError naming the file; a loaded model steps or
-// stops with a SimulationError naming the file. Anything else (another
-// exception, a crash, a leak, a hang) is a finding.
+// and compiler, then finwing's reading of every finwing.* plugin instance and
+// plugin actuator, the plugins' Init/Link, a few hooked steps and Describe.
+// Any input must load, or fail with a ConfigError naming the file; a loaded
+// model steps or stops with a SimulationError naming the file. Anything else
+// (another exception, a crash, a leak, a hang) is a finding.
 #include <cstddef>
 #include <cstdint>
 #include <memory>

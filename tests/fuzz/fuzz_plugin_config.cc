@@ -66,9 +66,7 @@ mjModel* Template() {
     mjVFS vfs;
     mj_defaultVFS(&vfs);
     const std::string xml = TemplateXml();
-    mj_makeEmptyFileVFS(&vfs, "t.xml", static_cast<int>(xml.size()));
-    std::memcpy(vfs.filedata[mj_findFileVFS(&vfs, "t.xml")], xml.data(),
-                xml.size());
+    mj_addBufferVFS(&vfs, "t.xml", xml.data(), static_cast<int>(xml.size()));
     mjModel* model = mj_loadXML("t.xml", &vfs, error, sizeof(error));
     mj_deleteVFS(&vfs);
     Require(model != nullptr && model->ntext == 5);

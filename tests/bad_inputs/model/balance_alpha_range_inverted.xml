@@ -7,33 +7,158 @@
   <compiler angle="radian" autolimits="true"/>
   <!-- Gravity off: the balance is tared with the model in place (Sec. 5.1.2). -->
   <option timestep="5e-04" integrator="RK4" gravity="0 0 0" density="0" viscosity="0"/>
+  <!-- This model uses finwing's engine plugins (finwing.*), which live in
+       finwing's plugin library libfinwing.so. The finwing program loads it
+       itself; any other MuJoCo program must load it first: in C with
+       mj_loadPluginLibrary, in Python with mujoco.mj_loadPluginLibrary. The
+       finwing option plugin-library prints its absolute path. -->
+  <extension>
+    <plugin plugin="finwing.medium">
+      <instance name="medium">
+        <config key="density" value="1.225"/>
+        <config key="velocity" value="3,0,0"/>
+        <config key="viscosity" value="1.5e-05"/>
+      </instance>
+    </plugin>
+    <plugin plugin="finwing.foil">
+      <instance name="wl1">
+        <config key="site" value="wl1_qc"/>
+        <config key="chord" value="0.07332387199652751"/>
+        <config key="span" value="0.020875"/>
+        <config key="law" value="dickinson"/>
+      </instance>
+      <instance name="wl2">
+        <config key="site" value="wl2_qc"/>
+        <config key="chord" value="0.07249431216250019"/>
+        <config key="span" value="0.020875"/>
+        <config key="law" value="dickinson"/>
+      </instance>
+      <instance name="wl3">
+        <config key="site" value="wl3_qc"/>
+        <config key="chord" value="0.07152649235613494"/>
+        <config key="span" value="0.020874999999999998"/>
+        <config key="law" value="dickinson"/>
+      </instance>
+      <instance name="wl4">
+        <config key="site" value="wl4_qc"/>
+        <config key="chord" value="0.06876129290937714"/>
+        <config key="span" value="0.020875000000000005"/>
+        <config key="law" value="dickinson"/>
+      </instance>
+      <instance name="wl5">
+        <config key="site" value="wl5_qc"/>
+        <config key="chord" value="0.06544305357326784"/>
+        <config key="span" value="0.020875000000000005"/>
+        <config key="law" value="dickinson"/>
+      </instance>
+      <instance name="wl6">
+        <config key="site" value="wl6_qc"/>
+        <config key="chord" value="0.06071149007548227"/>
+        <config key="span" value="0.02087499999999999"/>
+        <config key="law" value="dickinson"/>
+      </instance>
+      <instance name="wl7">
+        <config key="site" value="wl7_qc"/>
+        <config key="chord" value="0.05138662305224899"/>
+        <config key="span" value="0.020875000000000005"/>
+        <config key="law" value="dickinson"/>
+      </instance>
+      <instance name="wl8">
+        <config key="site" value="wl8_qc"/>
+        <config key="chord" value="0.0417084249885967"/>
+        <config key="span" value="0.020875000000000005"/>
+        <config key="law" value="dickinson"/>
+      </instance>
+      <instance name="wr1">
+        <config key="site" value="wr1_qc"/>
+        <config key="chord" value="0.07332387199652751"/>
+        <config key="span" value="0.020875"/>
+        <config key="law" value="dickinson"/>
+      </instance>
+      <instance name="wr2">
+        <config key="site" value="wr2_qc"/>
+        <config key="chord" value="0.07249431216250019"/>
+        <config key="span" value="0.020875"/>
+        <config key="law" value="dickinson"/>
+      </instance>
+      <instance name="wr3">
+        <config key="site" value="wr3_qc"/>
+        <config key="chord" value="0.07152649235613494"/>
+        <config key="span" value="0.020874999999999998"/>
+        <config key="law" value="dickinson"/>
+      </instance>
+      <instance name="wr4">
+        <config key="site" value="wr4_qc"/>
+        <config key="chord" value="0.06876129290937714"/>
+        <config key="span" value="0.020875000000000005"/>
+        <config key="law" value="dickinson"/>
+      </instance>
+      <instance name="wr5">
+        <config key="site" value="wr5_qc"/>
+        <config key="chord" value="0.06544305357326784"/>
+        <config key="span" value="0.020875000000000005"/>
+        <config key="law" value="dickinson"/>
+      </instance>
+      <instance name="wr6">
+        <config key="site" value="wr6_qc"/>
+        <config key="chord" value="0.06071149007548227"/>
+        <config key="span" value="0.02087499999999999"/>
+        <config key="law" value="dickinson"/>
+      </instance>
+      <instance name="wr7">
+        <config key="site" value="wr7_qc"/>
+        <config key="chord" value="0.05138662305224899"/>
+        <config key="span" value="0.020875000000000005"/>
+        <config key="law" value="dickinson"/>
+      </instance>
+      <instance name="wr8">
+        <config key="site" value="wr8_qc"/>
+        <config key="chord" value="0.0417084249885967"/>
+        <config key="span" value="0.020875000000000005"/>
+        <config key="law" value="dickinson"/>
+      </instance>
+      <instance name="tail1">
+        <config key="site" value="tail1_qc"/>
+        <config key="chord" value="0.05"/>
+        <config key="span" value="0.07"/>
+        <config key="law" value="dickinson"/>
+      </instance>
+      <instance name="tail2">
+        <config key="site" value="tail2_qc"/>
+        <config key="chord" value="0.05"/>
+        <config key="span" value="0.07"/>
+        <config key="law" value="dickinson"/>
+      </instance>
+    </plugin>
+    <plugin plugin="finwing.downwash">
+      <instance name="wake">
+        <config key="foils" value="wl1,wl2,wl3,wl4,wl5,wl6,wl7,wl8,wr1,wr2,wr3,wr4,wr5,wr6,wr7,wr8,tail1,tail2"/>
+        <config key="receivers" value="tail1,tail2"/>
+      </instance>
+    </plugin>
+    <plugin plugin="finwing.balance">
+      <instance name="balance">
+        <config key="site" value="balance"/>
+        <config key="model_body" value="fuselage"/>
+        <config key="area" value="0.02109859467651516"/>
+        <config key="chord" value="0.065"/>
+        <config key="alpha_range_deg" value="60,-20"/>
+      </instance>
+    </plugin>
+    <plugin plugin="finwing.gait_servo">
+      <instance name="flap">
+        <config key="mapping" value="joint"/>
+        <config key="shape" value="sine"/>
+        <config key="omega_hz" value="12"/>
+        <config key="amp_deg" value="27.5"/>
+        <config key="mean_deg" value="7.5"/>
+        <config key="phase_deg" value="0"/>
+      </instance>
+    </plugin>
+  </extension>
   <visual>
     <global offwidth="1920" offheight="1080"/>
   </visual>
-  <custom>
-    <text name="finwing:medium" data="density=1.225 velocity=3,0,0 viscosity=1.5e-05"/>
-    <text name="finwing:foil:wl1" data="site=wl1_qc chord=0.07332387199652751 span=0.020875 law=dickinson"/>
-    <text name="finwing:foil:wl2" data="site=wl2_qc chord=0.07249431216250019 span=0.020875 law=dickinson"/>
-    <text name="finwing:foil:wl3" data="site=wl3_qc chord=0.07152649235613494 span=0.020874999999999998 law=dickinson"/>
-    <text name="finwing:foil:wl4" data="site=wl4_qc chord=0.06876129290937714 span=0.020875000000000005 law=dickinson"/>
-    <text name="finwing:foil:wl5" data="site=wl5_qc chord=0.06544305357326784 span=0.020875000000000005 law=dickinson"/>
-    <text name="finwing:foil:wl6" data="site=wl6_qc chord=0.06071149007548227 span=0.02087499999999999 law=dickinson"/>
-    <text name="finwing:foil:wl7" data="site=wl7_qc chord=0.05138662305224899 span=0.020875000000000005 law=dickinson"/>
-    <text name="finwing:foil:wl8" data="site=wl8_qc chord=0.0417084249885967 span=0.020875000000000005 law=dickinson"/>
-    <text name="finwing:foil:wr1" data="site=wr1_qc chord=0.07332387199652751 span=0.020875 law=dickinson"/>
-    <text name="finwing:foil:wr2" data="site=wr2_qc chord=0.07249431216250019 span=0.020875 law=dickinson"/>
-    <text name="finwing:foil:wr3" data="site=wr3_qc chord=0.07152649235613494 span=0.020874999999999998 law=dickinson"/>
-    <text name="finwing:foil:wr4" data="site=wr4_qc chord=0.06876129290937714 span=0.020875000000000005 law=dickinson"/>
-    <text name="finwing:foil:wr5" data="site=wr5_qc chord=0.06544305357326784 span=0.020875000000000005 law=dickinson"/>
-    <text name="finwing:foil:wr6" data="site=wr6_qc chord=0.06071149007548227 span=0.02087499999999999 law=dickinson"/>
-    <text name="finwing:foil:wr7" data="site=wr7_qc chord=0.05138662305224899 span=0.020875000000000005 law=dickinson"/>
-    <text name="finwing:foil:wr8" data="site=wr8_qc chord=0.0417084249885967 span=0.020875000000000005 law=dickinson"/>
-    <text name="finwing:foil:tail1" data="site=tail1_qc chord=0.05 span=0.07 law=dickinson"/>
-    <text name="finwing:foil:tail2" data="site=tail2_qc chord=0.05 span=0.07 law=dickinson"/>
-    <text name="finwing:downwash:wake" data="foils=wl1,wl2,wl3,wl4,wl5,wl6,wl7,wl8,wr1,wr2,wr3,wr4,wr5,wr6,wr7,wr8,tail1,tail2 receivers=tail1,tail2"/>
-    <text name="finwing:gait_servo:flap" data="joints=flap_l,flap_r mapping=joint shape=sine omega_hz=12 amp_deg=27.5 mean_deg=7.5 phase_deg=0"/>
-    <text name="finwing:balance:balance" data="site=balance model_body=fuselage area=0.02109859467651516 chord=0.065 alpha_range_deg=60,-20"/>
-  </custom>
   <default>
     <geom contype="0" conaffinity="0" group="1"/>
     <site size="0.002" group="3"/>
@@ -163,8 +288,8 @@
     </body>
   </worldbody>
   <actuator>
-    <motor name="flap_l" joint="flap_l"/>
-    <motor name="flap_r" joint="flap_r"/>
+    <plugin name="flap_l" joint="flap_l" plugin="finwing.gait_servo" instance="flap"/>
+    <plugin name="flap_r" joint="flap_r" plugin="finwing.gait_servo" instance="flap"/>
   </actuator>
   <sensor>
     <force name="balance_force" site="balance"/>

@@ -1,13 +1,45 @@
 <!-- Bad input: the downwash plugin lists a foil twice. See downwash_foil_twice.xml.expect. -->
 <mujoco model="two_foils">
   <option timestep="0.001" integrator="RK4" gravity="0 0 0"/>
-  <custom>
-    <text name="finwing:medium" data="density=1000 velocity=-1,0,0"/>
-    <text name="finwing:foil:wing" data="site=wing_qc chord=0.1 span=0.2 cl=1 cd=2"/>
-    <text name="finwing:foil:tail" data="site=tail_qc chord=0.05 span=0.1 cl=6 cd=2"/>
-    <text name="finwing:downwash:wake" data="foils=wing,wing"/>
-    <text name="finwing:added_mass:water" data="foils=wing,tail"/>
-  </custom>
+  <!-- This model uses finwing's engine plugins (finwing.*), which live in
+       finwing's plugin library libfinwing.so. The finwing program loads it
+       itself; any other MuJoCo program must load it first: in C with
+       mj_loadPluginLibrary, in Python with mujoco.mj_loadPluginLibrary. The
+       finwing option plugin-library prints its absolute path. -->
+  <extension>
+    <plugin plugin="finwing.medium">
+      <instance name="medium">
+        <config key="density" value="1000"/>
+        <config key="velocity" value="-1,0,0"/>
+      </instance>
+    </plugin>
+    <plugin plugin="finwing.foil">
+      <instance name="wing">
+        <config key="site" value="wing_qc"/>
+        <config key="chord" value="0.1"/>
+        <config key="span" value="0.2"/>
+        <config key="cl" value="1"/>
+        <config key="cd" value="2"/>
+      </instance>
+      <instance name="tail">
+        <config key="site" value="tail_qc"/>
+        <config key="chord" value="0.05"/>
+        <config key="span" value="0.1"/>
+        <config key="cl" value="6"/>
+        <config key="cd" value="2"/>
+      </instance>
+    </plugin>
+    <plugin plugin="finwing.downwash">
+      <instance name="wake">
+        <config key="foils" value="wing,wing"/>
+      </instance>
+    </plugin>
+    <plugin plugin="finwing.added_mass">
+      <instance name="water">
+        <config key="foils" value="wing,tail"/>
+      </instance>
+    </plugin>
+  </extension>
   <worldbody>
     <site name="pole"/>
     <body name="wing">

@@ -2,18 +2,64 @@
 <mujoco model="tuna">
   <compiler angle="radian" autolimits="true"/>
   <option timestep="0.001" integrator="RK4" gravity="0 0 0" density="0" viscosity="0"/>
+  <!-- This model uses finwing's engine plugins (finwing.*), which live in
+       finwing's plugin library libfinwing.so. The finwing program loads it
+       itself; any other MuJoCo program must load it first: in C with
+       mj_loadPluginLibrary, in Python with mujoco.mj_loadPluginLibrary. The
+       finwing option plugin-library prints its absolute path. -->
+  <extension>
+    <plugin plugin="finwing.medium">
+      <instance name="medium">
+        <config key="density" value="1000"/>
+        <config key="velocity" value="0,0,0"/>
+        <config key="viscosity" value="1e-06"/>
+      </instance>
+    </plugin>
+    <plugin plugin="finwing.foil">
+      <instance name="body">
+        <config key="site" value="body_qc"/>
+        <config key="chord" value="0.8"/>
+        <config key="span" value="1"/>
+        <config key="cl" value="1"/>
+        <config key="cd" value="2"/>
+        <config key="cd_linear" value="2"/>
+      </instance>
+      <instance name="fin1">
+        <config key="site" value="fin1_qc"/>
+        <config key="chord" value="0.1"/>
+        <config key="span" value="1"/>
+        <config key="cl" value="6"/>
+        <config key="cd" value="2"/>
+        <config key="cd_linear" value="2"/>
+      </instance>
+    </plugin>
+    <plugin plugin="finwing.downwash">
+      <instance name="downwash">
+        <config key="foils" value="body,fin1"/>
+        <config key="c_gamma" value="1,1"/>
+        <config key="vortex_span" value="inf,inf"/>
+        <config key="form" value="kutta"/>
+      </instance>
+    </plugin>
+    <plugin plugin="finwing.added_mass">
+      <instance name="added_mass">
+        <config key="foils" value="body,fin1"/>
+        <config key="form" value="ellipse"/>
+      </instance>
+    </plugin>
+    <plugin plugin="finwing.gait_servo">
+      <instance name="gait">
+        <config key="mapping" value="body_relative"/>
+        <config key="amp_deg" value="30"/>
+      </instance>
+    </plugin>
+  </extension>
   <visual>
     <global offwidth="1920" offheight="1080"/>
     <quality offsamples="8"/>
   </visual>
   <custom>
-    <text name="finwing:medium" data="density=1000 velocity=0,0,0 viscosity=1e-06"/>
     <text name="finwing:morphology" data="links=1 l0=1 beta_b=0.8 beta=0.2 beta_f=0.5 mass_body=5 mass_peduncle=0.75 mass_fin=1 cl=1,6 cd=2,2 cd_linear=2,2 c_gamma=1,1 span=1,1 vortex_span=inf,inf bd_body=0 bd_peduncle=0 bd_fin=0 density=1000 velocity=0,0,0 viscosity=1e-06 added_mass=true downwash=true downwash_form=kutta added_mass_form=ellipse"/>
-    <text name="finwing:foil:body" data="site=body_qc chord=0.8 span=1 cl=1 cd=2 cd_linear=2"/>
-    <text name="finwing:foil:fin1" data="site=fin1_qc chord=0.1 span=1 cl=6 cd=2 cd_linear=2"/>
-    <text name="finwing:downwash:downwash" data="foils=body,fin1 c_gamma=1,1 vortex_span=inf,inf form=kutta"/>
-    <text name="finwing:added_mass:added_mass" data="foils=body,fin1 form=ellipse"/>
-    <text name="finwing:gait_servo:gait" data="joints=ped1,fin1 mapping=body_relative amp_deg=30"/>
   </custom>
   <default>
     <joint type="hinge" axis="0 0 1"/>
@@ -45,8 +91,8 @@
     </body>
   </worldbody>
   <actuator>
-    <motor name="ped1" joint="ped1"/>
-    <motor name="fin1" joint="fin1"/>
+    <plugin name="ped1" joint="ped1" plugin="finwing.gait_servo" instance="gait"/>
+    <plugin name="fin1" joint="fin1" plugin="finwing.gait_servo" instance="gait"/>
   </actuator>
   <sensor>
     <actuatorfrc name="ped1_torque" actuator="ped1"/>

@@ -1,4 +1,4 @@
-<!-- Bad input: an attribute MJCF does not have (finwing keys go in <custom><text>, not in attributes). See mjcf_unknown_attribute.xml.expect. -->
+<!-- Bad input: an attribute MJCF does not have (finwing keys go in <config> elements of <extension>, not in attributes). See mjcf_unknown_attribute.xml.expect. -->
 <mujoco model="attribute">
   <worldbody>
     <body name="wing">

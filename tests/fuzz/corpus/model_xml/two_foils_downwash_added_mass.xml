@@ -1,12 +1,47 @@
 <mujoco model="two_foils">
   <option timestep="0.001" integrator="RK4" gravity="0 0 0"/>
-  <custom>
-    <text name="finwing:medium" data="density=1000 velocity=-1,0.2,0 viscosity=1e-6"/>
-    <text name="finwing:foil:front" data="site=front_qc chord=0.1 span=0.2 cl=1 cd=2 cd_linear=0.1 bd=0.001"/>
-    <text name="finwing:foil:back" data="site=back_qc chord=0.1 span=0.2 law=flat_plate cl=6 cd=2 cd0=0.05"/>
-    <text name="finwing:downwash:wake" data="foils=front,back c_gamma=1,1 form=eq331"/>
-    <text name="finwing:added_mass:am" data="foils=front,back form=flat_plate"/>
-  </custom>
+  <extension>
+    <plugin plugin="finwing.medium">
+      <instance name="medium">
+        <config key="density" value="1000"/>
+        <config key="velocity" value="-1,0.2,0"/>
+        <config key="viscosity" value="1e-6"/>
+      </instance>
+    </plugin>
+    <plugin plugin="finwing.foil">
+      <instance name="front">
+        <config key="site" value="front_qc"/>
+        <config key="chord" value="0.1"/>
+        <config key="span" value="0.2"/>
+        <config key="cl" value="1"/>
+        <config key="cd" value="2"/>
+        <config key="cd_linear" value="0.1"/>
+        <config key="bd" value="0.001"/>
+      </instance>
+      <instance name="back">
+        <config key="site" value="back_qc"/>
+        <config key="chord" value="0.1"/>
+        <config key="span" value="0.2"/>
+        <config key="law" value="flat_plate"/>
+        <config key="cl" value="6"/>
+        <config key="cd" value="2"/>
+        <config key="cd0" value="0.05"/>
+      </instance>
+    </plugin>
+    <plugin plugin="finwing.downwash">
+      <instance name="wake">
+        <config key="foils" value="front,back"/>
+        <config key="c_gamma" value="1,1"/>
+        <config key="form" value="eq331"/>
+      </instance>
+    </plugin>
+    <plugin plugin="finwing.added_mass">
+      <instance name="am">
+        <config key="foils" value="front,back"/>
+        <config key="form" value="flat_plate"/>
+      </instance>
+    </plugin>
+  </extension>
   <worldbody>
     <body name="front">
       <joint name="x" type="slide" axis="1 0 0"/>
