@@ -1,7 +1,8 @@
 // A headless OpenGL context from OSMesa (software rendering, no GPU, no
 // display). MuJoCo's renderer finds OSMesaGetProcAddress in the process and
 // loads its GL functions from it, so this context must be current before
-// mjr_makeContext and while rendering.
+// mjr_makeContext and while rendering. (It looks for eglGetProcAddress
+// first: the program must not link libEGL as well.)
 #pragma once
 
 namespace finwing::render {

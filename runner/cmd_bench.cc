@@ -31,9 +31,9 @@ struct BenchCase {
 const std::vector<BenchCase>& Cases() {
   static const std::vector<BenchCase> cases = {
       {"three-foils", "bench_three_foils.xml",
-       "3 foils on a 3-link flag, RK4 (issue 2 target <= 1.5)"},
+       "3 foils on a 3-link flag, RK4 (target <= 1.3)"},
       {"tuna-hydro", "tuna.xml",
-       "tuna chain: foils, downwash, added mass, RK4 (issue 3 target <= 2.5)",
+       "tuna chain: foils, downwash, added mass, RK4 (target <= 2.5)",
        true},
       {"tuna-servo", "tuna.xml", "tuna chain with the gait servo as well, RK4"},
       {"tuna-run", "tuna.xml",

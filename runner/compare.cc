@@ -167,9 +167,10 @@ void RunReference(const FishSource& fish, const CompareSettings& o,
   out->reference = ref;
 }
 
-// The plugin model must make the choices the morphology states (design notes
-// 4.1, 4.2, 4.4): an MJCF whose plugin texts were edited apart from its
-// finwing:morphology text would compare two different models.
+// The plugin model must make the choices the morphology states (downwash
+// strength, added-mass form, docs/physics.md): an MJCF whose plugin
+// configuration was edited apart from its finwing:morphology text would
+// compare two different models.
 void CheckSameChoices(Simulation& sim, const fish::Morphology& m,
                       const std::string& label) {
   const auto am = sim.plugins().All<AddedMassPlugin>();

@@ -18,7 +18,7 @@
 
 namespace finwing::cli {
 
-// Acceptance tolerances of the comparison (issue 5).
+// Acceptance tolerances of the comparison (docs/analytic.md).
 inline constexpr double kMeanSpeedTolerance = 5e-3;  // relative
 inline constexpr double kPositionTolerance = 1e-2;   // body lengths l0
 inline constexpr double kHeadingTolerance = 1e-2;    // rad

@@ -53,7 +53,7 @@ add_test(NAME python.pytest
 set_tests_properties(python.pytest PROPERTIES
   ENVIRONMENT "FINWING=$<TARGET_FILE:finwing_cli>" COST 200)
 
-# The analytic model and its comparison with the plugin model (issue 5).
+# The analytic model and its comparison with the plugin model.
 foreach(t analytic_mass_matrix_test analytic_model_test
     analytic_acceleration_test analytic_compare_test)
   finwing_test(${t})
@@ -72,7 +72,7 @@ add_test(NAME InstallAndFindPackage
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR}
           ${PROJECT_SOURCE_DIR} ${CMAKE_CXX_COMPILER}
           "$<$<BOOL:${FINWING_SANITIZE}>:-fsanitize=address,undefined>")
-# Gait sweeps and optimization (issue 6).
+# Gait sweeps and optimization.
 foreach(name sweep_axis_test sweep_engine_test sweep_optimize_test)
   finwing_test(${name})
   target_link_libraries(${name} PRIVATE finwing_sweep)
@@ -138,7 +138,7 @@ finwing_test(averaging_vibration_test)
 target_link_libraries(averaging_vibration_test PRIVATE finwing_averaging)
 finwing_test(averaging_cart_fin_test)
 target_link_libraries(averaging_cart_fin_test PRIVATE finwing_averaging)
-# The ornithopter in the wind tunnel (issue 8).
+# The ornithopter in the wind tunnel.
 finwing_test(crank_rocker_test)
 foreach(name ornithopter_test tunnel_test)
   finwing_test(${name})

@@ -1,5 +1,5 @@
-// Added mass inside MuJoCo (Sec. 3.2.2.1): the acceleration part in the mass
-// matrix, the velocity part (Kirchhoff) in qfrc_passive.
+// Added mass inside MuJoCo (Sec. 3.2.2.1): the acceleration part through
+// the acceleration solver, the velocity part (Kirchhoff) in qfrc_passive.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,6 +8,7 @@
 #include <random>
 
 #include "plugins/added_mass/added_mass_plugin.h"
+#include "plugins/host/accelerations.h"
 #include "plugins/host/simulation.h"
 #include "plugins/laws/added_mass.h"
 #include "tests/test_models.h"
@@ -21,6 +22,13 @@ const char* kAddedMass =
     R"(<config key="foils" value="wing"/></instance></plugin>)";
 
 // A foil with no lift or drag: every passive force is the added mass's.
+// The velocity-dependent part of the fluid's reaction (the force at qdd = 0):
+// qfrc_passive before the acceleration solver added the acceleration part
+// -A qacc (plugins/host/accelerations.h).
+Eigen::VectorXd VelocityPart(const Simulation& sim) {
+  return sim.plugins().solver().passive_without_acceleration();
+}
+
 std::unique_ptr<Simulation> PlainFoil(
     const std::string& joints, double chord, double mass, double izz,
     const std::string& medium = "density=1000") {
@@ -179,9 +187,10 @@ TEST(AddedMassModel, MunkMomentTurnsThePlateBroadside) {
   sim->Forward();
   // Closed form about the midpoint: N = -(m2 - m1) u v with m1 = 0; the
   // force is zero at omega = 0, so the generalized torque is N.
-  EXPECT_NEAR(d->qfrc_passive[0], 0.0, 1e-12);
-  EXPECT_NEAR(d->qfrc_passive[1], 0.0, 1e-12);
-  EXPECT_NEAR(d->qfrc_passive[2], -m2 * u * v, 1e-9);
+  const Eigen::VectorXd f = VelocityPart(*sim);
+  EXPECT_NEAR(f[0], 0.0, 1e-12);
+  EXPECT_NEAR(f[1], 0.0, 1e-12);
+  EXPECT_NEAR(f[2], -m2 * u * v, 1e-9);
   // The angle between the velocity and the chord grows towards 90 deg.
   auto angle = [&] {
     const double th = d->qpos[2];
@@ -203,13 +212,13 @@ TEST(AddedMassModel, FoilAtRestInUniformStreamFeelsNoForce) {
                   -U * std::cos(a), -U * std::sin(a));
     auto sim = PlainFoil("xyz", chord, 2.0, 0.05, medium);
     sim->Forward();
-    const mjData* d = sim->data();
-    EXPECT_NEAR(d->qfrc_passive[0], 0.0, 1e-9) << alpha_deg;
-    EXPECT_NEAR(d->qfrc_passive[1], 0.0, 1e-9) << alpha_deg;
+    const Eigen::VectorXd f = VelocityPart(*sim);
+    EXPECT_NEAR(f[0], 0.0, 1e-9) << alpha_deg;
+    EXPECT_NEAR(f[1], 0.0, 1e-9) << alpha_deg;
     // Only the Munk moment of the relative velocity u = -U remains; it
     // vanishes when the plate is aligned with the stream or broadside.
     const double ur = U * std::cos(a), vr = U * std::sin(a);
-    EXPECT_NEAR(d->qfrc_passive[2], -m2 * ur * vr, 1e-6) << alpha_deg;
+    EXPECT_NEAR(f[2], -m2 * ur * vr, 1e-6) << alpha_deg;
   }
 }
 
@@ -266,8 +275,9 @@ TEST(AddedMassModel, KirchhoffFormEqualsLagrangianOfEq310) {
                 LagrangianTA(qm, qd, m2, m3, a, U)) /
                (2 * h);
     }
+    const Eigen::VectorXd f = VelocityPart(*sim);
     for (int i = 0; i < 3; ++i) {
-      EXPECT_NEAR(d->qfrc_passive[i], -el[i], 1e-5 * (1 + el.norm()))
+      EXPECT_NEAR(f[i], -el[i], 1e-5 * (1 + el.norm()))
           << "trial " << trial << " dof " << i;
     }
   }

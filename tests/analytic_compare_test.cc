@@ -1,7 +1,7 @@
 // The plugin model against the analytic model over 10 s: L = 1, 2, 3; added
 // mass and downwash off, each alone and both on; a slow, the default and a
 // fast gait; the tuna's text set and App. D.2's code set; plus a turning gait.
-// Tolerances of issue 5, never loosened: a failure is a bug in one model.
+// The tolerances of docs/analytic.md, never loosened: a failure is a bug in one model.
 #include <gtest/gtest.h>
 
 #include "runner/compare.h"
@@ -125,7 +125,7 @@ INSTANTIATE_TEST_SUITE_P(Turning, TurningTest,
 
 TEST(CompareTest, AlternativeFormsAgree) {
   // Both models switch together to (3.31)'s downwash and the flat-plate
-  // added mass (design notes 4.1, 4.2).
+  // added mass (docs/physics.md).
   fish::Morphology m = testing::WithLinks(fish::Morphology::TextSet(), 2);
   m.downwash_form = "eq331";
   m.added_mass_form = "flat_plate";

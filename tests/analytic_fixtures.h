@@ -1,5 +1,5 @@
-// Fish morphologies for the analytic-model tests: the two tuna sets of the
-// design notes (4.6) carried over to L peduncle/fin pairs, and a deliberately
+// Fish morphologies for the analytic-model tests: the two tuna sets
+// (docs/models.md) carried over to L peduncle/fin pairs, and a deliberately
 // irregular fish whose links all differ (so index slips cannot cancel).
 #pragma once
 

@@ -26,8 +26,8 @@ TEST(PrescribedMotion, SatisfiesTheEquationsAndThePrescription) {
     const Eigen::VectorXd f = Eigen::VectorXd::Random(n);
     const std::vector<int> dofs = {2, 5, 6};
     const Eigen::VectorXd a_cmd = Eigen::VectorXd::Random(3);
-    const PrescribedMotion p = SolvePrescribedMotion(DenseInverse(m), f, dofs,
-                                                     a_cmd);
+    const PrescribedMotion p =
+        SolvePrescribedMotion(DenseInverse(m), f, dofs, a_cmd);
     Eigen::VectorXd applied = f;
     for (int k = 0; k < 3; ++k) applied[dofs[k]] += p.tau[k];
     EXPECT_LT((m * p.qacc - applied).norm(), 1e-10 * applied.norm());

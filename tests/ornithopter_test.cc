@@ -1,4 +1,4 @@
-// The ornithopter model (issue 8): planform, balance, and the tunnel's
+// The ornithopter model: planform, balance, and the tunnel's
 // cycle-averaged coefficients against an independent blade-element
 // quadrature of the rigid wing (its own kinematics of the flapping wing, no
 // MuJoCo, no foil plugin; only the section coefficients c_l(a), c_d(a) of the

@@ -31,7 +31,8 @@ std::unique_ptr<Simulation> StartedTuna(Integrator integrator,
 
 double MaxStateDifference(const mjModel* m, const mjData* a, const mjData* b) {
   double e = 0;
-  for (int i = 0; i < m->nq; ++i) e = std::max(e, std::fabs(a->qpos[i] - b->qpos[i]));
+  for (int i = 0; i < m->nq; ++i)
+    e = std::max(e, std::fabs(a->qpos[i] - b->qpos[i]));
   for (int i = 0; i < m->nv; ++i) {
     e = std::max(e, std::fabs(a->qvel[i] - b->qvel[i]) / 100.0);
   }
@@ -64,8 +65,7 @@ TEST_P(PlainStep, AgreesWithTheHookedStepperAtALargeMassRatio) {
       "density=1000 velocity=-1,0.2,0",
       test::Plugin("added_mass", "am", "foils=wing"), "", 0.01, 0.02);
   const std::string centred = "<inertial pos=\"0 0 0\"";
-  xml.replace(xml.find(centred), centred.size(),
-              "<inertial pos=\"-0.05 0 0\"");
+  xml.replace(xml.find(centred), centred.size(), "<inertial pos=\"-0.05 0 0\"");
   auto plain = Simulation::FromXml(xml, "mass_ratio.xml");
   auto hooked = Simulation::FromXml(xml, "mass_ratio.xml");
   for (auto* sim : {plain.get(), hooked.get()}) {
@@ -137,9 +137,8 @@ TEST(PlainStepServo, TorquesAreActuatorForcesAndTheShapeFollowsItsPath) {
     for (size_t k = 0; k < paths.size(); ++k) {
       const int dof = servo.dofs()[k];
       worst_path = std::max(
-          worst_path,
-          std::fabs(d->qpos[m->jnt_qposadr[servo.joint_ids()[k]]] -
-                    paths[k].value));
+          worst_path, std::fabs(d->qpos[m->jnt_qposadr[servo.joint_ids()[k]]] -
+                                paths[k].value));
       const int a = servo.actuators()[k];
       largest = std::max(largest, std::fabs(d->actuator_force[a]));
       EXPECT_DOUBLE_EQ(d->qfrc_actuator[dof],

@@ -1,4 +1,4 @@
-// The wind tunnel (issue 8): trends of Sec. 5.2 on the bundled ornithopter,
+// The wind tunnel: trends of Sec. 5.2 on the bundled ornithopter,
 // the linear model (5.1) fits, trim, the MJCF text surgery, and resume.
 #include <gtest/gtest.h>
 

@@ -68,7 +68,7 @@ struct Morphology {
   // Validates the derived lengths and masses (throws ConfigError).
   void Check(const std::string& where) const;
 
-  // The text set of Sec. 3.3 / 4.2.1 (design notes 4.6), the default.
+  // The text set of Sec. 3.3 / 4.2.1 (docs/models.md), the default.
   static Morphology TextSet();
   // The code set of App. D.2.
   static Morphology AppendixSet();

@@ -6,7 +6,7 @@
 // prescribes the flapping angle (sinusoid or crank-rocker). Table 5.1 fixes
 // span, mean aerodynamic chord, mass and the flapping limits; the rest of the
 // model (planform, twist spring and damper, rocker lengths, tail, masses) is
-// ours (design notes 4.7) and documented in docs/ornithopter.md.
+// ours and documented in docs/ornithopter.md.
 //
 // Frames. World = the tunnel (Sec. 5.1.2, the Mini40's axes): x along the
 // flow (downstream), z up. Fuselage: x towards the nose, y towards the left

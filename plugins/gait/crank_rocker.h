@@ -3,7 +3,7 @@
 // main spar"). The motor turns the crank at a constant rate; the rocker is
 // the spar's lever at the flapping hinge, so the flapping angle follows the
 // rocker angle. Pure functions, SI units; the model of the drive is ours
-// (design notes 4.7, docs/ornithopter.md).
+// (docs/ornithopter.md).
 //
 // Geometry (one plane, normal to the flapping hinge): crank axle O2 at the
 // origin, rocker pivot O4 at (d, 0); crank pin A = a (cos q2, sin q2); rocker

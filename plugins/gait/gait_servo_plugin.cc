@@ -108,8 +108,7 @@ void GaitServoPlugin::SetStateOnPath(const mjModel* m, mjData* d) const {
   }
 }
 
-void GaitServoPlugin::CommandedAccelerations(const mjModel* m,
-                                             const mjData* d,
+void GaitServoPlugin::CommandedAccelerations(const mjModel* m, const mjData* d,
                                              Eigen::VectorXd* a_cmd) const {
   const auto paths = JointPaths(d->time);
   const double w = correction_rate_;
@@ -117,9 +116,9 @@ void GaitServoPlugin::CommandedAccelerations(const mjModel* m,
   for (size_t k = 0; k < joints_.size(); ++k) {
     const double q = d->qpos[m->jnt_qposadr[joints_[k]]];
     const double v = d->qvel[dofs_[k]];
-    (*a_cmd)[static_cast<Eigen::Index>(k)] =
-        paths[k].accel + w * w * (paths[k].value - q) +
-        2 * w * (paths[k].rate - v);
+    (*a_cmd)[static_cast<Eigen::Index>(k)] = paths[k].accel +
+                                             w * w * (paths[k].value - q) +
+                                             2 * w * (paths[k].rate - v);
   }
 }
 

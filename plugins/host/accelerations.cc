@@ -66,6 +66,7 @@ void AccelerationSolver::SmoothForce(const mjModel* m, mjData* d) {
 void AccelerationSolver::Solve(const mjModel* m, mjData* d) {
   if (!active()) return;
   const int nv = static_cast<int>(m->nv);
+  passive_ = Eigen::Map<const Eigen::VectorXd>(d->qfrc_passive, nv);
   SmoothForce(m, d);
   Eigen::Index offset = 0;
   for (PrescribedDofs* s : prescribed_) {

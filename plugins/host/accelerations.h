@@ -32,6 +32,11 @@ class AccelerationSolver {
   const Eigen::MatrixXd& AddedMassMatrix(const mjModel* m, const mjData* d);
   // The accelerations of the last Solve.
   const Eigen::VectorXd& qacc() const { return qacc_; }
+  // qfrc_passive of the last Solve before it added -A a*: every passive
+  // force at zero acceleration (the added mass's velocity part included).
+  const Eigen::VectorXd& passive_without_acceleration() const {
+    return passive_;
+  }
 
  private:
   void SmoothForce(const mjModel* m, mjData* d);
@@ -40,12 +45,12 @@ class AccelerationSolver {
   const PluginSet* plugins_;
   std::vector<AccelerationForce*> added_mass_;
   std::vector<PrescribedDofs*> prescribed_;
-  std::vector<int> dofs_;       // every prescribed dof, in order
+  std::vector<int> dofs_;         // every prescribed dof, in order
   bool other_actuators_ = false;  // actuators that no servo drives
   bool warned_ = false;
   std::vector<mjtNum> bias_, column_;
   Eigen::MatrixXd mass_, added_;
-  Eigen::VectorXd f_, a_cmd_, qacc_;
+  Eigen::VectorXd f_, a_cmd_, qacc_, passive_;
 };
 
 }  // namespace finwing

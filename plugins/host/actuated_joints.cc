@@ -4,8 +4,7 @@
 
 namespace finwing {
 
-std::vector<ActuatedJoint> ResolveActuatedJoints(const mjModel* m,
-                                                 int instance,
+std::vector<ActuatedJoint> ResolveActuatedJoints(const mjModel* m, int instance,
                                                  const Config& config,
                                                  const std::string& user) {
   std::vector<ActuatedJoint> out;
@@ -45,7 +44,8 @@ std::vector<ActuatedJoint> ResolveActuatedJoints(const mjModel* m,
     out.push_back(aj);
   }
   if (out.empty()) {
-    throw ConfigError(config.where() + ": no actuator uses this instance; add "
+    throw ConfigError(config.where() +
+                      ": no actuator uses this instance; add "
                       "<plugin joint=\"JOINT\" instance=\"" +
                       std::string(m->names + m->name_pluginadr[instance]) +
                       "\"/> to <actuator> for each joint the " + user +

@@ -27,8 +27,7 @@ struct ActuatedJoint {
 // `config`'s location: no actuator, an actuator that is not on a hinge or a
 // slide, a joint driven twice, a force-limited actuator (`user` needs
 // unlimited force).
-std::vector<ActuatedJoint> ResolveActuatedJoints(const mjModel* m,
-                                                 int instance,
+std::vector<ActuatedJoint> ResolveActuatedJoints(const mjModel* m, int instance,
                                                  const Config& config,
                                                  const std::string& user);
 

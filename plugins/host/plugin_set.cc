@@ -133,9 +133,8 @@ PluginSet* PluginSet::Of(const mjModel* m, const mjData* d) {
 
 std::shared_ptr<PluginSet> PluginSet::Build(const mjModel* m) {
   std::shared_ptr<PluginSet> set(new PluginSet());
-  set->source_ = !tls_source.empty()
-                     ? tls_source
-                     : "model '" + std::string(m->names) + "'";
+  set->source_ = !tls_source.empty() ? tls_source
+                                     : "model '" + std::string(m->names) + "'";
   // The medium first: the foils read it when they are configured.
   for (int i = 0; i < m->nplugin; ++i) {
     const PluginClass* cls = FindPluginClass(m->plugin[i]);
@@ -171,8 +170,9 @@ std::shared_ptr<PluginSet> PluginSet::Build(const mjModel* m) {
   for (auto& p : set->instances_) {
     if (p->Capabilities() & kPassive) set->passive_.push_back(p.get());
   }
-  std::stable_sort(set->passive_.begin(), set->passive_.end(),
-                   [](Plugin* a, Plugin* b) { return a->Stage() < b->Stage(); });
+  std::stable_sort(
+      set->passive_.begin(), set->passive_.end(),
+      [](Plugin* a, Plugin* b) { return a->Stage() < b->Stage(); });
   set->solver_ = std::make_unique<AccelerationSolver>(m, *set);
   return set;
 }

@@ -20,7 +20,7 @@ struct PluginClass {
   std::vector<std::string> keys;  // every configuration key it accepts
   unsigned capabilities = 0;      // Capability bits
   PluginFactory factory;
-  int slot = -1;                  // MuJoCo's registry slot
+  int slot = -1;  // MuJoCo's registry slot
 };
 
 // Registers a class with MuJoCo and with finwing. Throws std::logic_error

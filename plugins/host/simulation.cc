@@ -175,7 +175,8 @@ void Simulation::set_stepper(Stepper stepper) {
     for (int b = 1; b < m_->nbody; ++b) {
       if (m_->body_simple[b] && m_->body_dofnum[b] > 1) {
         throw ConfigError(
-            source_ + ": body '" + std::string(m_->names + m_->name_bodyadr[b]) +
+            source_ + ": body '" +
+            std::string(m_->names + m_->name_bodyadr[b]) +
             "' has its centre of mass and principal axes on its joints, so "
             "MuJoCo stores its mass matrix as diagonal and the hooked stepper "
             "cannot add the added mass's coupling; use the default stepper");

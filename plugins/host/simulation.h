@@ -109,7 +109,7 @@ class Simulation {
   mjModel* m_ = nullptr;
   mjData* d_ = nullptr;
   std::string source_;
-  PluginSet* plugins_ = nullptr;  // owned by d_'s plugin instances
+  PluginSet* plugins_ = nullptr;           // owned by d_'s plugin instances
   std::shared_ptr<PluginSet> no_plugins_;  // a model without finwing plugins
   Stepper stepper_ = Stepper::kMuJoCo;
   // mjData.warning[i].number when CheckWarnings last looked.

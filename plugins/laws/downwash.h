@@ -9,7 +9,7 @@ namespace finwing::laws {
 
 using Vec3 = Eigen::Vector3d;
 
-// The dissertation writes two strengths (design notes 4.1, docs/physics.md):
+// The dissertation writes two strengths (docs/physics.md):
 enum class DownwashForm {
   // (3.19) + (3.20): w = C_G (r x Gamma) / (2 pi |r|^2) cos(atan(2|r|/b)),
   // i.e. C_G C_L l / (4 pi |r|^2) ... . Consistent with Kutta-Joukowski

@@ -21,8 +21,8 @@ std::vector<std::string> VibrationPlugin::Keys() {
 
 void VibrationPlugin::Init(const mjModel* m, Config& config,
                            const PluginSet& /*plugins*/) {
-  joints_ = ResolveActuatedJoints(m, instance_id(), config,
-                                  "vibration controller");
+  joints_ =
+      ResolveActuatedJoints(m, instance_id(), config, "vibration controller");
   const size_t n = joints_.size();
   if (n > kMaxJoints) {
     throw ConfigError(config.where() + ": drives " + std::to_string(n) +

@@ -120,7 +120,7 @@ std::vector<GaitOptimum> OptimizeAll(const std::vector<Slice>& slices,
         g.stroke_length = o.fields.at("stroke_length");
         g.mean_speed = o.fields.count("mean_speed") ? o.fields.at("mean_speed")
                                                     : std::nan("");
-        // St = f J_SL / U (design notes 4.5).
+        // St = f J_SL / U (docs/sweeps.md).
         g.strouhal = g.omega_hz * g.stroke_length / g.mean_speed;
         out.push_back(g);
       }

@@ -1,5 +1,5 @@
 # Gait sweeps (the resumable parallel grid runner and the fish sweep) and
-# gait optimization on the grid (issue 6).
+# gait optimization on the grid.
 find_package(NLopt REQUIRED)
 add_library(finwing_sweep STATIC
   axis.cc

@@ -1,5 +1,5 @@
 # Wind-tunnel sweeps of the ornithopter, the linear model (5.1) and trim
-# (issue 8), on the grid runner of runner/sweep.
+# on the grid runner of runner/sweep.
 add_library(finwing_tunnel STATIC
   mjcf_text.cc
   tunnel_model.cc
