@@ -44,7 +44,7 @@ target_include_directories(finwing_runner PUBLIC
 # every unit: the others then compile to the same objects from any clone
 # (ccache).
 set_source_files_properties(paths.cc plot.cc PROPERTIES
-  COMPILE_DEFINITIONS FINWING_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  COMPILE_DEFINITIONS "FINWING_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\";FINWING_PYTHON=\"${FINWING_PYTHON}\"")
 target_link_libraries(finwing_runner
   PUBLIC finwing finwing_models finwing_render finwing_assets finwing_analytic
     finwing_averaging CLI11::CLI11 nlohmann_json::nlohmann_json

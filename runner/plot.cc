@@ -39,14 +39,14 @@ std::string PlotsDir() {
 
 void RunPlot(const std::string& script, const std::vector<std::string>& args) {
   const char* env = std::getenv("FINWING_PYTHON");
-  std::string command = Quote(env ? env : "/usr/bin/python3") + " " +
+  std::string command = Quote(env ? env : FINWING_PYTHON) + " " +
                         Quote(PlotsDir() + "/" + script);
   for (const auto& a : args) command += " " + Quote(a);
   const int status = std::system(command.c_str());
   if (status != 0) {
     throw std::runtime_error("plot " + script + " failed (exit status " +
                              std::to_string(WEXITSTATUS(status)) +
-                             "); is python3-matplotlib installed?");
+                             "); are the Python packages of .venv/ installed (scripts/install-deps.sh)?");
   }
 }
 

@@ -10,7 +10,7 @@ mkdir -p "$OUT"
 echo "== The tuna (models/tuna.xml) at 15 Hz, 30 deg, psi_f = 90 deg =="
 "$FINWING" run models/tuna.xml --gait omega_hz=15 amp_deg=30 phase_deg=90 \
   --out "$OUT/tuna"
-/usr/bin/python3 - "$OUT/tuna/summary.json" <<'PY'
+.venv/bin/python - "$OUT/tuna/summary.json" <<'PY'
 import json, sys
 s = json.load(open(sys.argv[1]))
 print(f"  gait: {s['gait']}")

@@ -76,13 +76,13 @@ TEST(VibrationPlugin, AppliesTheControlLaw) {
   // u = bias - kp (q - target) - kd qd + omega B cos(Omega s + phi), Omega = 1.
   const double u0 = -5 * (0.4 - 0.1) - 2 * (-0.6) + w * 2 * std::cos(s);
   const double u1 = 1 - 10 * (0.2 + 0.3) + w * 3 * std::cos(s + 0.5);
-  EXPECT_NEAR(d->ctrl[0] * 2, u0, 1e-9);  // gear 2
-  EXPECT_NEAR(d->ctrl[1], u1, 1e-9);
+  EXPECT_NEAR(d->actuator_force[0] * 2, u0, 1e-9);  // gear 2
+  EXPECT_NEAR(d->actuator_force[1], u1, 1e-9);
   EXPECT_NEAR(d->qfrc_actuator[0], u0, 1e-9);
   v->set_vibration_enabled(false);
   sim->Forward();
-  EXPECT_NEAR(d->ctrl[0] * 2, -5 * 0.3 + 1.2, 1e-12);
-  EXPECT_NEAR(d->ctrl[1], 1 - 5.0, 1e-12);
+  EXPECT_NEAR(d->actuator_force[0] * 2, -5 * 0.3 + 1.2, 1e-12);
+  EXPECT_NEAR(d->actuator_force[1], 1 - 5.0, 1e-12);
 }
 
 TEST(VibrationPlugin, BadConfigurationNamesTheKey) {

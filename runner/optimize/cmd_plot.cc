@@ -44,11 +44,11 @@ void PlotCommand(const PlotOptions& o) {
                       ": no such folder (give the --out folder of "
                       "finwing optimize)");
   }
-  const char* python = "/usr/bin/python3";
+  const char* python = FINWING_PYTHON;
   if (::access(python, X_OK) != 0) {
-    throw ConfigError(
-        "finwing plot: /usr/bin/python3 is missing (install "
-        "python3-matplotlib: scripts/install-deps.sh)");
+    throw ConfigError(std::string("finwing plot: ") + python +
+                      " is missing (scripts/install-deps.sh creates it with "
+                      "matplotlib)");
   }
   const std::string script = PlotScript();
   std::vector<std::string> args{python, script, o.dir};

@@ -27,7 +27,7 @@ target_link_libraries(finwing_sweep
   PUBLIC finwing_runner
   PRIVATE finwing_flags Threads::Threads NLopt::nlopt)
 set_source_files_properties(../optimize/cmd_plot.cc PROPERTIES
-  COMPILE_DEFINITIONS FINWING_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  COMPILE_DEFINITIONS "FINWING_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\";FINWING_PYTHON=\"${FINWING_PYTHON}\"")
 if(FINWING_MPI)
   find_package(MPI REQUIRED COMPONENTS C)
   target_link_libraries(finwing_sweep PRIVATE MPI::MPI_C)
