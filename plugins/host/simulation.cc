@@ -322,6 +322,20 @@ void Simulation::StepHookedRK4() {
 
 void Simulation::CheckFinite(const char* stage) const {
   auto bad = [](mjtNum v) { return !std::isfinite(v) || std::fabs(v) > 1e12; };
+  // A servo's force first: it is where a gait that cannot be followed shows.
+  for (int a = 0; a < m_->nu; ++a) {
+    if (!bad(d_->actuator_force[a])) continue;
+    std::ostringstream os;
+    os << source() << ": t = " << d_->time << " s (" << stage
+       << "): the force of actuator '" << m_->names + m_->name_actuatoradr[a]
+       << "' is not finite or exceeds 1e12. Likely cause: "
+       << (m_->actuator_plugin[a] >= 0
+               ? "the gait servo cannot follow its gait at this rate and "
+                 "amplitude with the time step "
+               : "a control signal out of range, or the time step ")
+       << m_->opt.timestep << " s; lower them.";
+    throw SimulationError(os.str(), d_->time);
+  }
   // In the order a bad value spreads: position -> velocity -> acceleration,
   // so that the message names where it started.
   const char* what = nullptr;
