@@ -96,9 +96,9 @@ TEST(NumericalSafety, NonFiniteControlIsAMujocoWarning) {
 }
 
 TEST(NumericalSafety, ContactOverflowIsAMujocoWarning) {
-  // A box resting on a plane makes four contacts; nconmax holds one.
+  // A box resting on a plane makes four contacts; a 1 KB arena holds none.
   auto sim = Simulation::FromXml(R"(<mujoco>
-    <size nconmax="1"/>
+    <size memory="1K"/>
     <worldbody><geom type="plane" size="1 1 0.1"/>
       <body name="crate" pos="0 0 0.099"><freejoint/>
         <geom type="box" size="0.1 0.1 0.1"/></body>
@@ -106,7 +106,7 @@ TEST(NumericalSafety, ContactOverflowIsAMujocoWarning) {
                                  "contacts.xml");
   double t = -1;
   ExpectMentions(StepUntilError(*sim, 10, &t),
-                 {"contacts.xml", "MuJoCo warning", "nconmax=\"1\""});
+                 {"contacts.xml", "MuJoCo warning", "<size memory>"});
 }
 
 TEST(NumericalSafety, MassLessBodyIsAMujocoWarningNamingTheJoint) {

@@ -39,10 +39,10 @@ std::string DescribeWarning(const mjModel* m, int warning, int info) {
             "or inertia";
       break;
     case mjWARN_CONTACTFULL:
-      os << "more contacts than <size nconmax=\"" << info
-         << "\">; contacts were dropped. Likely cause: nconmax too small, or "
-            "geoms that should not collide (set contype=\"0\" "
-            "conaffinity=\"0\")";
+      os << "the contacts (" << info
+         << ") outgrew the arena of <size memory>; contacts were dropped. "
+            "Likely cause: <size memory> too small, or geoms that should not "
+            "collide (set contype=\"0\" conaffinity=\"0\")";
       break;
     case mjWARN_CNSTRFULL:
       os << "more constraint rows than <size njmax=\"" << info
