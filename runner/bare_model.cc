@@ -1,5 +1,7 @@
 #include "runner/bare_model.h"
 
+#include <algorithm>
+#include <map>
 #include <vector>
 
 #include "plugins/host/config.h"
@@ -21,10 +23,13 @@ struct Compilation {
   Compilation& operator=(const Compilation&) = delete;
 };
 
+std::string Text(const mjString* s) { return s ? mjs_getString(s) : ""; }
+
 }  // namespace
 
 mjModel* CompileWithoutPlugins(const std::string& xml, const std::string& label,
-                               const std::string& base_dir) {
+                               const std::string& base_dir,
+                               const std::vector<std::string>& plugins) {
   InstallMujocoHandlers();
   if (xml.empty()) throw ConfigError(label + ": the model text is empty");
   Compilation c;
@@ -42,10 +47,29 @@ mjModel* CompileWithoutPlugins(const std::string& xml, const std::string& label,
   }
   if (!c.spec) throw ConfigError(label + ": " + error);
   mjSpec* s = c.spec;
+  // Which plugin each instance belongs to; whether a reference goes.
+  std::map<std::string, std::string> plugin_of;
+  std::vector<mjsElement*> instances;
+  for (mjsElement* e = mjs_firstElement(s, mjOBJ_PLUGIN); e;
+       e = mjs_nextElement(s, e)) {
+    const mjsPlugin* p = mjs_asPlugin(e);
+    plugin_of[Text(p->name)] = Text(p->plugin_name);
+    if (plugins.empty() ||
+        std::count(plugins.begin(), plugins.end(), Text(p->plugin_name))) {
+      instances.push_back(e);
+    }
+  }
+  auto removed = [&](const mjsPlugin& ref) {
+    if (!ref.active) return false;
+    std::string name = Text(ref.plugin_name);
+    if (name.empty()) name = plugin_of[Text(ref.name)];
+    return plugins.empty() ||
+           std::count(plugins.begin(), plugins.end(), name) > 0;
+  };
   for (mjsElement* e = mjs_firstElement(s, mjOBJ_ACTUATOR); e;
        e = mjs_nextElement(s, e)) {
     mjsActuator* a = mjs_asActuator(e);
-    if (!a->plugin.active) continue;
+    if (!removed(a->plugin)) continue;
     a->plugin.active = 0;
     const char* problem = mjs_setToMotor(a);
     if (problem && problem[0]) {
@@ -54,12 +78,8 @@ mjModel* CompileWithoutPlugins(const std::string& xml, const std::string& label,
   }
   for (mjsElement* e = mjs_firstElement(s, mjOBJ_BODY); e;
        e = mjs_nextElement(s, e)) {
-    mjs_asBody(e)->plugin.active = 0;
-  }
-  std::vector<mjsElement*> instances;
-  for (mjsElement* e = mjs_firstElement(s, mjOBJ_PLUGIN); e;
-       e = mjs_nextElement(s, e)) {
-    instances.push_back(e);
+    mjsBody* b = mjs_asBody(e);
+    if (removed(b->plugin)) b->plugin.active = 0;
   }
   for (mjsElement* e : instances) {
     if (mjs_delete(s, e) != 0) {

@@ -8,7 +8,6 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
-#include <sstream>
 
 #include "plugins/host/simulation.h"
 #include "runner/bare_model.h"
@@ -33,8 +32,7 @@ const std::vector<BenchCase>& Cases() {
       {"three-foils", "bench_three_foils.xml",
        "3 foils on a 3-link flag, RK4 (target <= 1.3)"},
       {"tuna-hydro", "tuna.xml",
-       "tuna chain: foils, downwash, added mass, RK4 (target <= 2.5)",
-       true},
+       "tuna chain: foils, downwash, added mass, RK4 (target <= 2.5)", true},
       {"tuna-servo", "tuna.xml", "tuna chain with the gait servo as well, RK4"},
       {"tuna-run", "tuna.xml",
        "finwing run, default 30 s, against 30 s of bare mj_step", false, true},
@@ -54,36 +52,6 @@ double Median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-// The model without its gait servo: the <plugin plugin="finwing.gait_servo">
-// element of <extension> goes, and its plugin actuators become plain motors
-// (same names, so the actuatorfrc sensors stay valid). Works on the
-// generator's layout, one element a line.
-std::string WithoutServo(const std::string& xml) {
-  const std::string servo = " plugin=\"finwing.gait_servo\"";
-  std::istringstream in(xml);
-  std::string out, line;
-  bool in_servo = false;
-  while (std::getline(in, line)) {
-    if (line.find("<plugin" + servo + ">") != std::string::npos) {
-      in_servo = true;
-    }
-    if (in_servo) {
-      if (line.find("</plugin>") != std::string::npos) in_servo = false;
-      continue;
-    }
-    const auto begin = line.find("<plugin ");
-    const auto at = line.find(servo + " instance=", begin);
-    if (begin != std::string::npos && at != std::string::npos) {
-      const auto end = line.find("/>", at);
-      line = line.substr(0, begin) + "<motor" +
-             line.substr(begin + 7, at - begin - 7) + "/>" +
-             (end == std::string::npos ? "" : line.substr(end + 2));
-    }
-    out += line + "\n";
-  }
-  return out;
-}
-
 struct Result {
   double bare;  // seconds per step (or per run)
   double plugin;
@@ -93,10 +61,14 @@ struct Result {
 
 Result RunCase(const BenchCase& c, int steps, int repeats) {
   const std::string path = BundledModel(c.model);
-  std::string xml = ReadFile(path);
-  if (c.strip_servo) xml = WithoutServo(xml);
+  const std::string xml = ReadFile(path);
   const std::string dir = std::filesystem::path(path).parent_path().string();
-  auto sim = Simulation::FromXml(xml, path, dir);
+  auto sim =
+      c.strip_servo
+          ? std::make_unique<Simulation>(
+                CompileWithoutPlugins(xml, path, dir, {"finwing.gait_servo"}),
+                path)
+          : Simulation::FromXml(xml, path, dir);
   mjModel* bare_m = CompileWithoutPlugins(xml, path, dir);
   mjData* bare_d = mj_makeData(bare_m);
   const double dt = bare_m->opt.timestep;

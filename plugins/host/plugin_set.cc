@@ -142,8 +142,7 @@ std::shared_ptr<PluginSet> PluginSet::Build(const mjModel* m) {
     if (set->first_instance_ < 0) set->first_instance_ = i;
     set->last_instance_ = i;
     if (cls->name != "finwing.medium") continue;
-    const std::string where = set->source_ + ": " + cls->name + " instance '" +
-                              InstanceName(m, i) + "'";
+    const std::string where = set->Where(m, i, *cls);
     if (set->medium_) {
       throw ConfigError(where + ": a model has one finwing.medium instance");
     }
@@ -155,7 +154,7 @@ std::shared_ptr<PluginSet> PluginSet::Build(const mjModel* m) {
   }
   for (int i = 0; i < m->nplugin; ++i) {
     const PluginClass* cls = FindPluginClass(m->plugin[i]);
-    if (cls && cls->name != "finwing.medium") set->Configure(m, i, cls->name);
+    if (cls && cls->name != "finwing.medium") set->Configure(m, i, *cls);
   }
   if (set->medium_ && !set->medium_->allow_mujoco_fluid &&
       (m->opt.density > 0 || m->opt.viscosity > 0)) {
@@ -177,16 +176,18 @@ std::shared_ptr<PluginSet> PluginSet::Build(const mjModel* m) {
   return set;
 }
 
+std::string PluginSet::Where(const mjModel* m, int instance,
+                             const PluginClass& cls) const {
+  return source_ + ": " + cls.name + " instance '" + InstanceName(m, instance) +
+         "'";
+}
+
 void PluginSet::Configure(const mjModel* m, int instance,
-                          const std::string& class_name) {
-  const PluginClass* cls = FindPluginClass(class_name);
-  const std::string name = InstanceName(m, instance);
-  const std::string where =
-      source_ + ": " + class_name + " instance '" + name + "'";
-  auto plugin = cls->factory();
-  plugin->SetNames(class_name, name, instance);
+                          const PluginClass& cls) {
+  auto plugin = cls.factory();
+  plugin->SetNames(cls.name, InstanceName(m, instance), instance);
   instances_.push_back(std::move(plugin));
-  Config config = InstanceConfig(m, instance, *cls, where);
+  Config config = InstanceConfig(m, instance, cls, Where(m, instance, cls));
   instances_.back()->Init(m, config, *this);
 }
 

@@ -21,6 +21,7 @@
 namespace finwing {
 
 class AccelerationSolver;
+struct PluginClass;
 
 // The fish morphology a model was generated from, kept as metadata in
 // <custom><text name="finwing:morphology" data="..."/> (read by the runner and
@@ -107,7 +108,10 @@ class PluginSet {
 
  private:
   PluginSet();
-  void Configure(const mjModel* m, int instance, const std::string& class_name);
+  // "SOURCE: finwing.foil instance 'fin1'", the prefix of its messages.
+  std::string Where(const mjModel* m, int instance,
+                    const PluginClass& cls) const;
+  void Configure(const mjModel* m, int instance, const PluginClass& cls);
 
   std::string source_;
   std::optional<Medium> medium_;
