@@ -13,10 +13,15 @@ Eigen::MatrixXd RandomSpd(int n, unsigned seed) {
   return r * r.transpose() + n * Eigen::MatrixXd::Identity(n, n);
 }
 
-MassInverse DenseInverse(const Eigen::MatrixXd& m) {
-  return [m](const Eigen::MatrixXd& rhs) {
-    return Eigen::MatrixXd(m.ldlt().solve(rhs));
-  };
+// The solve with M by a dense factorization, as the caller would do it.
+PrescribedMotion Solve(const Eigen::MatrixXd& m, const Eigen::VectorXd& f,
+                       const std::vector<int>& dofs,
+                       const Eigen::VectorXd& a_cmd) {
+  Eigen::MatrixXd rhs;
+  PrescribedRightHandSides(f, dofs, &rhs);
+  PrescribedMotion p;
+  SolvePrescribedMotion(m.ldlt().solve(rhs), dofs, a_cmd, &p);
+  return p;
 }
 
 TEST(PrescribedMotion, SatisfiesTheEquationsAndThePrescription) {
@@ -26,8 +31,7 @@ TEST(PrescribedMotion, SatisfiesTheEquationsAndThePrescription) {
     const Eigen::VectorXd f = Eigen::VectorXd::Random(n);
     const std::vector<int> dofs = {2, 5, 6};
     const Eigen::VectorXd a_cmd = Eigen::VectorXd::Random(3);
-    const PrescribedMotion p =
-        SolvePrescribedMotion(DenseInverse(m), f, dofs, a_cmd);
+    const PrescribedMotion p = Solve(m, f, dofs, a_cmd);
     Eigen::VectorXd applied = f;
     for (int k = 0; k < 3; ++k) applied[dofs[k]] += p.tau[k];
     EXPECT_LT((m * p.qacc - applied).norm(), 1e-10 * applied.norm());
@@ -38,8 +42,7 @@ TEST(PrescribedMotion, SatisfiesTheEquationsAndThePrescription) {
 TEST(PrescribedMotion, NoPrescribedDofIsTheFreeMotion) {
   const Eigen::MatrixXd m = RandomSpd(5, 3);
   const Eigen::VectorXd f = Eigen::VectorXd::Random(5);
-  const PrescribedMotion p =
-      SolvePrescribedMotion(DenseInverse(m), f, {}, Eigen::VectorXd());
+  const PrescribedMotion p = Solve(m, f, {}, Eigen::VectorXd());
   EXPECT_LT((p.qacc - m.ldlt().solve(f)).norm(), 1e-12);
   EXPECT_EQ(p.tau.size(), 0);
 }
@@ -49,8 +52,7 @@ TEST(PrescribedMotion, AllDofsPrescribedIsInverseDynamics) {
   const Eigen::MatrixXd m = RandomSpd(4, 9);
   const Eigen::VectorXd f = Eigen::VectorXd::Random(4);
   const Eigen::VectorXd a_cmd = Eigen::VectorXd::Random(4);
-  const PrescribedMotion p =
-      SolvePrescribedMotion(DenseInverse(m), f, {0, 1, 2, 3}, a_cmd);
+  const PrescribedMotion p = Solve(m, f, {0, 1, 2, 3}, a_cmd);
   EXPECT_LT((p.tau - (m * a_cmd - f)).norm(), 1e-10);
 }
 
@@ -60,8 +62,8 @@ TEST(PrescribedMotion, ForcesDoNoWorkAgainstAFreeDof) {
   m(0, 0) = 2.0;
   m(1, 1) = 3.0;
   const Eigen::VectorXd f = Eigen::Vector2d(4.0, 1.0);
-  const PrescribedMotion p = SolvePrescribedMotion(
-      DenseInverse(m), f, {1}, Eigen::VectorXd::Constant(1, 5.0));
+  const PrescribedMotion p =
+      Solve(m, f, {1}, Eigen::VectorXd::Constant(1, 5.0));
   EXPECT_NEAR(p.qacc[0], 2.0, 1e-14);
   EXPECT_NEAR(p.tau[0], 3.0 * 5.0 - 1.0, 1e-13);
 }

@@ -48,22 +48,32 @@ void AddedMassPlugin::Compute(const mjModel* m, mjData* d, Capability) {
 void AddedMassPlugin::AddMassMatrix(const mjModel* m, const mjData* d,
                                     Eigen::MatrixXd* a) {
   const int nv = static_cast<int>(m->nv);
+  if (chains_.size() != foils_.size()) {
+    for (const auto* foil : foils_)
+      chains_.push_back(DofChain(m, foil->body()));
+  }
   for (size_t k = 0; k < foils_.size(); ++k) {
     FoilPlugin* foil = foils_[k];
     foil->UpdateFrame(m, d);
     const auto& s = foil->state();
     Eigen::Vector3d p_mid = s.p_mid;
     mj_jac(m, d, jacp_.data(), jacr_.data(), p_mid.data(), foil->body());
-    // Rows of J_f: b2^T J_p (normal translation) and e3^T J_r (spin).
-    for (int i = 0; i < nv; ++i) {
+    // Rows of J_f on the dofs that move the foil: b2^T J_p (normal
+    // translation) and e3^T J_r (spin); J_f^T diag(m_A2, m_A3) J_f.
+    const std::vector<int>& chain = chains_[k];
+    for (int i : chain) {
       normal_row_[i] = s.b2[0] * jacp_[i] + s.b2[1] * jacp_[nv + i] +
                        s.b2[2] * jacp_[2 * nv + i];
       spin_row_[i] = s.e3[0] * jacr_[i] + s.e3[1] * jacr_[nv + i] +
                      s.e3[2] * jacr_[2 * nv + i];
     }
-    const Eigen::Map<const Eigen::VectorXd> n(normal_row_.data(), nv);
-    const Eigen::Map<const Eigen::VectorXd> e(spin_row_.data(), nv);
-    *a += added_[k].m2 * n * n.transpose() + added_[k].m3 * e * e.transpose();
+    const laws::AddedMass& am = added_[k];
+    for (int i : chain) {
+      for (int j : chain) {
+        (*a)(i, j) += am.m2 * normal_row_[i] * normal_row_[j] +
+                      am.m3 * spin_row_[i] * spin_row_[j];
+      }
+    }
   }
 }
 

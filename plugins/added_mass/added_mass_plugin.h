@@ -51,6 +51,7 @@ class AddedMassPlugin : public Plugin, public AccelerationForce {
   const PluginSet* plugins_ = nullptr;
   std::vector<FoilPlugin*> foils_;
   std::vector<laws::AddedMass> added_;
+  std::vector<std::vector<int>> chains_;  // the dofs that move each foil
   std::vector<mjtNum> jacp_, jacr_, normal_row_, spin_row_;
 };
 

@@ -88,16 +88,23 @@ std::vector<gait::PathSample> GaitServoPlugin::CoordinatePaths(double t) const {
 }
 
 std::vector<gait::PathSample> GaitServoPlugin::JointPaths(double t) const {
-  std::vector<gait::PathSample> p = CoordinatePaths(t);
-  if (!body_relative_) return p;
+  std::vector<gait::PathSample> p;
+  FillJointPaths(t, &p);
+  return p;
+}
+
+void GaitServoPlugin::FillJointPaths(double t,
+                                     std::vector<gait::PathSample>* p) const {
+  p->resize(waveforms_.size());
+  for (size_t k = 0; k < waveforms_.size(); ++k) (*p)[k] = waveforms_[k]->At(t);
+  if (!body_relative_) return;
   // Joint k of the chain: phi_k - phi_(k-1), linear, so rates and
   // accelerations map the same way.
-  for (size_t k = p.size(); k-- > 1;) {
-    p[k].value -= p[k - 1].value;
-    p[k].rate -= p[k - 1].rate;
-    p[k].accel -= p[k - 1].accel;
+  for (size_t k = p->size(); k-- > 1;) {
+    (*p)[k].value -= (*p)[k - 1].value;
+    (*p)[k].rate -= (*p)[k - 1].rate;
+    (*p)[k].accel -= (*p)[k - 1].accel;
   }
-  return p;
 }
 
 void GaitServoPlugin::SetStateOnPath(const mjModel* m, mjData* d) const {
@@ -110,7 +117,8 @@ void GaitServoPlugin::SetStateOnPath(const mjModel* m, mjData* d) const {
 
 void GaitServoPlugin::CommandedAccelerations(const mjModel* m, const mjData* d,
                                              Eigen::VectorXd* a_cmd) const {
-  const auto paths = JointPaths(d->time);
+  FillJointPaths(d->time, &paths_);
+  const auto& paths = paths_;
   const double w = correction_rate_;
   a_cmd->resize(static_cast<Eigen::Index>(joints_.size()));
   for (size_t k = 0; k < joints_.size(); ++k) {

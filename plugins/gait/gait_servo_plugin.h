@@ -97,8 +97,12 @@ class GaitServoPlugin : public Plugin, public PrescribedDofs {
   gait::Gait gait_;
   std::map<std::string, std::string> gait_keys_;
   std::vector<std::unique_ptr<gait::Waveform>> waveforms_;
+  // JointPaths into `p` (resized; no allocation once it has the size).
+  void FillJointPaths(double t, std::vector<gait::PathSample>* p) const;
+
   std::string where_;
   const PluginSet* plugins_ = nullptr;
+  mutable std::vector<gait::PathSample> paths_;  // CommandedAccelerations
   Eigen::VectorXd torques_;
 };
 

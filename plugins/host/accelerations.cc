@@ -29,7 +29,7 @@ AccelerationSolver::AccelerationSolver(const mjModel* m,
   added_.resize(nv, nv);
   f_.resize(nv);
   a_cmd_.resize(static_cast<Eigen::Index>(dofs_.size()));
-  qacc_ = Eigen::VectorXd::Zero(nv);
+  motion_.qacc = Eigen::VectorXd::Zero(nv);
 }
 
 const Eigen::MatrixXd& AccelerationSolver::AddedMassMatrix(const mjModel* m,
@@ -70,43 +70,39 @@ void AccelerationSolver::Solve(const mjModel* m, mjData* d) {
   SmoothForce(m, d);
   Eigen::Index offset = 0;
   for (PrescribedDofs* s : prescribed_) {
-    Eigen::VectorXd a;
-    s->CommandedAccelerations(m, d, &a);
-    a_cmd_.segment(offset, a.size()) = a;
-    offset += a.size();
+    s->CommandedAccelerations(m, d, &servo_a_cmd_);
+    a_cmd_.segment(offset, servo_a_cmd_.size()) = servo_a_cmd_;
+    offset += servo_a_cmd_.size();
   }
+  laws::PrescribedRightHandSides(f_, dofs_, &rhs_);
+  x_.resize(rhs_.rows(), rhs_.cols());
+  const int columns = static_cast<int>(rhs_.cols());
   const bool hooked = plugins_->hooked();
-  laws::MassInverse mass_inverse;
-  Eigen::LDLT<Eigen::MatrixXd> ldlt;
   if (hooked) {
     // finwing's hooked stepper: MuJoCo's factor already holds M + A.
-    mass_inverse = [&](const Eigen::MatrixXd& rhs) {
-      Eigen::MatrixXd x(rhs.rows(), rhs.cols());
-      for (Eigen::Index c = 0; c < rhs.cols(); ++c) {
-        mj_solveM(m, d, x.col(c).data(), rhs.col(c).data(), 1);
-      }
-      return x;
-    };
+    mj_solveM(m, d, x_.data(), rhs_.data(), columns);
   } else {
+    // M + A, factored with MuJoCo's dense Cholesky (small and SPD).
     mj_fullM(m, d, mass_.data());  // symmetric: row or column major alike
     if (has_added_mass()) mass_ += AddedMassMatrix(m, d);
-    ldlt.compute(mass_);
-    mass_inverse = [&](const Eigen::MatrixXd& rhs) {
-      return Eigen::MatrixXd(ldlt.solve(rhs));
-    };
+    mju_cholFactor(mass_.data(), nv, mjMINVAL);
+    for (int c = 0; c < columns; ++c) {
+      mju_cholSolve(x_.col(c).data(), mass_.data(), rhs_.col(c).data(), nv);
+    }
   }
-  const laws::PrescribedMotion motion =
-      laws::SolvePrescribedMotion(mass_inverse, f_, dofs_, a_cmd_);
-  qacc_ = motion.qacc;
+  laws::SolvePrescribedMotion(x_, dofs_, a_cmd_, &motion_);
   offset = 0;
   for (PrescribedDofs* s : prescribed_) {
     const auto n = static_cast<Eigen::Index>(s->dofs().size());
-    s->SetForces(motion.tau.segment(offset, n));
+    s->SetForces(motion_.tau.segment(offset, n));
     offset += n;
   }
   if (!hooked && has_added_mass()) {
-    const Eigen::VectorXd reaction = added_ * qacc_;
-    for (int i = 0; i < nv; ++i) d->qfrc_passive[i] -= reaction[i];
+    for (int i = 0; i < nv; ++i) {
+      double reaction = 0;
+      for (int j = 0; j < nv; ++j) reaction += added_(i, j) * motion_.qacc[j];
+      d->qfrc_passive[i] -= reaction;
+    }
     WarnOnceIfConstrained(m, d);
   }
 }

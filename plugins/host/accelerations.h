@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "plugins/host/plugin.h"
+#include "plugins/laws/prescribed_motion.h"
 
 namespace finwing {
 
@@ -31,7 +32,7 @@ class AccelerationSolver {
   // A(q), the added mass in joint coordinates (nv x nv).
   const Eigen::MatrixXd& AddedMassMatrix(const mjModel* m, const mjData* d);
   // The accelerations of the last Solve.
-  const Eigen::VectorXd& qacc() const { return qacc_; }
+  const Eigen::VectorXd& qacc() const { return motion_.qacc; }
   // qfrc_passive of the last Solve before it added -A a*: every passive
   // force at zero acceleration (the added mass's velocity part included).
   const Eigen::VectorXd& passive_without_acceleration() const {
@@ -49,8 +50,9 @@ class AccelerationSolver {
   bool other_actuators_ = false;  // actuators that no servo drives
   bool warned_ = false;
   std::vector<mjtNum> bias_, column_;
-  Eigen::MatrixXd mass_, added_;
-  Eigen::VectorXd f_, a_cmd_, qacc_, passive_;
+  Eigen::MatrixXd mass_, added_, rhs_, x_;
+  Eigen::VectorXd f_, a_cmd_, servo_a_cmd_, passive_;
+  laws::PrescribedMotion motion_;
 };
 
 }  // namespace finwing

@@ -2,29 +2,38 @@
 
 namespace finwing::laws {
 
-PrescribedMotion SolvePrescribedMotion(const MassInverse& mass_inverse,
-                                       const Eigen::VectorXd& f,
-                                       const std::vector<int>& dofs,
-                                       const Eigen::VectorXd& a_cmd) {
-  const Eigen::Index nv = f.size();
-  const Eigen::Index n = static_cast<Eigen::Index>(dofs.size());
-  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(nv, n + 1);
-  rhs.col(0) = f;
-  for (Eigen::Index k = 0; k < n; ++k) rhs(dofs[k], k + 1) = 1.0;
-  const Eigen::MatrixXd x = mass_inverse(rhs);
-  PrescribedMotion out;
-  out.qacc = x.col(0);
-  out.tau = Eigen::VectorXd::Zero(n);
-  if (n == 0) return out;
-  Eigen::MatrixXd c_pp(n, n);
-  Eigen::VectorXd residual(n);
+void PrescribedRightHandSides(const Eigen::VectorXd& f,
+                              const std::vector<int>& dofs,
+                              Eigen::MatrixXd* rhs) {
+  const auto n = static_cast<Eigen::Index>(dofs.size());
+  rhs->setZero(f.size(), n + 1);
+  rhs->col(0) = f;
+  for (Eigen::Index k = 0; k < n; ++k) (*rhs)(dofs[k], k + 1) = 1.0;
+}
+
+void SolvePrescribedMotion(const Eigen::MatrixXd& x,
+                           const std::vector<int>& dofs,
+                           const Eigen::VectorXd& a_cmd,
+                           PrescribedMotion* out) {
+  const auto n = static_cast<Eigen::Index>(dofs.size());
+  const Eigen::Index nv = x.rows();
+  out->qacc = x.col(0);
+  out->tau.resize(n);
+  if (n == 0) return;
+  // In place, so that a solver calling this at every evaluation allocates
+  // nothing after the first.
+  out->c_pp.resize(n, n);
   for (Eigen::Index r = 0; r < n; ++r) {
-    residual[r] = a_cmd[r] - out.qacc[dofs[r]];
-    for (Eigen::Index c = 0; c < n; ++c) c_pp(r, c) = x(dofs[r], c + 1);
+    out->tau[r] = a_cmd[r] - out->qacc[dofs[r]];
+    for (Eigen::Index c = 0; c < n; ++c) out->c_pp(r, c) = x(dofs[r], c + 1);
   }
-  out.tau = c_pp.ldlt().solve(residual);
-  out.qacc += x.rightCols(n) * out.tau;
-  return out;
+  Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(out->c_pp);
+  llt.solveInPlace(out->tau);
+  for (Eigen::Index c = 0; c < n; ++c) {
+    for (Eigen::Index i = 0; i < nv; ++i) {
+      out->qacc[i] += x(i, c + 1) * out->tau[c];
+    }
+  }
 }
 
 }  // namespace finwing::laws
