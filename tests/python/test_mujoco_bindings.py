@@ -165,3 +165,14 @@ def test_finwing_model_without_the_library_names_it() -> None:
     text = (ROOT / "models" / "tuna.xml").read_text().splitlines()
     above = "\n".join(text[max(0, line - 9) : line])
     assert "mj_loadPluginLibrary" in above and "libfinwing.so" in above
+
+
+def test_bad_key_in_the_bindings_names_the_instance_and_key() -> None:
+    # MuJoCo itself only says "plugin->init failed"; finwing's message comes
+    # with it, naming the model, the instance, the key and the valid range.
+    bad = ROOT / "tests" / "bad_inputs" / "model" / "foil_chord_negative.xml"
+    with pytest.raises(ValueError) as error:
+        mujoco.MjModel.from_xml_path(str(bad))
+    text = str(error.value)
+    assert "finwing.foil instance 'wing'" in text
+    assert "key 'chord'" in text and "(0, inf) m" in text
