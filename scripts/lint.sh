@@ -46,6 +46,7 @@ if ! cppcheck --project="$BUILD/compile_commands.json" --library=googletest \
     --enable=warning,style,performance,portability --std=c++20 -q -j "$JOBS" \
     --inline-suppr --suppressions-list=scripts/cppcheck-suppressions.txt \
     --config-exclude=/usr/include --suppress='*:/usr/include/*' \
+    --config-exclude="$PWD/.venv" --suppress="*:$PWD/.venv/*" \
     --template='{file}:{line}: {severity}: {message} [{id}]' \
     --error-exitcode=1; then
   echo "lint: cppcheck found problems"
