@@ -46,7 +46,8 @@ void RunPlot(const std::string& script, const std::vector<std::string>& args) {
   if (status != 0) {
     throw std::runtime_error("plot " + script + " failed (exit status " +
                              std::to_string(WEXITSTATUS(status)) +
-                             "); are the Python packages of .venv/ installed (scripts/install-deps.sh)?");
+                             "); are the Python packages of .venv/ installed "
+                             "(scripts/install-deps.sh)?");
   }
 }
 

@@ -7,8 +7,8 @@
 
 namespace finwing::cli {
 
-// Runs scripts/plots/<script> with `args` under the project's Python, .venv/bin/python (or
-// $FINWING_PYTHON). Throws std::runtime_error if it fails.
+// Runs scripts/plots/<script> with `args` under the project's Python,
+// .venv/bin/python (or $FINWING_PYTHON). Throws std::runtime_error if it fails.
 void RunPlot(const std::string& script, const std::vector<std::string>& args);
 
 }  // namespace finwing::cli

@@ -1,7 +1,8 @@
 // The plugin model against the analytic model over 10 s: L = 1, 2, 3; added
 // mass and downwash off, each alone and both on; a slow, the default and a
 // fast gait; the tuna's text set and App. D.2's code set; plus a turning gait.
-// The tolerances of docs/analytic.md, never loosened: a failure is a bug in one model.
+// The tolerances of docs/analytic.md, never loosened: a failure is a bug in one
+// model.
 #include <gtest/gtest.h>
 
 #include "runner/compare.h"

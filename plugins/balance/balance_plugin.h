@@ -53,7 +53,9 @@ class BalancePlugin : public Plugin {
   void Init(const mjModel* m, Config& config,
             const PluginSet& plugins) override;
   void Link(PluginSet& plugins) override;
-  static std::vector<std::string> Keys() { return {kSite, kFoils, kModelBody, kArea, kChord, kAlphaRangeDeg}; }
+  static std::vector<std::string> Keys() {
+    return {kSite, kFoils, kModelBody, kArea, kChord, kAlphaRangeDeg};
+  }
   static constexpr unsigned kCapabilities = kPassive;
   unsigned Capabilities() const override { return kCapabilities; }
   // After the foils (stage 1) have written their loads.

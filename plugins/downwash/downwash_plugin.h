@@ -37,7 +37,9 @@ class DownwashPlugin : public Plugin {
   void Init(const mjModel* m, Config& config,
             const PluginSet& plugins) override;
   void Link(PluginSet& plugins) override;
-  static std::vector<std::string> Keys() { return {kFoils, kCGamma, kVortexSpan, kForm, kReceivers}; }
+  static std::vector<std::string> Keys() {
+    return {kFoils, kCGamma, kVortexSpan, kForm, kReceivers};
+  }
   static constexpr unsigned kCapabilities = kPassive;
   unsigned Capabilities() const override { return kCapabilities; }
   int Stage() const override { return 0; }

@@ -64,7 +64,9 @@ class FoilPlugin : public Plugin {
 
   void Init(const mjModel* m, Config& config,
             const PluginSet& plugins) override;
-  static std::vector<std::string> Keys() { return {kSite, kChord, kSpan, kLaw, kCl, kCd, kCd0, kCdLinear, kBd}; }
+  static std::vector<std::string> Keys() {
+    return {kSite, kChord, kSpan, kLaw, kCl, kCd, kCd0, kCdLinear, kBd};
+  }
   static constexpr unsigned kCapabilities = kPassive;
   unsigned Capabilities() const override { return kCapabilities; }
   int Stage() const override { return 1; }

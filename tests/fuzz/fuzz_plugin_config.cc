@@ -97,7 +97,8 @@ std::map<std::string, std::string> Tokens(const std::string& line) {
   std::string token;
   while (in >> token) {
     const auto eq = token.find('=');
-    if (eq != std::string::npos) out[token.substr(0, eq)] = token.substr(eq + 1);
+    if (eq != std::string::npos)
+      out[token.substr(0, eq)] = token.substr(eq + 1);
   }
   return out;
 }
