@@ -46,12 +46,17 @@ finwing_test(plain_step_test)
 finwing_test(laws_prescribed_motion_test)
 
 # finwing's plugins in the wheel's own Python bindings, and strict XML of
-# every shipped and generated model (pytest, in the pinned .venv).
-add_test(NAME python.pytest
-  COMMAND ${FINWING_PYTHON} -m pytest -q -p no:cacheprovider
-    ${CMAKE_CURRENT_SOURCE_DIR}/python)
-set_tests_properties(python.pytest PROPERTIES
-  ENVIRONMENT "FINWING=$<TARGET_FILE:finwing_cli>" COST 200)
+# every shipped and generated model (pytest, in the pinned .venv). Not in the
+# sanitizer build: its libfinwing needs the sanitizer runtime, which the
+# Python interpreter does not carry; the C++ tests run the same plugin code
+# under the sanitizers.
+if(NOT FINWING_SANITIZE)
+  add_test(NAME python.pytest
+    COMMAND ${FINWING_PYTHON} -m pytest -q -p no:cacheprovider
+      ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python.pytest PROPERTIES
+    ENVIRONMENT "FINWING=$<TARGET_FILE:finwing_cli>" COST 200)
+endif()
 
 # The analytic model and its comparison with the plugin model.
 foreach(t analytic_mass_matrix_test analytic_model_test
