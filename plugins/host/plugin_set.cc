@@ -19,6 +19,8 @@ struct Handle {
 };
 
 Handle* HandleOf(const mjData* d, int instance) {
+  // MuJoCo keeps each instance's data as a uintptr_t.
+  // NOLINTNEXTLINE(performance-no-int-to-ptr)
   return reinterpret_cast<Handle*>(d->plugin_data[instance]);
 }
 

@@ -35,7 +35,7 @@ struct HookedScope {
 // plugin instances refused its configuration, a hint to the plugin library
 // when the model names a finwing plugin that is not registered.
 std::string LoadMessage(const std::string& label, const std::string& error) {
-  const std::string finwing = TakeLastInitError();
+  std::string finwing = TakeLastInitError();
   if (!finwing.empty()) return finwing;
   const std::string marker = "plugin finwing.";
   const auto at = error.find(marker);
