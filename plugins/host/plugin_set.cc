@@ -150,9 +150,9 @@ std::shared_ptr<PluginSet> PluginSet::Build(const mjModel* m) {
     }
     Config config = InstanceConfig(m, i, *cls, where);
     set->medium_ = Medium::FromConfig(config);
-    auto medium = std::make_unique<MediumInstance>(*set->medium_);
-    medium->SetNames(cls->name, InstanceName(m, i), i);
-    set->instances_.push_back(std::move(medium));
+    auto instance = std::make_unique<MediumInstance>(*set->medium_);
+    instance->SetNames(cls->name, InstanceName(m, i), i);
+    set->instances_.push_back(std::move(instance));
   }
   for (int i = 0; i < m->nplugin; ++i) {
     const PluginClass* cls = FindPluginClass(m->plugin[i]);
