@@ -33,7 +33,8 @@ const std::vector<BenchCase>& Cases() {
        "3 foils on a 3-link flag, RK4 (target <= 1.3)"},
       {"tuna-hydro", "tuna.xml",
        "tuna chain: foils, downwash, added mass, RK4 (target <= 2.5)", true},
-      {"tuna-servo", "tuna.xml", "tuna chain with the gait servo as well, RK4 (target <= 1.5)"},
+      {"tuna-servo", "tuna.xml",
+       "tuna chain with the gait servo as well, RK4 (target <= 1.5)"},
       {"tuna-run", "tuna.xml",
        "finwing run, default 30 s, against 30 s of bare mj_step", false, true},
   };
