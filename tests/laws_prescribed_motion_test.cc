@@ -13,14 +13,12 @@ Eigen::MatrixXd RandomSpd(int n, unsigned seed) {
   return r * r.transpose() + n * Eigen::MatrixXd::Identity(n, n);
 }
 
-// The solve with M by a dense factorization, as the caller would do it.
 PrescribedMotion Solve(const Eigen::MatrixXd& m, const Eigen::VectorXd& f,
                        const std::vector<int>& dofs,
                        const Eigen::VectorXd& a_cmd) {
-  Eigen::MatrixXd rhs;
-  PrescribedRightHandSides(f, dofs, &rhs);
   PrescribedMotion p;
-  SolvePrescribedMotion(m.ldlt().solve(rhs), dofs, a_cmd, &p);
+  SolvePrescribedMotion(m, f, dofs, OtherDofs(static_cast<int>(m.rows()), dofs),
+                        a_cmd, &p);
   return p;
 }
 
@@ -37,6 +35,26 @@ TEST(PrescribedMotion, SatisfiesTheEquationsAndThePrescription) {
     EXPECT_LT((m * p.qacc - applied).norm(), 1e-10 * applied.norm());
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(p.qacc[dofs[k]], a_cmd[k], 1e-12);
   }
+}
+
+TEST(PrescribedMotion, ReusedWorkspaceGivesTheSameAnswer) {
+  // The solver calls it at every evaluation with one workspace.
+  const Eigen::MatrixXd m = RandomSpd(6, 4);
+  const std::vector<int> dofs = {0, 3};
+  PrescribedMotion reused;
+  for (unsigned k = 0; k < 3; ++k) {
+    const Eigen::VectorXd f = Eigen::VectorXd::Random(6);
+    const Eigen::VectorXd a_cmd = Eigen::VectorXd::Random(2);
+    SolvePrescribedMotion(m, f, dofs, OtherDofs(6, dofs), a_cmd, &reused);
+    const PrescribedMotion fresh = Solve(m, f, dofs, a_cmd);
+    EXPECT_EQ(reused.qacc, fresh.qacc);
+    EXPECT_EQ(reused.tau, fresh.tau);
+  }
+}
+
+TEST(PrescribedMotion, OtherDofsIsTheComplement) {
+  EXPECT_EQ(OtherDofs(5, {3, 1}), (std::vector<int>{0, 2, 4}));
+  EXPECT_EQ(OtherDofs(2, {0, 1}), std::vector<int>{});
 }
 
 TEST(PrescribedMotion, NoPrescribedDofIsTheFreeMotion) {

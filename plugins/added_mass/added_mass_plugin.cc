@@ -16,8 +16,6 @@ void AddedMassPlugin::Init(const mjModel* m, Config& config,
   form_ = form_name == "flat_plate" ? laws::AddedMassForm::kFlatPlate
                                     : laws::AddedMassForm::kSlenderEllipse;
   config.Finish(Keys());
-  jacp_.resize(3 * m->nv);
-  jacr_.resize(3 * m->nv);
   normal_row_.resize(m->nv);
   spin_row_.resize(m->nv);
 }
@@ -47,26 +45,22 @@ void AddedMassPlugin::Compute(const mjModel* m, mjData* d, Capability) {
 
 void AddedMassPlugin::AddMassMatrix(const mjModel* m, const mjData* d,
                                     Eigen::MatrixXd* a) {
-  const int nv = static_cast<int>(m->nv);
   if (chains_.size() != foils_.size()) {
     for (const auto* foil : foils_)
       chains_.push_back(DofChain(m, foil->body()));
   }
+  const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
   for (size_t k = 0; k < foils_.size(); ++k) {
     FoilPlugin* foil = foils_[k];
     foil->UpdateFrame(m, d);
     const auto& s = foil->state();
-    Eigen::Vector3d p_mid = s.p_mid;
-    mj_jac(m, d, jacp_.data(), jacr_.data(), p_mid.data(), foil->body());
     // Rows of J_f on the dofs that move the foil: b2^T J_p (normal
-    // translation) and e3^T J_r (spin); J_f^T diag(m_A2, m_A3) J_f.
+    // translation) and e3^T J_r (spin), each J^T of a unit force or couple;
+    // then J_f^T diag(m_A2, m_A3) J_f.
     const std::vector<int>& chain = chains_[k];
-    for (int i : chain) {
-      normal_row_[i] = s.b2[0] * jacp_[i] + s.b2[1] * jacp_[nv + i] +
-                       s.b2[2] * jacp_[2 * nv + i];
-      spin_row_[i] = s.e3[0] * jacr_[i] + s.e3[1] * jacr_[nv + i] +
-                     s.e3[2] * jacr_[2 * nv + i];
-    }
+    for (int i : chain) normal_row_[i] = spin_row_[i] = 0;
+    ApplyWrench(m, d, foil->body(), s.b2, zero, s.p_mid, normal_row_.data());
+    ApplyWrench(m, d, foil->body(), zero, s.e3, s.p_mid, spin_row_.data());
     const laws::AddedMass& am = added_[k];
     for (int i : chain) {
       for (int j : chain) {
@@ -88,9 +82,8 @@ void AddedMassPlugin::ApplyBiasForces(const mjModel* m, mjData* d) {
     const Eigen::Vector3d u = s.v_mid - s.flow_mid;  // -(3.11)
     laws::Wrench w = laws::AddedMassBiasWrench(added_[k], s.b2, s.e3, u,
                                                s.omega, a_bias, alpha_bias);
-    Eigen::Vector3d point = s.p_mid;
-    mj_applyFT(m, d, w.force.data(), w.moment.data(), point.data(),
-               foil->body(), d->qfrc_passive);
+    ApplyWrench(m, d, foil->body(), w.force, w.moment, s.p_mid,
+                d->qfrc_passive);
   }
 }
 

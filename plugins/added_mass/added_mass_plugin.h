@@ -52,7 +52,7 @@ class AddedMassPlugin : public Plugin, public AccelerationForce {
   std::vector<FoilPlugin*> foils_;
   std::vector<laws::AddedMass> added_;
   std::vector<std::vector<int>> chains_;  // the dofs that move each foil
-  std::vector<mjtNum> jacp_, jacr_, normal_row_, spin_row_;
+  std::vector<mjtNum> normal_row_, spin_row_;
 };
 
 }  // namespace finwing

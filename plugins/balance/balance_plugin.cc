@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "plugins/host/kinematics.h"
 #include "plugins/host/plugin_set.h"
 
 namespace finwing {
@@ -114,11 +115,8 @@ void BalancePlugin::Compute(const mjModel* m, mjData* d, Capability) {
     const FoilPlugin::State& s = foil->state();
     const int b = foil->body();
     const Eigen::Vector3d force = s.lift + s.drag;
-    const Eigen::Vector3d minus_force = -force;
-    const Eigen::Vector3d minus_moment = -s.damping_moment;
-    Eigen::Vector3d p = s.p_qc;
-    mj_applyFT(m, d, minus_force.data(), minus_moment.data(), p.data(), b,
-               d->qfrc_passive);
+    const Eigen::Vector3d& p = s.p_qc;
+    ApplyWrench(m, d, b, -force, -s.damping_moment, p, d->qfrc_passive);
     // xfrc_applied holds the moment about the body's centre of mass.
     const Eigen::Vector3d com(d->xipos[3 * b], d->xipos[3 * b + 1],
                               d->xipos[3 * b + 2]);

@@ -1,5 +1,7 @@
 #include "plugins/damper/damper_plugin.h"
 
+#include "plugins/host/kinematics.h"
+
 namespace finwing {
 
 void DamperPlugin::Init(const mjModel* m, Config& config,
@@ -20,9 +22,9 @@ void DamperPlugin::Compute(const mjModel* m, mjData* d, Capability) {
   const mjtNum* cvel = d->cvel + 6 * body_;
   const Eigen::Vector3d omega(cvel[0], cvel[1], cvel[2]);
   moment_ = -bd_ * omega.dot(e3) * e3;
-  const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
-  mj_applyFT(m, d, zero.data(), moment_.data(), d->xpos + 3 * body_, body_,
-             d->qfrc_passive);
+  const mjtNum* p = d->xpos + 3 * body_;
+  ApplyWrench(m, d, body_, Eigen::Vector3d::Zero(), moment_,
+              Eigen::Vector3d(p[0], p[1], p[2]), d->qfrc_passive);
 }
 
 void DamperPlugin::Describe(std::ostream& os) const {

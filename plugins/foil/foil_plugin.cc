@@ -109,9 +109,8 @@ void FoilPlugin::Compute(const mjModel* m, mjData* d, Capability /*cap*/) {
   state_.lift = f.lift;
   state_.drag = f.drag;
   state_.damping_moment = -bd_ * state_.omega.dot(state_.e3) * state_.e3;
-  Eigen::Vector3d force = f.lift + f.drag;
-  mj_applyFT(m, d, force.data(), state_.damping_moment.data(),
-             state_.p_qc.data(), body_, d->qfrc_passive);
+  ApplyWrench(m, d, body_, f.lift + f.drag, state_.damping_moment, state_.p_qc,
+              d->qfrc_passive);
 }
 
 void FoilPlugin::Describe(std::ostream& os) const {

@@ -1,7 +1,5 @@
 #include "plugins/host/accelerations.h"
 
-#include <algorithm>
-
 #include "plugins/host/plugin_set.h"
 #include "plugins/laws/prescribed_motion.h"
 
@@ -23,8 +21,8 @@ AccelerationSolver::AccelerationSolver(const mjModel* m,
   }
   other_actuators_ = static_cast<size_t>(m->nu) > servo_actuators;
   const int nv = static_cast<int>(m->nv);
+  free_ = laws::OtherDofs(nv, dofs_);
   bias_.resize(nv);
-  column_.resize(nv);
   mass_.resize(nv, nv);
   added_.resize(nv, nv);
   f_.resize(nv);
@@ -39,12 +37,21 @@ const Eigen::MatrixXd& AccelerationSolver::AddedMassMatrix(const mjModel* m,
   return added_;
 }
 
+bool AccelerationSolver::InActuationStage(const mjModel* m) const {
+  return !prescribed_.empty() && !other_actuators_ &&
+         !mjDISABLED(mjDSBL_ACTUATION);
+}
+
 void AccelerationSolver::SmoothForce(const mjModel* m, mjData* d) {
   const int nv = static_cast<int>(m->nv);
-  // qfrc_bias of this evaluation is computed after mj_passive: recompute it.
-  mj_rne(m, d, 0, bias_.data());
+  const mjtNum* bias = d->qfrc_bias;
+  if (!InActuationStage(m)) {
+    // The passive stage comes before MuJoCo's qfrc_bias: compute it here.
+    mj_rne(m, d, 0, bias_.data());
+    bias = bias_.data();
+  }
   for (int i = 0; i < nv; ++i) {
-    f_[i] = d->qfrc_passive[i] - bias_[i] + d->qfrc_applied[i];
+    f_[i] = d->qfrc_passive[i] - bias[i] + d->qfrc_applied[i];
   }
   for (int b = 1; b < static_cast<int>(m->nbody); ++b) {
     const mjtNum* w = d->xfrc_applied + 6 * b;
@@ -74,30 +81,18 @@ void AccelerationSolver::Solve(const mjModel* m, mjData* d) {
     a_cmd_.segment(offset, servo_a_cmd_.size()) = servo_a_cmd_;
     offset += servo_a_cmd_.size();
   }
-  laws::PrescribedRightHandSides(f_, dofs_, &rhs_);
-  x_.resize(rhs_.rows(), rhs_.cols());
-  const int columns = static_cast<int>(rhs_.cols());
-  const bool hooked = plugins_->hooked();
-  if (hooked) {
-    // finwing's hooked stepper: MuJoCo's factor already holds M + A.
-    mj_solveM(m, d, x_.data(), rhs_.data(), columns);
-  } else {
-    // M + A, factored with MuJoCo's dense Cholesky (small and SPD).
-    mj_fullM(m, d, mass_.data());  // symmetric: row or column major alike
-    if (has_added_mass()) mass_ += AddedMassMatrix(m, d);
-    mju_cholFactor(mass_.data(), nv, mjMINVAL);
-    for (int c = 0; c < columns; ++c) {
-      mju_cholSolve(x_.col(c).data(), mass_.data(), rhs_.col(c).data(), nv);
-    }
-  }
-  laws::SolvePrescribedMotion(x_, dofs_, a_cmd_, &motion_);
+  // MuJoCo's mass matrix; the hooked stepper has put the added mass in it.
+  mj_fullM(m, d, mass_.data());  // symmetric: row or column major alike
+  const bool correct = !plugins_->hooked() && has_added_mass();
+  if (correct) mass_ += AddedMassMatrix(m, d);
+  laws::SolvePrescribedMotion(mass_, f_, dofs_, free_, a_cmd_, &motion_);
   offset = 0;
   for (PrescribedDofs* s : prescribed_) {
     const auto n = static_cast<Eigen::Index>(s->dofs().size());
     s->SetForces(motion_.tau.segment(offset, n));
     offset += n;
   }
-  if (!hooked && has_added_mass()) {
+  if (correct) {
     for (int i = 0; i < nv; ++i) {
       double reaction = 0;
       for (int j = 0; j < nv; ++j) reaction += added_(i, j) * motion_.qacc[j];

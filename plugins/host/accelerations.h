@@ -1,14 +1,14 @@
 // The accelerations of a model with added mass or a gait servo, made right
 // under plain mj_step. MuJoCo solves M qacc = qfrc_smooth with its own mass
-// matrix M, which no plugin can change. At the end of the passive stage this
+// matrix M, which no plugin can change. After finwing's passive forces this
 // solver finds the accelerations a* of the full equations
 //   (M + A) a* = f + E_P tau,   a*_P = a_cmd,
 // where A is the added mass in joint coordinates, f every other smooth force
 // (passive, -bias, applied, the other actuators) and tau the servo's forces
 // on its dofs P; it then adds -A a* to qfrc_passive and hands tau to the
 // servo's actuators. MuJoCo's own qacc = M^-1 (f - A a* + E_P tau) is then a*
-// exactly, at any mass ratio and with no lag (docs/physics.md, "Added mass
-// under mj_step").
+// exactly, at any mass ratio and with no lag (docs/physics.md, "The
+// acceleration part: exact under plain mj_step").
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -27,8 +27,14 @@ class AccelerationSolver {
 
   bool active() const { return !added_mass_.empty() || !prescribed_.empty(); }
   bool has_added_mass() const { return !added_mass_.empty(); }
-  // Runs at the end of the passive stage (PluginSet::ComputePassive).
+  // Runs at the end of the passive stage (PluginSet::ComputePassive), or at
+  // the start of the actuation stage (InActuationStage).
   void Solve(const mjModel* m, mjData* d);
+  // Whether Solve runs in MuJoCo's actuation stage, where qfrc_bias is
+  // known: when the servo's actuators are all the model's actuators, and
+  // actuation is on. Otherwise it runs after the passive forces and
+  // computes the bias and the other actuators' forces itself.
+  bool InActuationStage(const mjModel* m) const;
   // A(q), the added mass in joint coordinates (nv x nv).
   const Eigen::MatrixXd& AddedMassMatrix(const mjModel* m, const mjData* d);
   // The accelerations of the last Solve.
@@ -47,10 +53,11 @@ class AccelerationSolver {
   std::vector<AccelerationForce*> added_mass_;
   std::vector<PrescribedDofs*> prescribed_;
   std::vector<int> dofs_;         // every prescribed dof, in order
+  std::vector<int> free_;         // the others
   bool other_actuators_ = false;  // actuators that no servo drives
   bool warned_ = false;
-  std::vector<mjtNum> bias_, column_;
-  Eigen::MatrixXd mass_, added_, rhs_, x_;
+  std::vector<mjtNum> bias_;
+  Eigen::MatrixXd mass_, added_;
   Eigen::VectorXd f_, a_cmd_, servo_a_cmd_, passive_;
   laws::PrescribedMotion motion_;
 };

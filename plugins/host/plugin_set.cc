@@ -122,6 +122,12 @@ void PluginSet::ComputeInstance(const mjModel* m, mjData* d, int instance,
     handle->set->ComputePassive(m, d);
   }
   if (capability & mjPLUGIN_ACTUATOR && handle->plugin) {
+    PluginSet& set = *handle->set;
+    // The first finwing actuator solves, before any servo writes its force.
+    if (instance == set.first_actuator_instance_ &&
+        set.solver_->InActuationStage(m)) {
+      set.solver_->Solve(m, d);
+    }
     handle->plugin->Compute(m, d, kActuator);
   }
 }
@@ -170,6 +176,9 @@ std::shared_ptr<PluginSet> PluginSet::Build(const mjModel* m) {
   for (auto& p : set->instances_) p->Link(*set);
   for (auto& p : set->instances_) {
     if (p->Capabilities() & kPassive) set->passive_.push_back(p.get());
+    if (p->Capabilities() & kActuator && set->first_actuator_instance_ < 0) {
+      set->first_actuator_instance_ = p->instance_id();
+    }
   }
   std::stable_sort(
       set->passive_.begin(), set->passive_.end(),
@@ -212,7 +221,7 @@ Plugin* PluginSet::FindAny(const std::string& instance) const {
 void PluginSet::ComputePassive(const mjModel* m, mjData* d) {
   ++evaluation_;
   for (Plugin* p : passive_) p->Compute(m, d, kPassive);
-  solver_->Solve(m, d);
+  if (!solver_->InActuationStage(m)) solver_->Solve(m, d);
 }
 
 void PluginSet::Reset() {

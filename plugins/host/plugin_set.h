@@ -86,8 +86,9 @@ class PluginSet {
     return out;
   }
 
-  // Every passive force of finwing, in stage order, then the accelerations
-  // with added mass and the servo's torques.
+  // Every passive force of finwing, in stage order, then (unless the solver
+  // runs in the actuation stage) the accelerations with added mass and the
+  // servo's torques.
   void ComputePassive(const mjModel* m, mjData* d);
   void Reset();
 
@@ -116,9 +117,10 @@ class PluginSet {
   std::string source_;
   std::optional<Medium> medium_;
   std::vector<std::unique_ptr<Plugin>> instances_;
-  std::vector<Plugin*> passive_;  // in stage order
-  int first_instance_ = -1;       // lowest index of a finwing instance
-  int last_instance_ = -1;        // highest: evaluates the passive forces
+  std::vector<Plugin*> passive_;      // in stage order
+  int first_instance_ = -1;           // lowest index of a finwing instance
+  int last_instance_ = -1;            // highest: evaluates the passive forces
+  int first_actuator_instance_ = -1;  // lowest finwing actuator plugin
   uint64_t evaluation_ = 0;
   bool hooked_ = false;
   bool measuring_others_ = false;

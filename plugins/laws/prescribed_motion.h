@@ -10,24 +10,25 @@ namespace finwing::laws {
 struct PrescribedMotion {
   Eigen::VectorXd qacc;  // every coordinate's acceleration
   Eigen::VectorXd tau;   // the generalised forces on the prescribed dofs
-  Eigen::MatrixXd c_pp;  // workspace: [M^-1]_PP, factored in place
+  Eigen::MatrixXd h_ff;  // workspace: H_FF, factored in place
+  Eigen::VectorXd a_f;   // workspace: the free accelerations
 };
 
-// The right-hand sides [f, E_P] (nv x (1 + n)) whose solutions with the mass
-// matrix SolvePrescribedMotion takes; E_P are the unit columns of the
-// prescribed dofs P.
-void PrescribedRightHandSides(const Eigen::VectorXd& f,
-                              const std::vector<int>& dofs,
-                              Eigen::MatrixXd* rhs);
+// The coordinates 0..n-1 that are not in `dofs`, in increasing order.
+std::vector<int> OtherDofs(int n, const std::vector<int>& dofs);
 
-// Solves  M a = f + E_P tau,  a_P = a_cmd  for a and tau, given
-// x = M^-1 [f, E_P] (the solutions of PrescribedRightHandSides). With
-// x0 = M^-1 f and C = M^-1 E_P:
-//   tau = (C_P)^-1 (a_cmd - x0_P),  a = x0 + C tau,
-// C_P = [M^-1]_PP being the inverse of the Schur complement (3.62). With no
-// prescribed dof, a = M^-1 f.
-void SolvePrescribedMotion(const Eigen::MatrixXd& x,
+// Solves  H a = f + E_P tau,  a_P = a_cmd  for a and tau, H symmetric
+// positive definite, P = `dofs` the prescribed coordinates and F = `free`
+// the others (OtherDofs). The rows F carry no unknown force:
+//   H_FF a_F = f_F - H_FP a_cmd,
+// and the rows P give the forces that achieve the prescription:
+//   tau = H_PF a_F + H_PP a_cmd - f_P.
+// Eliminating a_F from these is the Schur complement of (3.62). With no
+// prescribed dof, a = H^-1 f; with every dof prescribed, tau = H a_cmd - f.
+// Allocates nothing once `out` has been used with the same sizes.
+void SolvePrescribedMotion(const Eigen::MatrixXd& h, const Eigen::VectorXd& f,
                            const std::vector<int>& dofs,
+                           const std::vector<int>& free,
                            const Eigen::VectorXd& a_cmd, PrescribedMotion* out);
 
 }  // namespace finwing::laws
