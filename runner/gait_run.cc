@@ -188,7 +188,7 @@ void GaitRun::Sample() {
   for (const auto* f : foils) {
     const auto& s = f->state();
     v.insert(v.end(),
-             {s.lift.x(), s.lift.y(), s.drag.x(), s.drag.y(), s.alpha});
+             {s.lift.x(), s.lift.y(), s.drag.x(), s.drag.y(), s.alpha()});
   }
 }
 

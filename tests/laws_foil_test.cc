@@ -65,7 +65,8 @@ TEST(AllenLaw, LiftPerpendicularWithMagnitude) {
     const FoilForces f = ComputeFoilForces(s, v, b1, kE3);
     EXPECT_NEAR(f.lift.dot(v), 0.0, 1e-9 * (1 + f.lift.norm() * v.norm()));
     const double expected = 0.5 * s.rho * s.chord * s.span * s.cl *
-                            v.squaredNorm() * std::fabs(std::sin(f.alpha));
+                            v.squaredNorm() *
+                            std::fabs(std::sin(AngleOfAttack(v, b1, kE3)));
     EXPECT_NEAR(f.lift.norm(), expected, 1e-9 * (1 + expected));
     // Drag parallel to the relative flow, same direction.
     EXPECT_NEAR(f.drag.cross(v).norm(), 0.0, 1e-9 * (1 + f.drag.norm()));
@@ -112,7 +113,7 @@ TEST(AllenLaw, LeadingEdgeUpGivesLiftUp) {
   const Vec3 b1(-std::cos(a), std::sin(a), 0);
   const FoilForces f = ComputeFoilForces(Allen(1, 0, 0), v, b1, kE3);
   EXPECT_GT(f.lift.y(), 0.0);
-  EXPECT_NEAR(f.alpha, a, 1e-12);
+  EXPECT_NEAR(AngleOfAttack(v, b1, kE3), a, 1e-12);
   // Tilted down: lift down.
   const Vec3 b1_down(-std::cos(a), -std::sin(a), 0);
   EXPECT_LT(ComputeFoilForces(Allen(1, 0, 0), v, b1_down, kE3).lift.y(), 0.0);

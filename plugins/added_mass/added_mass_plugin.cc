@@ -16,8 +16,7 @@ void AddedMassPlugin::Init(const mjModel* m, Config& config,
   form_ = form_name == "flat_plate" ? laws::AddedMassForm::kFlatPlate
                                     : laws::AddedMassForm::kSlenderEllipse;
   config.Finish(Keys());
-  normal_row_.resize(m->nv);
-  spin_row_.resize(m->nv);
+  nv_ = static_cast<size_t>(m->nv);
 }
 
 void AddedMassPlugin::Link(PluginSet& plugins) {
@@ -36,6 +35,8 @@ void AddedMassPlugin::Link(PluginSet& plugins) {
     foils_.push_back(foil);
     added_.push_back(laws::FoilAddedMass(form_, rho_, foil->section().chord,
                                          foil->section().span));
+    normal_rows_.emplace_back(nv_, 0.0);
+    spin_rows_.emplace_back(nv_, 0.0);
   }
 }
 
@@ -43,29 +44,66 @@ void AddedMassPlugin::Compute(const mjModel* m, mjData* d, Capability) {
   ApplyBiasForces(m, d);
 }
 
-void AddedMassPlugin::AddMassMatrix(const mjModel* m, const mjData* d,
-                                    Eigen::MatrixXd* a) {
+AddedMassPlugin::Projections AddedMassPlugin::FoilRows(const mjModel* m,
+                                                       const mjData* d,
+                                                       size_t k,
+                                                       bool with_bias) {
   if (chains_.size() != foils_.size()) {
     for (const auto* foil : foils_)
       chains_.push_back(DofChain(m, foil->body()));
   }
-  const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
+  const FoilPlugin::State& s = foils_[k]->state();
+  // cdof and cdof_dot are [angular; linear at subtree_com of the root]: the
+  // point's velocity along b2 is (r x b2).angular + b2.linear. Local copies:
+  // the rows written below cannot alias them.
+  const mjtNum* c = d->subtree_com + 3 * m->body_rootid[foils_[k]->body()];
+  const Eigen::Vector3d b2 = s.b2, e3 = s.e3;
+  const Eigen::Vector3d r_x_b2 =
+      (s.p_mid - Eigen::Vector3d(c[0], c[1], c[2])).cross(b2);
+  const auto normal = [&](const mjtNum* axis) {
+    return r_x_b2[0] * axis[0] + r_x_b2[1] * axis[1] + r_x_b2[2] * axis[2] +
+           b2[0] * axis[3] + b2[1] * axis[4] + b2[2] * axis[5];
+  };
+  const auto spin = [&](const mjtNum* axis) {
+    return e3[0] * axis[0] + e3[1] * axis[1] + e3[2] * axis[2];
+  };
+  mjtNum* normal_row = normal_rows_[k].data();
+  mjtNum* spin_row = spin_rows_[k].data();
+  Projections bias;
+  for (int i : chains_[k]) {
+    normal_row[i] = normal(d->cdof + 6 * i);
+    spin_row[i] = spin(d->cdof + 6 * i);
+  }
+  if (!with_bias) return bias;
+  for (int i : chains_[k]) {
+    bias.normal += normal(d->cdof_dot + 6 * i) * d->qvel[i];
+    bias.spin += spin(d->cdof_dot + 6 * i) * d->qvel[i];
+  }
+  return bias;
+}
+
+void AddedMassPlugin::AddMassMatrix(const mjModel* m, const mjData* d,
+                                    Eigen::MatrixXd* a) {
+  // The rows of this evaluation's passive forces are at these positions,
+  // except in the hooked stepper, which asks before the passive stage.
+  const bool rows_current =
+      rows_evaluation_ == plugins_->evaluation() && !plugins_->hooked();
+  const auto nv = static_cast<size_t>(m->nv);
+  mjtNum* a_data = a->data();
   for (size_t k = 0; k < foils_.size(); ++k) {
-    FoilPlugin* foil = foils_[k];
-    foil->UpdateFrame(m, d);
-    const auto& s = foil->state();
-    // Rows of J_f on the dofs that move the foil: b2^T J_p (normal
-    // translation) and e3^T J_r (spin), each J^T of a unit force or couple;
-    // then J_f^T diag(m_A2, m_A3) J_f.
-    const std::vector<int>& chain = chains_[k];
-    for (int i : chain) normal_row_[i] = spin_row_[i] = 0;
-    ApplyWrench(m, d, foil->body(), s.b2, zero, s.p_mid, normal_row_.data());
-    ApplyWrench(m, d, foil->body(), zero, s.e3, s.p_mid, spin_row_.data());
-    const laws::AddedMass& am = added_[k];
-    for (int i : chain) {
-      for (int j : chain) {
-        (*a)(i, j) += am.m2 * normal_row_[i] * normal_row_[j] +
-                      am.m3 * spin_row_[i] * spin_row_[j];
+    if (!rows_current) {
+      foils_[k]->UpdateFrame(m, d);
+      FoilRows(m, d, k, /*with_bias=*/false);
+    }
+    // J_f^T diag(m_A2, m_A3) J_f on the dofs that move the foil.
+    const mjtNum* normal_row = normal_rows_[k].data();
+    const mjtNum* spin_row = spin_rows_[k].data();
+    const double m2 = added_[k].m2, m3 = added_[k].m3;
+    for (int i : chains_[k]) {
+      const double n_i = m2 * normal_row[i], s_i = m3 * spin_row[i];
+      mjtNum* column = a_data + static_cast<size_t>(i) * nv;
+      for (int j : chains_[k]) {
+        column[j] += n_i * normal_row[j] + s_i * spin_row[j];
       }
     }
   }
@@ -77,14 +115,17 @@ void AddedMassPlugin::ApplyBiasForces(const mjModel* m, mjData* d) {
     FoilPlugin* foil = foils_[k];
     foil->UpdateKinematics(m, d, evaluation);
     const auto& s = foil->state();
-    Eigen::Vector3d a_bias, alpha_bias;
-    BiasAcceleration(m, d, foil->body(), s.p_mid, &a_bias, &alpha_bias);
+    // b2.a_bias of the midpoint: the bias of the spatial acceleration plus
+    // the classical omega x v term; e3.alpha_bias is the spatial part's.
+    const Projections bias = FoilRows(m, d, k, /*with_bias=*/true);
+    const double a_bias_normal = bias.normal + s.b2.dot(s.omega.cross(s.v_mid));
     const Eigen::Vector3d u = s.v_mid - s.flow_mid;  // -(3.11)
-    laws::Wrench w = laws::AddedMassBiasWrench(added_[k], s.b2, s.e3, u,
-                                               s.omega, a_bias, alpha_bias);
+    const laws::Wrench w = laws::AddedMassBiasWrench(
+        added_[k], s.b2, s.e3, u, s.omega, a_bias_normal, bias.spin);
     ApplyWrench(m, d, foil->body(), w.force, w.moment, s.p_mid,
                 d->qfrc_passive);
   }
+  rows_evaluation_ = evaluation;
 }
 
 void AddedMassPlugin::Describe(std::ostream& os) const {

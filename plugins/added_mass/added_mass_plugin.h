@@ -42,6 +42,16 @@ class AddedMassPlugin : public Plugin, public AccelerationForce {
   laws::AddedMassForm form() const { return form_; }
 
  private:
+  struct Projections {
+    double normal = 0;  // along b2 at the midpoint
+    double spin = 0;    // about e3
+  };
+  // Fills normal_rows_[k] and spin_rows_[k] on foil k's dof chain with its
+  // Jacobian rows b2.J_p(p_mid) and e3.J_r and, `with_bias`, returns the same
+  // projections of the velocity-dependent acceleration J_dot qvel (without
+  // the point's omega x v). Needs the foil's frame updated.
+  Projections FoilRows(const mjModel* m, const mjData* d, size_t k,
+                       bool with_bias);
   void ApplyBiasForces(const mjModel* m, mjData* d);
 
   std::vector<std::string> names_;
@@ -52,7 +62,9 @@ class AddedMassPlugin : public Plugin, public AccelerationForce {
   std::vector<FoilPlugin*> foils_;
   std::vector<laws::AddedMass> added_;
   std::vector<std::vector<int>> chains_;  // the dofs that move each foil
-  std::vector<mjtNum> normal_row_, spin_row_;
+  size_t nv_ = 0;
+  std::vector<std::vector<mjtNum>> normal_rows_, spin_rows_;  // per foil
+  uint64_t rows_evaluation_ = 0;  // the evaluation the rows belong to
 };
 
 }  // namespace finwing

@@ -54,6 +54,13 @@ void DownwashPlugin::Link(PluginSet& plugins) {
     }
     receives_[k] = true;
   }
+  // A foil's circulation matters only to the receivers behind it.
+  sheds_.assign(foils_.size(), false);
+  for (size_t i = 0; i < foils_.size(); ++i) {
+    for (size_t k = i + 1; k < foils_.size(); ++k) {
+      if (receives_[k]) sheds_[i] = true;
+    }
+  }
 }
 
 void DownwashPlugin::Compute(const mjModel* m, mjData* d,
@@ -72,7 +79,7 @@ void DownwashPlugin::Compute(const mjModel* m, mjData* d,
                                      c_gamma_[j], vortex_span_[j], form_);
     }
     foil->SetDownwash(w_qc, w_mid);
-    gamma_[i] = foil->Circulation();
+    if (sheds_[i]) gamma_[i] = foil->Circulation();
   }
 }
 

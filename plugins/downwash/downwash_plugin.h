@@ -58,6 +58,7 @@ class DownwashPlugin : public Plugin {
   std::vector<std::string> receiver_names_;
   std::vector<FoilPlugin*> foils_;
   std::vector<bool> receives_;
+  std::vector<bool> sheds_;  // some receiver comes after this foil
   std::vector<Eigen::Vector3d> gamma_;
   std::string where_;
   const PluginSet* plugins_ = nullptr;

@@ -105,7 +105,6 @@ void FoilPlugin::Compute(const mjModel* m, mjData* d, Capability /*cap*/) {
   UpdateKinematics(m, d, plugins_->evaluation());
   const laws::FoilForces f =
       laws::ComputeFoilForces(section_, state_.v_rel, state_.b1, state_.e3);
-  state_.alpha = f.alpha;
   state_.lift = f.lift;
   state_.drag = f.drag;
   state_.damping_moment = -bd_ * state_.omega.dot(state_.e3) * state_.e3;

@@ -56,10 +56,12 @@ class FoilPlugin : public Plugin {
     Eigen::Vector3d flow_qc = Eigen::Vector3d::Zero();   // v_inf + downwash
     Eigen::Vector3d flow_mid = Eigen::Vector3d::Zero();  // (3.12)
     Eigen::Vector3d v_rel = Eigen::Vector3d::Zero();     // (3.24)/(3.28)
-    double alpha = 0;                                    // [rad]
     Eigen::Vector3d lift = Eigen::Vector3d::Zero();      // [N]
     Eigen::Vector3d drag = Eigen::Vector3d::Zero();      // [N]
     Eigen::Vector3d damping_moment = Eigen::Vector3d::Zero();  // [N m]
+    // The angle of attack [rad] of the last forces (the law needs it only
+    // for the flat-plate and Dickinson coefficients).
+    double alpha() const { return laws::AngleOfAttack(v_rel, b1, e3); }
   };
 
   void Init(const mjModel* m, Config& config,

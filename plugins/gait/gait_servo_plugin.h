@@ -60,7 +60,9 @@ class GaitServoPlugin : public Plugin, public PrescribedDofs {
   const std::vector<int>& actuators() const override { return actuators_; }
   void CommandedAccelerations(const mjModel* m, const mjData* d,
                               Eigen::VectorXd* a_cmd) const override;
-  void SetForces(const Eigen::VectorXd& tau) override { torques_ = tau; }
+  void SetForces(const Eigen::Ref<const Eigen::VectorXd>& tau) override {
+    torques_ = tau;
+  }
 
   // Replace the gait; `overrides` (key=value) are merged over the model's
   // gait keys and parsed strictly, `where` naming their origin in messages

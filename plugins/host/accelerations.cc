@@ -93,9 +93,11 @@ void AccelerationSolver::Solve(const mjModel* m, mjData* d) {
     offset += n;
   }
   if (correct) {
+    // A is symmetric: row i is column i, contiguous.
     for (int i = 0; i < nv; ++i) {
+      const double* row = added_.data() + static_cast<size_t>(i) * nv;
       double reaction = 0;
-      for (int j = 0; j < nv; ++j) reaction += added_(i, j) * motion_.qacc[j];
+      for (int j = 0; j < nv; ++j) reaction += row[j] * motion_.qacc[j];
       d->qfrc_passive[i] -= reaction;
     }
     WarnOnceIfConstrained(m, d);

@@ -52,23 +52,4 @@ void PointVelocity(const mjModel* m, const mjData* d, int body,
   *v_W = v_c + w.cross(r);
 }
 
-void BiasAcceleration(const mjModel* m, const mjData* d, int body,
-                      const Eigen::Vector3d& p_W, Eigen::Vector3d* a_W,
-                      Eigen::Vector3d* alpha_W) {
-  // Spatial bias acceleration: sum of cdof_dot * qvel over the dof chain.
-  Eigen::Matrix<double, 6, 1> cacc = Eigen::Matrix<double, 6, 1>::Zero();
-  for (int dof = LastDof(m, body); dof >= 0; dof = m->dof_parentid[dof]) {
-    const mjtNum* cd = d->cdof_dot + 6 * dof;
-    for (int k = 0; k < 6; ++k) cacc[k] += cd[k] * d->qvel[dof];
-  }
-  Eigen::Vector3d v_p, w;
-  PointVelocity(m, d, body, p_W, &v_p, &w);
-  const mjtNum* c = d->subtree_com + 3 * m->body_rootid[body];
-  const Eigen::Vector3d r = p_W - Eigen::Vector3d(c[0], c[1], c[2]);
-  const Eigen::Vector3d alpha = cacc.head<3>();
-  // Classical acceleration of the point: a' + alpha x r + omega x v_p.
-  *alpha_W = alpha;
-  *a_W = cacc.tail<3>() + alpha.cross(r) + w.cross(v_p);
-}
-
 }  // namespace finwing

@@ -8,13 +8,6 @@
 
 namespace finwing {
 
-// Classical acceleration of the body-fixed point p_W of `body` and the body's
-// angular acceleration, with qacc = 0 (the velocity-dependent "bias" parts
-// J_dot * qvel). Needs mj_comVel (cdof_dot, cvel) to have run.
-void BiasAcceleration(const mjModel* m, const mjData* d, int body,
-                      const Eigen::Vector3d& p_W, Eigen::Vector3d* a_W,
-                      Eigen::Vector3d* alpha_W);
-
 // Velocity of the body-fixed point p_W and the body's angular velocity.
 void PointVelocity(const mjModel* m, const mjData* d, int body,
                    const Eigen::Vector3d& p_W, Eigen::Vector3d* v_W,

@@ -93,7 +93,7 @@ class PrescribedDofs {
   virtual void CommandedAccelerations(const mjModel* m, const mjData* d,
                                       Eigen::VectorXd* a_cmd) const = 0;
   // The generalized forces on dofs() that the solver found.
-  virtual void SetForces(const Eigen::VectorXd& tau) = 0;
+  virtual void SetForces(const Eigen::Ref<const Eigen::VectorXd>& tau) = 0;
 };
 
 }  // namespace finwing

@@ -22,8 +22,8 @@ double FluidKineticEnergy(const AddedMass& am, const Vec3& b2, const Vec3& e3,
 }
 
 Wrench AddedMassBiasWrench(const AddedMass& am, const Vec3& b2, const Vec3& e3,
-                           const Vec3& u, const Vec3& omega, const Vec3& a_bias,
-                           const Vec3& alpha_bias) {
+                           const Vec3& u, const Vec3& omega,
+                           double a_bias_normal, double alpha_bias_spin) {
   const Vec3 b2_dot = omega.cross(b2);
   const Vec3 e3_dot = omega.cross(e3);
   const double un = b2.dot(u);
@@ -31,9 +31,9 @@ Wrench AddedMassBiasWrench(const AddedMass& am, const Vec3& b2, const Vec3& e3,
   const Vec3 impulse = am.m2 * un * b2;
   // d/dt [m2 (b2.u) b2] with du/dt = a_bias (frozen local flow).
   const Vec3 impulse_dot =
-      am.m2 * ((b2_dot.dot(u) + b2.dot(a_bias)) * b2 + un * b2_dot);
+      am.m2 * ((b2_dot.dot(u) + a_bias_normal) * b2 + un * b2_dot);
   // d/dt [m3 (e3.omega) e3] with domega/dt = alpha_bias; e3_dot.omega = 0.
-  const Vec3 angular_dot = am.m3 * (e3.dot(alpha_bias) * e3 + w * e3_dot);
+  const Vec3 angular_dot = am.m3 * (alpha_bias_spin * e3 + w * e3_dot);
   Wrench out;
   out.force = -impulse_dot;
   out.moment = -angular_dot - u.cross(impulse);

@@ -39,13 +39,14 @@ struct Wrench {
 // flow that is uniform and steady about the foil): with the fluid impulse
 // P = m2 (b2.u) b2 and H = m3 (e3.omega) e3 the reaction is
 //   F = -dP/dt,  M = -dH/dt - u x P,
-// evaluated with the acceleration of the midpoint and of the foil set to
-// their velocity-dependent (bias) parts a_bias and alpha_bias. The
+// evaluated with the accelerations set to their velocity-dependent (bias)
+// parts: a_bias_normal = b2.a_bias of the midpoint and alpha_bias_spin =
+// e3.alpha_bias of the foil, the only components P and H see. The
 // acceleration-dependent part -A (a - a_bias) is the mass matrix term.
 // The moment is about the midpoint.
 Wrench AddedMassBiasWrench(const AddedMass& am, const Vec3& b2, const Vec3& e3,
-                           const Vec3& u, const Vec3& omega, const Vec3& a_bias,
-                           const Vec3& alpha_bias);
+                           const Vec3& u, const Vec3& omega,
+                           double a_bias_normal, double alpha_bias_spin);
 
 // Fossen's planar form in body axes (surge, sway, yaw) for cross-checks:
 // tau_A = -M_A nu_r_dot - C_A(nu_r) nu_r with M_A = diag(0, m2, m3).

@@ -71,7 +71,6 @@ FoilForces ComputeFoilForces(const FoilSection& section, const Vec3& v_rel,
   const Vec3 v = InPlane(v_rel, e3);
   const double speed = v.norm();
   if (speed == 0.0) return out;
-  out.alpha = AngleOfAttack(v, b1, e3);
   const double b = section.span;
   if (section.law == ForceLaw::kAllen) {
     out.lift = b * AllenLift(section.rho, section.chord, section.cl, v, b1);
@@ -79,7 +78,7 @@ FoilForces ComputeFoilForces(const FoilSection& section, const Vec3& v_rel,
                              section.cd_linear, v, b1);
     return out;
   }
-  const SectionCoefficients c = Coefficients(section, out.alpha);
+  const SectionCoefficients c = Coefficients(section, AngleOfAttack(v, b1, e3));
   const double q_lb = 0.5 * section.rho * speed * speed * section.chord * b;
   const Vec3 v_hat = v / speed;
   out.lift = q_lb * c.cl * e3.cross(v_hat);
@@ -91,6 +90,10 @@ FoilForces ComputeFoilForces(const FoilSection& section, const Vec3& v_rel,
 Vec3 Circulation(const FoilSection& section, const Vec3& v_rel, const Vec3& b1,
                  const Vec3& e3) {
   const Vec3 v = InPlane(v_rel, e3);
+  if (section.law == ForceLaw::kAllen) {
+    // c_l |v| = C_L sin(alpha) |v| = C_L (v x b1).e3: no angle needed.
+    return 0.5 * section.chord * section.cl * v.cross(b1).dot(e3) * e3;
+  }
   const double speed = v.norm();
   if (speed == 0.0) return Vec3::Zero();
   const double c_l = Coefficients(section, AngleOfAttack(v, b1, e3)).cl;

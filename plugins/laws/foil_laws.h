@@ -30,7 +30,6 @@ struct FoilSection {
 struct FoilForces {
   Vec3 lift = Vec3::Zero();  // f_L [N]
   Vec3 drag = Vec3::Zero();  // f_D [N]
-  double alpha = 0;          // angle of attack [rad], see AngleOfAttack
 };
 
 // Signed angle of attack in (-pi, pi]: the angle from the chord axis b1

@@ -10,27 +10,28 @@ namespace {
 // systems here have a handful of rows: a plain loop beats a general solver's
 // set-up.
 void CholeskySolveInPlace(Eigen::MatrixXd* s_mat, Eigen::VectorXd* b) {
-  Eigen::MatrixXd& l = *s_mat;
-  Eigen::VectorXd& x = *b;
-  const Eigen::Index n = l.rows();
-  for (Eigen::Index j = 0; j < n; ++j) {
-    double diagonal = l(j, j);
-    for (Eigen::Index k = 0; k < j; ++k) diagonal -= l(j, k) * l(j, k);
+  const auto n = static_cast<size_t>(s_mat->rows());
+  double* l = s_mat->data();  // column major: l[i + j n] is row i, column j
+  double* x = b->data();
+  for (size_t j = 0; j < n; ++j) {
+    double* l_j = l + j * n;
+    double diagonal = l_j[j];
+    for (size_t k = 0; k < j; ++k) diagonal -= l[j + k * n] * l[j + k * n];
     const double pivot = std::sqrt(diagonal);
-    l(j, j) = pivot;
-    for (Eigen::Index i = j + 1; i < n; ++i) {
-      double sum = l(i, j);
-      for (Eigen::Index k = 0; k < j; ++k) sum -= l(i, k) * l(j, k);
-      l(i, j) = sum / pivot;
+    l_j[j] = pivot;
+    for (size_t i = j + 1; i < n; ++i) {
+      double sum = l_j[i];
+      for (size_t k = 0; k < j; ++k) sum -= l[i + k * n] * l[j + k * n];
+      l_j[i] = sum / pivot;
     }
   }
-  for (Eigen::Index i = 0; i < n; ++i) {  // L y = b
-    for (Eigen::Index k = 0; k < i; ++k) x[i] -= l(i, k) * x[k];
-    x[i] /= l(i, i);
+  for (size_t i = 0; i < n; ++i) {  // L y = b
+    for (size_t k = 0; k < i; ++k) x[i] -= l[i + k * n] * x[k];
+    x[i] /= l[i + i * n];
   }
-  for (Eigen::Index i = n - 1; i >= 0; --i) {  // L^T x = y
-    for (Eigen::Index k = i + 1; k < n; ++k) x[i] -= l(k, i) * x[k];
-    x[i] /= l(i, i);
+  for (size_t i = n; i-- > 0;) {  // L^T x = y
+    for (size_t k = i + 1; k < n; ++k) x[i] -= l[k + i * n] * x[k];
+    x[i] /= l[i + i * n];
   }
 }
 
@@ -51,33 +52,34 @@ void SolvePrescribedMotion(const Eigen::MatrixXd& h, const Eigen::VectorXd& f,
                            const std::vector<int>& free,
                            const Eigen::VectorXd& a_cmd,
                            PrescribedMotion* out) {
-  const auto np = static_cast<Eigen::Index>(dofs.size());
-  const auto nf = static_cast<Eigen::Index>(free.size());
+  const size_t np = dofs.size(), nf = free.size();
+  const auto n = static_cast<size_t>(h.rows());
   out->qacc.resize(h.rows());
-  out->tau.resize(np);
-  for (Eigen::Index k = 0; k < np; ++k) out->qacc[dofs[k]] = a_cmd[k];
-  if (nf > 0) {
-    out->h_ff.resize(nf, nf);
-    out->a_f.resize(nf);
-    for (Eigen::Index r = 0; r < nf; ++r) {
-      double rhs = f[free[r]];
-      for (Eigen::Index k = 0; k < np; ++k) {
-        rhs -= h(free[r], dofs[k]) * a_cmd[k];
-      }
-      out->a_f[r] = rhs;
-      for (Eigen::Index c = 0; c <= r; ++c) {
-        out->h_ff(r, c) = h(free[r], free[c]);
-      }
-    }
-    CholeskySolveInPlace(&out->h_ff, &out->a_f);
-    for (Eigen::Index r = 0; r < nf; ++r) out->qacc[free[r]] = out->a_f[r];
+  out->tau.resize(static_cast<Eigen::Index>(np));
+  out->h_ff.resize(static_cast<Eigen::Index>(nf),
+                   static_cast<Eigen::Index>(nf));
+  out->a_f.resize(static_cast<Eigen::Index>(nf));
+  // H is symmetric: column j is row j, contiguous.
+  const double* h_data = h.data();
+  auto column = [&](int j) { return h_data + static_cast<size_t>(j) * n; };
+  double* qacc = out->qacc.data();
+  double* a_f = out->a_f.data();
+  double* h_ff = out->h_ff.data();
+  for (size_t k = 0; k < np; ++k) qacc[dofs[k]] = a_cmd[static_cast<long>(k)];
+  for (size_t r = 0; r < nf; ++r) {
+    const double* h_r = column(free[r]);
+    double rhs = f[free[r]];
+    for (size_t k = 0; k < np; ++k) rhs -= h_r[dofs[k]] * qacc[dofs[k]];
+    a_f[r] = rhs;
+    for (size_t c = 0; c <= r; ++c) h_ff[c * nf + r] = h_r[free[c]];
   }
-  for (Eigen::Index k = 0; k < np; ++k) {
+  if (nf > 0) CholeskySolveInPlace(&out->h_ff, &out->a_f);
+  for (size_t r = 0; r < nf; ++r) qacc[free[r]] = a_f[r];
+  for (size_t k = 0; k < np; ++k) {
+    const double* h_k = column(dofs[k]);
     double tau = -f[dofs[k]];
-    for (Eigen::Index j = 0; j < h.cols(); ++j) {
-      tau += h(dofs[k], j) * out->qacc[j];
-    }
-    out->tau[k] = tau;
+    for (size_t j = 0; j < n; ++j) tau += h_k[j] * qacc[j];
+    out->tau[static_cast<long>(k)] = tau;
   }
 }
 
