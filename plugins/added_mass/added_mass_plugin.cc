@@ -122,8 +122,7 @@ void AddedMassPlugin::ApplyBiasForces(const mjModel* m, mjData* d) {
     const Eigen::Vector3d u = s.v_mid - s.flow_mid;  // -(3.11)
     const laws::Wrench w = laws::AddedMassBiasWrench(
         added_[k], s.b2, s.e3, u, s.omega, a_bias_normal, bias.spin);
-    ApplyWrench(m, d, foil->body(), w.force, w.moment, s.p_mid,
-                d->qfrc_passive);
+    plugins_->wrenches().Add(m, d, foil->body(), w.force, w.moment, s.p_mid);
   }
   rows_evaluation_ = evaluation;
 }

@@ -3,7 +3,6 @@
 #include <cmath>
 #include <numbers>
 
-#include "plugins/host/kinematics.h"
 #include "plugins/host/plugin_set.h"
 
 namespace finwing {
@@ -28,7 +27,8 @@ Eigen::Vector3d SiteToWorld(const mjData* d, int site, const mjtNum* v) {
 }  // namespace
 
 void BalancePlugin::Init(const mjModel* m, Config& config,
-                         const PluginSet& /*plugins*/) {
+                         const PluginSet& plugins) {
+  plugins_ = &plugins;
   where_ = config.where();
   model_ = m;
   site_name_ = config.RequiredString(kSite);
@@ -116,7 +116,7 @@ void BalancePlugin::Compute(const mjModel* m, mjData* d, Capability) {
     const int b = foil->body();
     const Eigen::Vector3d force = s.lift + s.drag;
     const Eigen::Vector3d& p = s.p_qc;
-    ApplyWrench(m, d, b, -force, -s.damping_moment, p, d->qfrc_passive);
+    plugins_->wrenches().Add(m, d, b, -force, -s.damping_moment, p);
     // xfrc_applied holds the moment about the body's centre of mass.
     const Eigen::Vector3d com(d->xipos[3 * b], d->xipos[3 * b + 1],
                               d->xipos[3 * b + 2]);

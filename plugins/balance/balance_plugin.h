@@ -93,6 +93,7 @@ class BalancePlugin : public Plugin {
   double area_ = 0, chord_ = 0;
   double alpha_min_ = 0, alpha_max_ = 0;
   const mjModel* model_ = nullptr;
+  const PluginSet* plugins_ = nullptr;
   // What this plugin added to xfrc_applied, per body (6 per body).
   std::vector<mjtNum> written_;
   std::vector<mjtNum> scratch_;

@@ -1,11 +1,12 @@
 #include "plugins/damper/damper_plugin.h"
 
-#include "plugins/host/kinematics.h"
+#include "plugins/host/plugin_set.h"
 
 namespace finwing {
 
 void DamperPlugin::Init(const mjModel* m, Config& config,
-                        const PluginSet& /*plugins*/) {
+                        const PluginSet& plugins) {
+  plugins_ = &plugins;
   body_name_ = config.RequiredString(kBody);
   body_ = mj_name2id(m, mjOBJ_BODY, body_name_.c_str());
   if (body_ <= 0) {
@@ -23,8 +24,8 @@ void DamperPlugin::Compute(const mjModel* m, mjData* d, Capability) {
   const Eigen::Vector3d omega(cvel[0], cvel[1], cvel[2]);
   moment_ = -bd_ * omega.dot(e3) * e3;
   const mjtNum* p = d->xpos + 3 * body_;
-  ApplyWrench(m, d, body_, Eigen::Vector3d::Zero(), moment_,
-              Eigen::Vector3d(p[0], p[1], p[2]), d->qfrc_passive);
+  plugins_->wrenches().Add(m, d, body_, Eigen::Vector3d::Zero(), moment_,
+                           Eigen::Vector3d(p[0], p[1], p[2]));
 }
 
 void DamperPlugin::Describe(std::ostream& os) const {

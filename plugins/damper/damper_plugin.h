@@ -30,6 +30,7 @@ class DamperPlugin : public Plugin {
   const Eigen::Vector3d& moment() const { return moment_; }
 
  private:
+  const PluginSet* plugins_ = nullptr;
   int body_ = -1;
   std::string body_name_;
   double bd_ = 0;

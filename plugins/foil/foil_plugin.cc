@@ -108,8 +108,8 @@ void FoilPlugin::Compute(const mjModel* m, mjData* d, Capability /*cap*/) {
   state_.lift = f.lift;
   state_.drag = f.drag;
   state_.damping_moment = -bd_ * state_.omega.dot(state_.e3) * state_.e3;
-  ApplyWrench(m, d, body_, f.lift + f.drag, state_.damping_moment, state_.p_qc,
-              d->qfrc_passive);
+  plugins_->wrenches().Add(m, d, body_, f.lift + f.drag, state_.damping_moment,
+                           state_.p_qc);
 }
 
 void FoilPlugin::Describe(std::ostream& os) const {

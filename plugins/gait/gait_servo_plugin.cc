@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "plugins/host/actuated_joints.h"
 #include "plugins/host/plugin_set.h"
@@ -55,6 +56,7 @@ void GaitServoPlugin::Init(const mjModel* m, Config& config,
   gait_keys_ = config.Values(gait::GaitKeys());
   gait_ = gait::ParseGait(config, layout_);
   waveforms_ = gait_.Waveforms();
+  paths_time_ = std::numeric_limits<double>::quiet_NaN();
   config.Finish(Keys());
   torques_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(joints_.size()));
 }
@@ -64,6 +66,7 @@ void GaitServoPlugin::CopySettingsFrom(const Plugin& other) {
   gait_ = o.gait_;
   gait_keys_ = o.gait_keys_;
   waveforms_ = gait_.Waveforms();
+  paths_time_ = std::numeric_limits<double>::quiet_NaN();
   correction_rate_ = o.correction_rate_;
 }
 
@@ -78,6 +81,7 @@ void GaitServoPlugin::SetGait(
   gait_ = std::move(g);
   gait_keys_ = std::move(merged);
   waveforms_ = gait_.Waveforms();
+  paths_time_ = std::numeric_limits<double>::quiet_NaN();
 }
 
 std::vector<gait::PathSample> GaitServoPlugin::CoordinatePaths(double t) const {
@@ -117,7 +121,11 @@ void GaitServoPlugin::SetStateOnPath(const mjModel* m, mjData* d) const {
 
 void GaitServoPlugin::CommandedAccelerations(const mjModel* m, const mjData* d,
                                              Eigen::VectorXd* a_cmd) const {
-  FillJointPaths(d->time, &paths_);
+  // RK4's two middle stages share a time; the paths are a function of it.
+  if (!(d->time == paths_time_)) {
+    FillJointPaths(d->time, &paths_);
+    paths_time_ = d->time;
+  }
   const auto& paths = paths_;
   const double w = correction_rate_;
   a_cmd->resize(static_cast<Eigen::Index>(joints_.size()));

@@ -20,6 +20,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -105,6 +106,7 @@ class GaitServoPlugin : public Plugin, public PrescribedDofs {
   std::string where_;
   const PluginSet* plugins_ = nullptr;
   mutable std::vector<gait::PathSample> paths_;  // CommandedAccelerations
+  mutable double paths_time_ = std::numeric_limits<double>::quiet_NaN();
   Eigen::VectorXd torques_;
 };
 

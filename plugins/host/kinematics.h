@@ -17,13 +17,4 @@ void PointVelocity(const mjModel* m, const mjData* d, int body,
 // dof to the root (each entry's parent dof follows it).
 std::vector<int> DofChain(const mjModel* m, int body);
 
-// Adds to qfrc the generalized force J^T [torque; force] of a wrench on
-// `body`: force_W at the point p_W plus the couple torque_W. The same as
-// mj_applyFT, from the com-based dof axes cdof (mj_comPos) over the body's
-// dof chain only, so it costs a few products per dof.
-void ApplyWrench(const mjModel* m, const mjData* d, int body,
-                 const Eigen::Vector3d& force_W,
-                 const Eigen::Vector3d& torque_W, const Eigen::Vector3d& p_W,
-                 mjtNum* qfrc);
-
 }  // namespace finwing

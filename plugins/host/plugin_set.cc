@@ -184,6 +184,7 @@ std::shared_ptr<PluginSet> PluginSet::Build(const mjModel* m) {
       set->passive_.begin(), set->passive_.end(),
       [](Plugin* a, Plugin* b) { return a->Stage() < b->Stage(); });
   set->solver_ = std::make_unique<AccelerationSolver>(m, *set);
+  set->wrenches_.Reset(m);
   return set;
 }
 
@@ -221,6 +222,7 @@ Plugin* PluginSet::FindAny(const std::string& instance) const {
 void PluginSet::ComputePassive(const mjModel* m, mjData* d) {
   ++evaluation_;
   for (Plugin* p : passive_) p->Compute(m, d, kPassive);
+  wrenches_.ApplyTo(m, d, d->qfrc_passive);
   if (!solver_->InActuationStage(m)) solver_->Solve(m, d);
 }
 

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "plugins/host/body_wrenches.h"
 #include "plugins/host/medium.h"
 #include "plugins/host/plugin.h"
 
@@ -104,6 +105,9 @@ class PluginSet {
   // servo then writes no force.
   bool measuring_other_actuators() const { return measuring_others_; }
   void set_measuring_other_actuators(bool on) { measuring_others_ = on; }
+  // Where the passive plugins put their wrenches during ComputePassive:
+  // evaluation scratch, hence mutable through the const set they hold.
+  BodyWrenches& wrenches() const { return wrenches_; }
   AccelerationSolver& solver() { return *solver_; }
   const AccelerationSolver& solver() const { return *solver_; }
 
@@ -125,6 +129,7 @@ class PluginSet {
   bool hooked_ = false;
   bool measuring_others_ = false;
   std::unique_ptr<AccelerationSolver> solver_;
+  mutable BodyWrenches wrenches_;
 };
 
 }  // namespace finwing

@@ -6,9 +6,10 @@ namespace finwing::laws {
 namespace {
 
 // Solves S x = b in place for symmetric positive definite S, n x n, of which
-// the lower triangle is read and overwritten by its Cholesky factor. The
-// systems here have a handful of rows: a plain loop beats a general solver's
-// set-up.
+// the lower triangle is read and overwritten by its Cholesky factor L, with
+// 1 / L_jj on the diagonal (divisions are slow; each pivot is used n times).
+// The systems here have a handful of rows: a plain loop beats a general
+// solver's set-up.
 void CholeskySolveInPlace(Eigen::MatrixXd* s_mat, Eigen::VectorXd* b) {
   const auto n = static_cast<size_t>(s_mat->rows());
   double* l = s_mat->data();  // column major: l[i + j n] is row i, column j
@@ -17,21 +18,21 @@ void CholeskySolveInPlace(Eigen::MatrixXd* s_mat, Eigen::VectorXd* b) {
     double* l_j = l + j * n;
     double diagonal = l_j[j];
     for (size_t k = 0; k < j; ++k) diagonal -= l[j + k * n] * l[j + k * n];
-    const double pivot = std::sqrt(diagonal);
-    l_j[j] = pivot;
+    const double inverse_pivot = 1.0 / std::sqrt(diagonal);
+    l_j[j] = inverse_pivot;
     for (size_t i = j + 1; i < n; ++i) {
       double sum = l_j[i];
       for (size_t k = 0; k < j; ++k) sum -= l[i + k * n] * l[j + k * n];
-      l_j[i] = sum / pivot;
+      l_j[i] = sum * inverse_pivot;
     }
   }
   for (size_t i = 0; i < n; ++i) {  // L y = b
     for (size_t k = 0; k < i; ++k) x[i] -= l[i + k * n] * x[k];
-    x[i] /= l[i + i * n];
+    x[i] *= l[i + i * n];
   }
   for (size_t i = n; i-- > 0;) {  // L^T x = y
     for (size_t k = i + 1; k < n; ++k) x[i] -= l[k + i * n] * x[k];
-    x[i] /= l[i + i * n];
+    x[i] *= l[i + i * n];
   }
 }
 
