@@ -21,6 +21,7 @@ set_source_files_properties(tunnel_test.cc added_mass_model_test.cc plain_step_t
 
 finwing_test(laws_foil_test)
 finwing_test(laws_downwash_test)
+finwing_test(laws_added_mass_test)
 finwing_test(foil_model_test)
 finwing_test(host_bad_input_test)
 finwing_test(host_threads_test)
@@ -40,10 +41,11 @@ add_test(NAME BundledModelsAreGenerated
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bundled_models_test.sh
           $<TARGET_FILE:finwing_cli> ${PROJECT_SOURCE_DIR})
 
-# Plain mj_step on finwing's engine plugins against the hooked stepper, and
-# the law of prescribed motion.
+# Plain mj_step on finwing's engine plugins against the hooked stepper, the
+# law of prescribed motion, and the plugins' wrenches against mj_applyFT.
 finwing_test(plain_step_test)
 finwing_test(laws_prescribed_motion_test)
+finwing_test(body_wrenches_test)
 
 # finwing's plugins in the wheel's own Python bindings, and strict XML of
 # every shipped and generated model (pytest, in the pinned .venv). Not in the
