@@ -19,7 +19,8 @@ TEST(AddedMassLaws, Equation39AndTheFlatPlateForm) {
       FoilAddedMass(AddedMassForm::kSlenderEllipse, 1000, 0.1, 2.0);
   EXPECT_NEAR(ellipse.m2, kPi * 1000 * 0.01 * 2.0, 1e-12);
   EXPECT_NEAR(ellipse.m3, kPi * 1000 * 1e-4 / 8 * 2.0, 1e-12);
-  const AddedMass plate = FoilAddedMass(AddedMassForm::kFlatPlate, 1000, 0.1, 2.0);
+  const AddedMass plate =
+      FoilAddedMass(AddedMassForm::kFlatPlate, 1000, 0.1, 2.0);
   EXPECT_NEAR(plate.m2, ellipse.m2 / 4, 1e-12);   // semi-chord: (l/2)^2
   EXPECT_NEAR(plate.m3, ellipse.m3 / 16, 1e-12);  // (l/2)^4
 }

@@ -1,15 +1,19 @@
 // finwing's engine plugins under plain mj_step: the motion equals that of the
 // hooked stepper (added mass inside MuJoCo's mass matrix) to round-off, with
-// Euler and RK4, at the tuna's mass ratios and at a large one; mj_step on a
-// bare mjModel/mjData equals finwing's own Simulation::Step; the servo's
+// Euler and RK4, at the tuna's mass ratios and at a large one; the solve in
+// MuJoCo's actuation stage equals the solve after the passive forces; mj_step
+// on a bare mjModel/mjData equals finwing's own Simulation::Step; the servo's
 // torques are MuJoCo's actuator forces.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include "plugins/gait/gait_servo_plugin.h"
+#include "plugins/host/accelerations.h"
 #include "plugins/host/simulation.h"
 #include "tests/test_models.h"
 
@@ -53,6 +57,38 @@ TEST_P(PlainStep, AgreesWithTheHookedStepperToRoundOff) {
   }
   EXPECT_LT(worst, 1e-9);
   EXPECT_GT(plain->data()->qpos[0], 1.0);  // it swims
+}
+
+TEST_P(PlainStep, SolvesAlikeInTheActuationAndThePassiveStage) {
+  // The tuna's actuators are all the servo's: the solve runs in MuJoCo's
+  // actuation stage with its qfrc_bias. One idle motor more sends it to the
+  // end of the passive stage, with mj_rne and mj_fwdActuation of its own.
+  std::ifstream in(kTuna);
+  std::string xml((std::istreambuf_iterator<char>(in)),
+                  std::istreambuf_iterator<char>());
+  const std::string actuators = "<actuator>";
+  const size_t at = xml.find(actuators);
+  ASSERT_NE(at, std::string::npos);
+  xml.insert(at + actuators.size(), "<motor name=\"idle\" joint=\"fin1\"/>");
+  const std::string dir = std::string(FINWING_MODELS_DIR);
+  auto actuation = StartedTuna(GetParam(), Stepper::kMuJoCo);
+  auto passive = Simulation::FromXml(xml, kTuna, dir);
+  passive->set_integrator(GetParam());
+  passive->plugins().All<GaitServoPlugin>()[0]->SetStateOnPath(passive->model(),
+                                                               passive->data());
+  passive->data()->qvel[0] = 0.3;
+  ASSERT_TRUE(
+      actuation->plugins().solver().InActuationStage(actuation->model()));
+  ASSERT_FALSE(passive->plugins().solver().InActuationStage(passive->model()));
+  double worst = 0;
+  for (int i = 0; i < 2000; ++i) {
+    actuation->Step();
+    passive->Step();
+    worst =
+        std::max(worst, MaxStateDifference(actuation->model(),
+                                           actuation->data(), passive->data()));
+  }
+  EXPECT_LT(worst, 1e-9);
 }
 
 TEST_P(PlainStep, AgreesWithTheHookedStepperAtALargeMassRatio) {
