@@ -1,6 +1,9 @@
 // finwing bench: step time with the plugins over the step time of the same
 // tree in stock MuJoCo (mj_step, no plugins), measured side by side in one
-// run, interleaved, medians of several blocks.
+// run, interleaved, medians of several blocks. Both step from the same
+// state, taken after one second of the plugin model's own motion, so that
+// the bare tree's joints move too (MuJoCo's kinematics cost more away from
+// zero angles).
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
@@ -8,6 +11,7 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <vector>
 
 #include "plugins/host/simulation.h"
 #include "runner/bare_model.h"
@@ -53,6 +57,33 @@ double Median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
+// Time, positions and velocities, which the plugin and the bare model share
+// (the same tree).
+struct StartState {
+  double time = 0;
+  std::vector<mjtNum> qpos, qvel;
+  void CopyTo(const mjModel* m, mjData* d) const {
+    d->time = time;
+    std::copy(qpos.begin(), qpos.end(), d->qpos);
+    std::copy(qvel.begin(), qvel.end(), d->qvel);
+    mj_forward(m, d);
+  }
+};
+
+// The plugin model's state after one second from rest with qvel[0] = 0.3.
+StartState MovingState(Simulation& sim, const mjModel* bare) {
+  if (sim.model()->nq != bare->nq || sim.model()->nv != bare->nv) {
+    throw ConfigError("bench: the bare model's tree differs from the model's");
+  }
+  sim.Reset();
+  sim.data()->qvel[0] = 0.3;
+  const long steps = std::lround(1.0 / sim.model()->opt.timestep);
+  for (long i = 0; i < steps; ++i) sim.Step();
+  const mjData* d = sim.data();
+  return {d->time, std::vector<mjtNum>(d->qpos, d->qpos + bare->nq),
+          std::vector<mjtNum>(d->qvel, d->qvel + bare->nv)};
+}
+
 struct Result {
   double bare;  // seconds per step (or per run)
   double plugin;
@@ -75,6 +106,8 @@ Result RunCase(const BenchCase& c, int steps, int repeats) {
   const double dt = bare_m->opt.timestep;
   std::function<void()> plugin_work, bare_work;
   long n = steps;
+  const StartState start =
+      c.full_run ? StartState{} : MovingState(*sim, bare_m);
   if (c.full_run) {
     n = std::lround(30.0 / dt);
     plugin_work = [&] {
@@ -91,12 +124,12 @@ Result RunCase(const BenchCase& c, int steps, int repeats) {
   } else {
     plugin_work = [&] {
       sim->Reset();
-      sim->data()->qvel[0] = 0.3;
+      start.CopyTo(sim->model(), sim->data());
       for (long i = 0; i < n; ++i) sim->Step();
     };
     bare_work = [&] {
       mj_resetData(bare_m, bare_d);
-      bare_d->qvel[0] = 0.3;
+      start.CopyTo(bare_m, bare_d);
       for (long i = 0; i < n; ++i) mj_step(bare_m, bare_d);
     };
   }

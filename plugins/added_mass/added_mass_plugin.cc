@@ -73,11 +73,10 @@ AddedMassPlugin::Projections AddedMassPlugin::FoilRows(const mjModel* m,
   for (int i : chains_[k]) {
     normal_row[i] = normal(d->cdof + 6 * i);
     spin_row[i] = spin(d->cdof + 6 * i);
-  }
-  if (!with_bias) return bias;
-  for (int i : chains_[k]) {
-    bias.normal += normal(d->cdof_dot + 6 * i) * d->qvel[i];
-    bias.spin += spin(d->cdof_dot + 6 * i) * d->qvel[i];
+    if (with_bias) {
+      bias.normal += normal(d->cdof_dot + 6 * i) * d->qvel[i];
+      bias.spin += spin(d->cdof_dot + 6 * i) * d->qvel[i];
+    }
   }
   return bias;
 }
@@ -98,14 +97,38 @@ void AddedMassPlugin::AddMassMatrix(const mjModel* m, const mjData* d,
     // J_f^T diag(m_A2, m_A3) J_f on the dofs that move the foil.
     const mjtNum* normal_row = normal_rows_[k].data();
     const mjtNum* spin_row = spin_rows_[k].data();
+    // The chain runs from the foil's last dof to the root: j after i in it
+    // is j < i. Each pair once, mirrored.
     const double m2 = added_[k].m2, m3 = added_[k].m3;
-    for (int i : chains_[k]) {
+    const std::vector<int>& chain = chains_[k];
+    for (size_t p = 0; p < chain.size(); ++p) {
+      const size_t i = static_cast<size_t>(chain[p]);
       const double n_i = m2 * normal_row[i], s_i = m3 * spin_row[i];
-      mjtNum* column = a_data + static_cast<size_t>(i) * nv;
-      for (int j : chains_[k]) {
-        column[j] += n_i * normal_row[j] + s_i * spin_row[j];
+      a_data[i * nv + i] += n_i * normal_row[i] + s_i * spin_row[i];
+      for (size_t q = p + 1; q < chain.size(); ++q) {
+        const size_t j = static_cast<size_t>(chain[q]);
+        const double a_ij = n_i * normal_row[j] + s_i * spin_row[j];
+        a_data[i * nv + j] += a_ij;
+        a_data[j * nv + i] += a_ij;
       }
     }
+  }
+}
+
+void AddedMassPlugin::SubtractReaction(const Eigen::VectorXd& qacc,
+                                       mjtNum* qfrc) const {
+  for (size_t k = 0; k < foils_.size(); ++k) {
+    const mjtNum* normal_row = normal_rows_[k].data();
+    const mjtNum* spin_row = spin_rows_[k].data();
+    double normal = 0, spin = 0;  // the foil's accelerations, J_f qacc
+    for (int i : chains_[k]) {
+      normal += normal_row[i] * qacc[i];
+      spin += spin_row[i] * qacc[i];
+    }
+    normal *= added_[k].m2;
+    spin *= added_[k].m3;
+    for (int i : chains_[k])
+      qfrc[i] -= normal_row[i] * normal + spin_row[i] * spin;
   }
 }
 

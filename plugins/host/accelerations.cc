@@ -84,7 +84,9 @@ void AccelerationSolver::Solve(const mjModel* m, mjData* d) {
   // MuJoCo's mass matrix; the hooked stepper has put the added mass in it.
   mj_fullM(m, d, mass_.data());  // symmetric: row or column major alike
   const bool correct = !plugins_->hooked() && has_added_mass();
-  if (correct) mass_ += AddedMassMatrix(m, d);
+  if (correct) {
+    for (AccelerationForce* a : added_mass_) a->AddMassMatrix(m, d, &mass_);
+  }
   laws::SolvePrescribedMotion(mass_, f_, dofs_, free_, a_cmd_, &motion_);
   offset = 0;
   for (PrescribedDofs* s : prescribed_) {
@@ -93,12 +95,8 @@ void AccelerationSolver::Solve(const mjModel* m, mjData* d) {
     offset += n;
   }
   if (correct) {
-    // A is symmetric: row i is column i, contiguous.
-    for (int i = 0; i < nv; ++i) {
-      const double* row = added_.data() + static_cast<size_t>(i) * nv;
-      double reaction = 0;
-      for (int j = 0; j < nv; ++j) reaction += row[j] * motion_.qacc[j];
-      d->qfrc_passive[i] -= reaction;
+    for (AccelerationForce* a : added_mass_) {
+      a->SubtractReaction(motion_.qacc, d->qfrc_passive);
     }
     WarnOnceIfConstrained(m, d);
   }

@@ -320,7 +320,23 @@ void Simulation::StepHookedRK4() {
   d->time = t0 + h;
 }
 
+namespace {
+
+// Whether any of v is NaN, infinite or beyond 1e12 in magnitude: one pass
+// without branches, for the common case where none is.
+bool AnyBad(const mjtNum* v, int n) {
+  bool bad = false;
+  for (int i = 0; i < n; ++i) bad |= !(std::fabs(v[i]) <= 1e12);
+  return bad;
+}
+
+}  // namespace
+
 void Simulation::CheckFinite(const char* stage) const {
+  if (!AnyBad(d_->actuator_force, m_->nu) && !AnyBad(d_->qpos, m_->nq) &&
+      !AnyBad(d_->qvel, m_->nv) && !AnyBad(d_->qacc, m_->nv)) {
+    return;
+  }
   auto bad = [](mjtNum v) { return !std::isfinite(v) || std::fabs(v) > 1e12; };
   // A servo's force first: it is where a gait that cannot be followed shows.
   for (int a = 0; a < m_->nu; ++a) {
