@@ -47,5 +47,12 @@ target_link_libraries(finwing
   PRIVATE finwing_flags Threads::Threads ${CMAKE_DL_LIBS})
 set_target_properties(finwing PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+# Calls inside the library bind to its own functions (no PLT, inlining
+# across its symbols): nobody interposes finwing's functions, and a step
+# makes dozens of such calls per evaluation.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(finwing PRIVATE -fno-semantic-interposition)
+endif()
+target_link_options(finwing PRIVATE -Wl,-Bsymbolic-functions)
 
 add_subdirectory(averaging)
