@@ -57,31 +57,25 @@ double Median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-// Time, positions and velocities, which the plugin and the bare model share
-// (the same tree).
-struct StartState {
-  double time = 0;
-  std::vector<mjtNum> qpos, qvel;
-  void CopyTo(const mjModel* m, mjData* d) const {
-    d->time = time;
-    std::copy(qpos.begin(), qpos.end(), d->qpos);
-    std::copy(qvel.begin(), qvel.end(), d->qvel);
-    mj_forward(m, d);
-  }
-};
+// Time, positions and velocities: the part of MuJoCo's state that the plugin
+// and the bare model share (the same tree).
+constexpr int kSharedState = mjSTATE_TIME | mjSTATE_QPOS | mjSTATE_QVEL;
 
-// The plugin model's state after one second from rest with qvel[0] = 0.3.
-StartState MovingState(Simulation& sim, const mjModel* bare) {
-  if (sim.model()->nq != bare->nq || sim.model()->nv != bare->nv) {
+// The plugin model's shared state after one second from rest with
+// qvel[0] = 0.3.
+std::vector<mjtNum> MovingState(Simulation& sim, const mjModel* bare) {
+  if (mj_stateSize(sim.model(), kSharedState) !=
+      mj_stateSize(bare, kSharedState)) {
     throw ConfigError("bench: the bare model's tree differs from the model's");
   }
   sim.Reset();
   sim.data()->qvel[0] = 0.3;
   const long steps = std::lround(1.0 / sim.model()->opt.timestep);
   for (long i = 0; i < steps; ++i) sim.Step();
-  const mjData* d = sim.data();
-  return {d->time, std::vector<mjtNum>(d->qpos, d->qpos + bare->nq),
-          std::vector<mjtNum>(d->qvel, d->qvel + bare->nv)};
+  std::vector<mjtNum> state(
+      static_cast<size_t>(mj_stateSize(sim.model(), kSharedState)));
+  mj_getState(sim.model(), sim.data(), state.data(), kSharedState);
+  return state;
 }
 
 struct Result {
@@ -106,8 +100,8 @@ Result RunCase(const BenchCase& c, int steps, int repeats) {
   const double dt = bare_m->opt.timestep;
   std::function<void()> plugin_work, bare_work;
   long n = steps;
-  const StartState start =
-      c.full_run ? StartState{} : MovingState(*sim, bare_m);
+  const std::vector<mjtNum> start =
+      c.full_run ? std::vector<mjtNum>() : MovingState(*sim, bare_m);
   if (c.full_run) {
     n = std::lround(30.0 / dt);
     plugin_work = [&] {
@@ -124,12 +118,12 @@ Result RunCase(const BenchCase& c, int steps, int repeats) {
   } else {
     plugin_work = [&] {
       sim->Reset();
-      start.CopyTo(sim->model(), sim->data());
+      mj_setState(sim->model(), sim->data(), start.data(), kSharedState);
       for (long i = 0; i < n; ++i) sim->Step();
     };
     bare_work = [&] {
       mj_resetData(bare_m, bare_d);
-      start.CopyTo(bare_m, bare_d);
+      mj_setState(bare_m, bare_d, start.data(), kSharedState);
       for (long i = 0; i < n; ++i) mj_step(bare_m, bare_d);
     };
   }

@@ -56,10 +56,10 @@ void DownwashPlugin::Link(PluginSet& plugins) {
   }
   // A foil's circulation matters only to the receivers behind it.
   sheds_.assign(foils_.size(), false);
-  for (size_t i = 0; i < foils_.size(); ++i) {
-    for (size_t k = i + 1; k < foils_.size(); ++k) {
-      if (receives_[k]) sheds_[i] = true;
-    }
+  bool receiver_behind = false;
+  for (size_t i = foils_.size(); i-- > 0;) {
+    sheds_[i] = receiver_behind;
+    receiver_behind = receiver_behind || receives_[i];
   }
 }
 

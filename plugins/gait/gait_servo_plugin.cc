@@ -55,8 +55,7 @@ void GaitServoPlugin::Init(const mjModel* m, Config& config,
   }
   gait_keys_ = config.Values(gait::GaitKeys());
   gait_ = gait::ParseGait(config, layout_);
-  waveforms_ = gait_.Waveforms();
-  paths_time_ = std::numeric_limits<double>::quiet_NaN();
+  SetWaveforms();
   config.Finish(Keys());
   torques_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(joints_.size()));
 }
@@ -65,8 +64,7 @@ void GaitServoPlugin::CopySettingsFrom(const Plugin& other) {
   const auto& o = static_cast<const GaitServoPlugin&>(other);
   gait_ = o.gait_;
   gait_keys_ = o.gait_keys_;
-  waveforms_ = gait_.Waveforms();
-  paths_time_ = std::numeric_limits<double>::quiet_NaN();
+  SetWaveforms();
   correction_rate_ = o.correction_rate_;
 }
 
@@ -80,8 +78,12 @@ void GaitServoPlugin::SetGait(
   config.Finish(gait::GaitKeys());
   gait_ = std::move(g);
   gait_keys_ = std::move(merged);
+  SetWaveforms();
+}
+
+void GaitServoPlugin::SetWaveforms() {
   waveforms_ = gait_.Waveforms();
-  paths_time_ = std::numeric_limits<double>::quiet_NaN();
+  paths_time_ = std::numeric_limits<double>::quiet_NaN();  // paths_ stale
 }
 
 std::vector<gait::PathSample> GaitServoPlugin::CoordinatePaths(double t) const {

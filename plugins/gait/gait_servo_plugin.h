@@ -100,6 +100,8 @@ class GaitServoPlugin : public Plugin, public PrescribedDofs {
   gait::Gait gait_;
   std::map<std::string, std::string> gait_keys_;
   std::vector<std::unique_ptr<gait::Waveform>> waveforms_;
+  // waveforms_ from gait_, and the cached paths_ marked stale.
+  void SetWaveforms();
   // JointPaths into `p` (resized; no allocation once it has the size).
   void FillJointPaths(double t, std::vector<gait::PathSample>* p) const;
 

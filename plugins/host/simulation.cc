@@ -322,11 +322,14 @@ void Simulation::StepHookedRK4() {
 
 namespace {
 
-// Whether any of v is NaN, infinite or beyond 1e12 in magnitude: one pass
-// without branches, for the common case where none is.
+// NaN, infinite or beyond 1e12 in magnitude.
+bool Bad(mjtNum v) { return !(std::fabs(v) <= 1e12); }
+
+// Whether any of v is Bad: one pass without branches, for the common case
+// where none is.
 bool AnyBad(const mjtNum* v, int n) {
   bool bad = false;
-  for (int i = 0; i < n; ++i) bad |= !(std::fabs(v[i]) <= 1e12);
+  for (int i = 0; i < n; ++i) bad |= Bad(v[i]);
   return bad;
 }
 
@@ -337,10 +340,9 @@ void Simulation::CheckFinite(const char* stage) const {
       !AnyBad(d_->qvel, m_->nv) && !AnyBad(d_->qacc, m_->nv)) {
     return;
   }
-  auto bad = [](mjtNum v) { return !std::isfinite(v) || std::fabs(v) > 1e12; };
   // A servo's force first: it is where a gait that cannot be followed shows.
   for (int a = 0; a < m_->nu; ++a) {
-    if (!bad(d_->actuator_force[a])) continue;
+    if (!Bad(d_->actuator_force[a])) continue;
     std::ostringstream os;
     os << source() << ": t = " << d_->time << " s (" << stage
        << "): the force of actuator '" << m_->names + m_->name_actuatoradr[a]
@@ -357,13 +359,13 @@ void Simulation::CheckFinite(const char* stage) const {
   const char* what = nullptr;
   int index = -1;
   for (int i = 0; i < m_->nq && !what; ++i) {
-    if (bad(d_->qpos[i])) what = "position", index = -1 - i;
+    if (Bad(d_->qpos[i])) what = "position", index = -1 - i;
   }
   for (int i = 0; i < m_->nv && !what; ++i) {
-    if (bad(d_->qvel[i])) what = "velocity", index = i;
+    if (Bad(d_->qvel[i])) what = "velocity", index = i;
   }
   for (int i = 0; i < m_->nv && !what; ++i) {
-    if (bad(d_->qacc[i])) what = "acceleration", index = i;
+    if (Bad(d_->qacc[i])) what = "acceleration", index = i;
   }
   if (!what) return;
   std::ostringstream os;
