@@ -1,6 +1,17 @@
 # Compiler flags shared by every finwing target.
 add_library(finwing_flags INTERFACE)
 target_compile_options(finwing_flags INTERFACE -Wall -Wextra -Wpedantic)
+# MuJoCo's x86-64 binaries (the wheel, the release archives) are built for
+# AVX and run only where it is. finwing, built for the same instruction set,
+# steps with about 300 fewer instructions per evaluation (the VEX forms take
+# three operands). AVX adds no fused multiply-add: the arithmetic is the same.
+option(FINWING_AVX "Compile for AVX on x86-64, as MuJoCo's binaries are" ON)
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-mavx FINWING_COMPILER_HAS_MAVX)
+if(FINWING_AVX AND FINWING_COMPILER_HAS_MAVX AND
+   CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  target_compile_options(finwing_flags INTERFACE -mavx)
+endif()
 if(FINWING_SANITIZE)
   target_compile_options(finwing_flags INTERFACE
     -fsanitize=address,undefined -fno-omit-frame-pointer

@@ -1,9 +1,10 @@
 // finwing bench: step time with the plugins over the step time of the same
 // tree in stock MuJoCo (mj_step, no plugins), measured side by side in one
-// run, interleaved, medians of several blocks. Both step from the same
-// state, taken after one second of the plugin model's own motion, so that
-// the bare tree's joints move too (MuJoCo's kinematics cost more away from
-// zero angles).
+// run, interleaved, medians of several blocks. Both step through the same
+// states: the plugin model's own motion, recorded after one second of it,
+// is set before every step of both. MuJoCo's own cost depends on the state
+// (its sines and cosines cost more at larger joint angles), and a bare tree
+// left to coast drifts to other states than the swimming one.
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
@@ -61,21 +62,31 @@ double Median(std::vector<double> v) {
 // and the bare model share (the same tree).
 constexpr int kSharedState = mjSTATE_TIME | mjSTATE_QPOS | mjSTATE_QVEL;
 
-// The plugin model's shared state after one second from rest with
-// qvel[0] = 0.3.
-std::vector<mjtNum> MovingState(Simulation& sim, const mjModel* bare) {
+// At most this many recorded states; longer blocks replay them in a loop.
+constexpr long kMaxRecordedSteps = 5000;
+
+// The plugin model's shared states before each of `steps` steps, from one
+// second after rest with qvel[0] = 0.3.
+std::vector<std::vector<mjtNum>> MovingStates(Simulation& sim,
+                                              const mjModel* bare, long steps) {
   if (mj_stateSize(sim.model(), kSharedState) !=
       mj_stateSize(bare, kSharedState)) {
     throw ConfigError("bench: the bare model's tree differs from the model's");
   }
   sim.Reset();
   sim.data()->qvel[0] = 0.3;
-  const long steps = std::lround(1.0 / sim.model()->opt.timestep);
-  for (long i = 0; i < steps; ++i) sim.Step();
-  std::vector<mjtNum> state(
-      static_cast<size_t>(mj_stateSize(sim.model(), kSharedState)));
-  mj_getState(sim.model(), sim.data(), state.data(), kSharedState);
-  return state;
+  const long settle = std::lround(1.0 / sim.model()->opt.timestep);
+  for (long i = 0; i < settle; ++i) sim.Step();
+  const auto size =
+      static_cast<size_t>(mj_stateSize(sim.model(), kSharedState));
+  std::vector<std::vector<mjtNum>> states(
+      static_cast<size_t>(std::min(steps, kMaxRecordedSteps)),
+      std::vector<mjtNum>(size));
+  for (auto& state : states) {
+    mj_getState(sim.model(), sim.data(), state.data(), kSharedState);
+    sim.Step();
+  }
+  return states;
 }
 
 struct Result {
@@ -100,8 +111,9 @@ Result RunCase(const BenchCase& c, int steps, int repeats) {
   const double dt = bare_m->opt.timestep;
   std::function<void()> plugin_work, bare_work;
   long n = steps;
-  const std::vector<mjtNum> start =
-      c.full_run ? std::vector<mjtNum>() : MovingState(*sim, bare_m);
+  const std::vector<std::vector<mjtNum>> states =
+      c.full_run ? std::vector<std::vector<mjtNum>>()
+                 : MovingStates(*sim, bare_m, steps);
   if (c.full_run) {
     n = std::lround(30.0 / dt);
     plugin_work = [&] {
@@ -116,15 +128,25 @@ Result RunCase(const BenchCase& c, int steps, int repeats) {
       for (long i = 0; i < n; ++i) mj_step(bare_m, bare_d);
     };
   } else {
+    // Setting the state costs both the same (a copy of time, qpos, qvel).
+    const auto recorded = static_cast<long>(states.size());
     plugin_work = [&] {
       sim->Reset();
-      mj_setState(sim->model(), sim->data(), start.data(), kSharedState);
-      for (long i = 0; i < n; ++i) sim->Step();
+      for (long i = 0; i < n; ++i) {
+        mj_setState(sim->model(), sim->data(),
+                    states[static_cast<size_t>(i % recorded)].data(),
+                    kSharedState);
+        sim->Step();
+      }
     };
     bare_work = [&] {
       mj_resetData(bare_m, bare_d);
-      mj_setState(bare_m, bare_d, start.data(), kSharedState);
-      for (long i = 0; i < n; ++i) mj_step(bare_m, bare_d);
+      for (long i = 0; i < n; ++i) {
+        mj_setState(bare_m, bare_d,
+                    states[static_cast<size_t>(i % recorded)].data(),
+                    kSharedState);
+        mj_step(bare_m, bare_d);
+      }
     };
   }
   Seconds(plugin_work);  // warm-up

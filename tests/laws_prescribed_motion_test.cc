@@ -37,6 +37,27 @@ TEST(PrescribedMotion, SatisfiesTheEquationsAndThePrescription) {
   }
 }
 
+TEST(PrescribedMotion, EveryFreeBlockSizeAgreesWithADenseSolve) {
+  // Free blocks of 3 (a planar body) and 6 (a free body) have their own
+  // unrolled factorization; the others share the general one.
+  for (int nf = 1; nf <= 8; ++nf) {
+    const int n = nf + 2;
+    const Eigen::MatrixXd m = RandomSpd(n, static_cast<unsigned>(nf));
+    const Eigen::VectorXd f = Eigen::VectorXd::Random(n);
+    const std::vector<int> dofs = {0, n - 1};
+    const Eigen::VectorXd a_cmd = Eigen::VectorXd::Random(2);
+    const PrescribedMotion p = Solve(m, f, dofs, a_cmd);
+    // Eliminate the prescribed columns and solve the free rows densely.
+    const Eigen::MatrixXd h_ff = m.block(1, 1, nf, nf);
+    const Eigen::VectorXd rhs = f.segment(1, nf) -
+                                m.block(1, 0, nf, 1) * a_cmd[0] -
+                                m.block(1, n - 1, nf, 1) * a_cmd[1];
+    const Eigen::VectorXd a_f = h_ff.llt().solve(rhs);
+    EXPECT_LT((p.qacc.segment(1, nf) - a_f).norm(), 1e-12 * a_f.norm())
+        << "free block of " << nf;
+  }
+}
+
 TEST(PrescribedMotion, ReusedWorkspaceGivesTheSameAnswer) {
   // The solver calls it at every evaluation with one workspace.
   const Eigen::MatrixXd m = RandomSpd(6, 4);

@@ -69,16 +69,17 @@ AddedMassPlugin::Projections AddedMassPlugin::FoilRows(const mjModel* m,
   };
   mjtNum* normal_row = normal_rows_[k].data();
   mjtNum* spin_row = spin_rows_[k].data();
-  Projections bias;
+  mjtNum bias_acc[6] = {0, 0, 0, 0, 0, 0};  // sum of cdof_dot qvel
   for (int i : chains_[k]) {
     normal_row[i] = normal(d->cdof + 6 * i);
     spin_row[i] = spin(d->cdof + 6 * i);
     if (with_bias) {
-      bias.normal += normal(d->cdof_dot + 6 * i) * d->qvel[i];
-      bias.spin += spin(d->cdof_dot + 6 * i) * d->qvel[i];
+      const mjtNum* axis_dot = d->cdof_dot + 6 * i;
+      const mjtNum qvel = d->qvel[i];
+      for (int j = 0; j < 6; ++j) bias_acc[j] += axis_dot[j] * qvel;
     }
   }
-  return bias;
+  return {normal(bias_acc), spin(bias_acc)};
 }
 
 void AddedMassPlugin::AddMassMatrix(const mjModel* m, const mjData* d,
@@ -112,23 +113,6 @@ void AddedMassPlugin::AddMassMatrix(const mjModel* m, const mjData* d,
         a_data[j * nv + i] += a_ij;
       }
     }
-  }
-}
-
-void AddedMassPlugin::SubtractReaction(const Eigen::VectorXd& qacc,
-                                       mjtNum* qfrc) const {
-  for (size_t k = 0; k < foils_.size(); ++k) {
-    const mjtNum* normal_row = normal_rows_[k].data();
-    const mjtNum* spin_row = spin_rows_[k].data();
-    double normal = 0, spin = 0;  // the foil's accelerations, J_f qacc
-    for (int i : chains_[k]) {
-      normal += normal_row[i] * qacc[i];
-      spin += spin_row[i] * qacc[i];
-    }
-    normal *= added_[k].m2;
-    spin *= added_[k].m3;
-    for (int i : chains_[k])
-      qfrc[i] -= normal_row[i] * normal + spin_row[i] * spin;
   }
 }
 

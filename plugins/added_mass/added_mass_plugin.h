@@ -36,9 +36,6 @@ class AddedMassPlugin : public Plugin, public AccelerationForce {
   // J_f^T diag(0, m_A2, m_A3) J_f summed over the foils, (3.10).
   void AddMassMatrix(const mjModel* m, const mjData* d,
                      Eigen::MatrixXd* a) override;
-  // Per foil: J_f^T diag(m_A2, m_A3) J_f qacc, from the rows.
-  void SubtractReaction(const Eigen::VectorXd& qacc,
-                        mjtNum* qfrc) const override;
 
   const std::vector<FoilPlugin*>& foils() const { return foils_; }
   const std::vector<laws::AddedMass>& coefficients() const { return added_; }

@@ -44,7 +44,7 @@ void DownwashPlugin::Link(PluginSet& plugins) {
     for (const auto* f : foils_) vortex_span_.push_back(f->section().span);
   }
   gamma_.assign(foils_.size(), Eigen::Vector3d::Zero());
-  receives_.assign(foils_.size(), receiver_names_.empty());
+  receives_.assign(foils_.size(), receiver_names_.empty() ? 1 : 0);
   for (const auto& name : receiver_names_) {
     size_t k = 0;
     while (k < names_.size() && names_[k] != name) ++k;
@@ -52,10 +52,10 @@ void DownwashPlugin::Link(PluginSet& plugins) {
       throw ConfigError(where_ + ": key '" + kReceivers + "': '" + name +
                         "' is not one of the foils in '" + kFoils + "'");
     }
-    receives_[k] = true;
+    receives_[k] = 1;
   }
   // A foil's circulation matters only to the receivers behind it.
-  sheds_.assign(foils_.size(), false);
+  sheds_.assign(foils_.size(), 0);
   bool receiver_behind = false;
   for (size_t i = foils_.size(); i-- > 0;) {
     sheds_[i] = receiver_behind;

@@ -57,8 +57,9 @@ class DownwashPlugin : public Plugin {
   laws::DownwashForm form_ = laws::DownwashForm::kKuttaBiotSavart;
   std::vector<std::string> receiver_names_;
   std::vector<FoilPlugin*> foils_;
-  std::vector<bool> receives_;
-  std::vector<bool> sheds_;  // some receiver comes after this foil
+  // Flags per foil, as char: std::vector<bool>'s bit access costs in the step.
+  std::vector<char> receives_;
+  std::vector<char> sheds_;  // some receiver comes after this foil
   std::vector<Eigen::Vector3d> gamma_;
   std::string where_;
   const PluginSet* plugins_ = nullptr;

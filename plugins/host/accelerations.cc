@@ -1,5 +1,8 @@
 #include "plugins/host/accelerations.h"
 
+#include <cstdint>
+#include <cstring>
+
 #include "plugins/host/plugin_set.h"
 #include "plugins/laws/prescribed_motion.h"
 
@@ -20,11 +23,22 @@ AccelerationSolver::AccelerationSolver(const mjModel* m,
     }
   }
   other_actuators_ = static_cast<size_t>(m->nu) > servo_actuators;
+  servo_drives_all_actuators_ = !prescribed_.empty() && !other_actuators_;
   const int nv = static_cast<int>(m->nv);
   free_ = laws::OtherDofs(nv, dofs_);
   bias_.resize(nv);
-  mass_.resize(nv, nv);
+  h_ = Eigen::MatrixXd::Zero(nv, nv);
   added_.resize(nv, nv);
+  // MuJoCo's M is sparse, rows of (column, value); the lower triangle's
+  // entries, mirrored, are the dense matrix.
+  for (int i = 0; i < nv; ++i) {
+    const int adr = m->M_rowadr[i];
+    for (int k = adr; k < adr + m->M_rownnz[i]; ++k) {
+      const int j = m->M_colind[k];
+      if (j == i) mass_diagonal_.push_back({k, i, i});
+      if (j < i) mass_lower_.push_back({k, i, j});
+    }
+  }
   f_.resize(nv);
   a_cmd_.resize(static_cast<Eigen::Index>(dofs_.size()));
   motion_.qacc = Eigen::VectorXd::Zero(nv);
@@ -37,9 +51,17 @@ const Eigen::MatrixXd& AccelerationSolver::AddedMassMatrix(const mjModel* m,
   return added_;
 }
 
-bool AccelerationSolver::InActuationStage(const mjModel* m) const {
-  return !prescribed_.empty() && !other_actuators_ &&
-         !mjDISABLED(mjDSBL_ACTUATION);
+bool AccelerationSolver::AnyAppliedWrench(const mjModel* m, const mjData* d) {
+  // One branch for the usual all-zero case: OR the bit patterns (a -0.0
+  // counts as applied, which is harmless).
+  const auto n = 6 * static_cast<size_t>(m->nbody);
+  uint64_t bits = 0;
+  for (size_t i = 6; i < n; ++i) {
+    uint64_t word;
+    std::memcpy(&word, d->xfrc_applied + i, sizeof(word));
+    bits |= word;
+  }
+  return bits != 0;
 }
 
 void AccelerationSolver::SmoothForce(const mjModel* m, mjData* d) {
@@ -53,9 +75,9 @@ void AccelerationSolver::SmoothForce(const mjModel* m, mjData* d) {
   for (int i = 0; i < nv; ++i) {
     f_[i] = d->qfrc_passive[i] - bias[i] + d->qfrc_applied[i];
   }
-  for (int b = 1; b < static_cast<int>(m->nbody); ++b) {
-    const mjtNum* w = d->xfrc_applied + 6 * b;
-    if (w[0] || w[1] || w[2] || w[3] || w[4] || w[5]) {
+  if (AnyAppliedWrench(m, d)) {
+    for (int b = 1; b < static_cast<int>(m->nbody); ++b) {
+      const mjtNum* w = d->xfrc_applied + 6 * b;
       mj_applyFT(m, d, w, w + 3, d->xipos + 3 * b, b, f_.data());
     }
   }
@@ -70,35 +92,65 @@ void AccelerationSolver::SmoothForce(const mjModel* m, mjData* d) {
   }
 }
 
-void AccelerationSolver::Solve(const mjModel* m, mjData* d) {
-  if (!active()) return;
-  const int nv = static_cast<int>(m->nv);
-  passive_ = Eigen::Map<const Eigen::VectorXd>(d->qfrc_passive, nv);
-  SmoothForce(m, d);
+void AccelerationSolver::Command(const mjModel* m, const mjData* d) {
   Eigen::Index offset = 0;
   for (PrescribedDofs* s : prescribed_) {
     s->CommandedAccelerations(m, d, &servo_a_cmd_);
     a_cmd_.segment(offset, servo_a_cmd_.size()) = servo_a_cmd_;
     offset += servo_a_cmd_.size();
   }
-  // MuJoCo's mass matrix; the hooked stepper has put the added mass in it.
-  mj_fullM(m, d, mass_.data());  // symmetric: row or column major alike
+}
+
+void AccelerationSolver::Solve(const mjModel* m, mjData* d) {
+  if (!active()) return;
+  const int nv = static_cast<int>(m->nv);
+  passive_ = Eigen::Map<const Eigen::VectorXd>(d->qfrc_passive, nv);
+  SmoothForce(m, d);
+  // H = M + A, from MuJoCo's sparse M (the hooked stepper has put the added
+  // mass in it). A may fill entries that M's pattern leaves out: MuJoCo
+  // drops the couplings of "simple" dofs, such as two slides in one body.
+  const auto nv_size = static_cast<size_t>(nv);
+  h_.setZero();
+  double* h = h_.data();
+  for (const MassEntry& e : mass_diagonal_) {
+    h[e.row * nv_size + e.row] = d->M[e.sparse];
+  }
+  for (const MassEntry& e : mass_lower_) {
+    h[e.row * nv_size + e.col] = h[e.col * nv_size + e.row] = d->M[e.sparse];
+  }
   const bool correct = !plugins_->hooked() && has_added_mass();
   if (correct) {
-    for (AccelerationForce* a : added_mass_) a->AddMassMatrix(m, d, &mass_);
+    for (AccelerationForce* a : added_mass_) a->AddMassMatrix(m, d, &h_);
   }
-  laws::SolvePrescribedMotion(mass_, f_, dofs_, free_, a_cmd_, &motion_);
-  offset = 0;
+  laws::SolvePrescribedMotion(h_, f_, dofs_, free_, a_cmd_, &motion_);
+  Eigen::Index offset = 0;
   for (PrescribedDofs* s : prescribed_) {
     const auto n = static_cast<Eigen::Index>(s->dofs().size());
     s->SetForces(motion_.tau.segment(offset, n));
     offset += n;
   }
   if (correct) {
-    for (AccelerationForce* a : added_mass_) {
-      a->SubtractReaction(motion_.qacc, d->qfrc_passive);
-    }
+    AddReaction(d, d->qfrc_passive);
     WarnOnceIfConstrained(m, d);
+  }
+}
+
+void AccelerationSolver::AddReaction(const mjData* d,
+                                     mjtNum* qfrc_passive) const {
+  // (M + A) a* = f + E_P tau, so -A a* = M a* - f - E_P tau: one product
+  // with MuJoCo's sparse M instead of one per added-mass plugin.
+  const double* qacc = motion_.qacc.data();
+  for (Eigen::Index i = 0; i < f_.size(); ++i) qfrc_passive[i] -= f_[i];
+  for (const MassEntry& e : mass_diagonal_) {
+    qfrc_passive[e.row] += d->M[e.sparse] * qacc[e.row];
+  }
+  for (const MassEntry& e : mass_lower_) {
+    const double m_ij = d->M[e.sparse];
+    qfrc_passive[e.row] += m_ij * qacc[e.col];
+    qfrc_passive[e.col] += m_ij * qacc[e.row];
+  }
+  for (size_t k = 0; k < dofs_.size(); ++k) {
+    qfrc_passive[dofs_[k]] -= motion_.tau[static_cast<Eigen::Index>(k)];
   }
 }
 

@@ -27,14 +27,20 @@ class AccelerationSolver {
 
   bool active() const { return !added_mass_.empty() || !prescribed_.empty(); }
   bool has_added_mass() const { return !added_mass_.empty(); }
+  // The servos' commanded accelerations, from the time, qpos and qvel. Runs
+  // at the start of the passive stage, so that their sines are computed
+  // while the foils are, not on the way to the solve.
+  void Command(const mjModel* m, const mjData* d);
   // Runs at the end of the passive stage (PluginSet::ComputePassive), or at
-  // the start of the actuation stage (InActuationStage).
+  // the start of the actuation stage (InActuationStage), after Command.
   void Solve(const mjModel* m, mjData* d);
   // Whether Solve runs in MuJoCo's actuation stage, where qfrc_bias is
   // known: when the servo's actuators are all the model's actuators, and
   // actuation is on. Otherwise it runs after the passive forces and
   // computes the bias and the other actuators' forces itself.
-  bool InActuationStage(const mjModel* m) const;
+  bool InActuationStage(const mjModel* m) const {
+    return servo_drives_all_actuators_ && !mjDISABLED(mjDSBL_ACTUATION);
+  }
   // A(q), the added mass in joint coordinates (nv x nv).
   const Eigen::MatrixXd& AddedMassMatrix(const mjModel* m, const mjData* d);
   // The accelerations of the last Solve.
@@ -47,6 +53,9 @@ class AccelerationSolver {
 
  private:
   void SmoothForce(const mjModel* m, mjData* d);
+  static bool AnyAppliedWrench(const mjModel* m, const mjData* d);
+  // Adds -A a* to qfrc_passive.
+  void AddReaction(const mjData* d, mjtNum* qfrc_passive) const;
   void WarnOnceIfConstrained(const mjModel* m, const mjData* d);
 
   const PluginSet* plugins_;
@@ -55,9 +64,15 @@ class AccelerationSolver {
   std::vector<int> dofs_;         // every prescribed dof, in order
   std::vector<int> free_;         // the others
   bool other_actuators_ = false;  // actuators that no servo drives
+  bool servo_drives_all_actuators_ = false;
   bool warned_ = false;
   std::vector<mjtNum> bias_;
-  Eigen::MatrixXd mass_, added_;
+  struct MassEntry {
+    int sparse;       // in MuJoCo's d->M
+    size_t row, col;  // row >= col
+  };
+  std::vector<MassEntry> mass_diagonal_, mass_lower_;
+  Eigen::MatrixXd h_, added_;  // M + A (dense), A
   Eigen::VectorXd f_, a_cmd_, servo_a_cmd_, passive_;
   laws::PrescribedMotion motion_;
 };

@@ -79,9 +79,6 @@ class AccelerationForce {
   // Adds A(q) (nv x nv, symmetric) to `a`. Needs the positions computed.
   virtual void AddMassMatrix(const mjModel* m, const mjData* d,
                              Eigen::MatrixXd* a) = 0;
-  // Subtracts A(q) qacc from qfrc, with the A of the last AddMassMatrix.
-  virtual void SubtractReaction(const Eigen::VectorXd& qacc,
-                                mjtNum* qfrc) const = 0;
 };
 
 // A plugin that prescribes the accelerations of some dofs and supplies the

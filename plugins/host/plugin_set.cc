@@ -115,21 +115,26 @@ void PluginSet::ResetInstance(void* plugin_data) {
 
 void PluginSet::ComputeInstance(const mjModel* m, mjData* d, int instance,
                                 int capability) {
-  Handle* handle = HandleOf(d, instance);
+  // MuJoCo calls every instance; one does the work. The work is out of line,
+  // so that the other calls cost a few instructions.
+  const Handle* handle = HandleOf(d, instance);
   if (!handle) return;
-  if (capability & mjPLUGIN_PASSIVE &&
-      instance == handle->set->last_instance_) {
-    handle->set->ComputePassive(m, d);
+  PluginSet& set = *handle->set;
+  // MuJoCo asks for one capability per call.
+  if (capability & mjPLUGIN_PASSIVE) {
+    if (instance == set.last_instance_) set.ComputePassive(m, d);
+  } else if (capability & mjPLUGIN_ACTUATOR && handle->plugin) {
+    set.ComputeActuator(m, d, instance, *handle->plugin);
   }
-  if (capability & mjPLUGIN_ACTUATOR && handle->plugin) {
-    PluginSet& set = *handle->set;
-    // The first finwing actuator solves, before any servo writes its force.
-    if (instance == set.first_actuator_instance_ &&
-        set.solver_->InActuationStage(m)) {
-      set.solver_->Solve(m, d);
-    }
-    handle->plugin->Compute(m, d, kActuator);
+}
+
+void PluginSet::ComputeActuator(const mjModel* m, mjData* d, int instance,
+                                Plugin& plugin) {
+  // The first finwing actuator solves, before any servo writes its force.
+  if (instance == first_actuator_instance_ && solver_->InActuationStage(m)) {
+    solver_->Solve(m, d);
   }
+  plugin.Compute(m, d, kActuator);
 }
 
 PluginSet* PluginSet::Of(const mjModel* m, const mjData* d) {
@@ -221,6 +226,7 @@ Plugin* PluginSet::FindAny(const std::string& instance) const {
 
 void PluginSet::ComputePassive(const mjModel* m, mjData* d) {
   ++evaluation_;
+  solver_->Command(m, d);
   for (Plugin* p : passive_) p->Compute(m, d, kPassive);
   wrenches_.ApplyTo(m, d, d->qfrc_passive);
   if (!solver_->InActuationStage(m)) solver_->Solve(m, d);

@@ -90,7 +90,9 @@ class PluginSet {
   // Every passive force of finwing, in stage order, then (unless the solver
   // runs in the actuation stage) the accelerations with added mass and the
   // servo's torques.
-  void ComputePassive(const mjModel* m, mjData* d);
+  [[gnu::noinline]] void ComputePassive(const mjModel* m, mjData* d);
+  [[gnu::noinline]] void ComputeActuator(const mjModel* m, mjData* d,
+                                         int instance, Plugin& plugin);
   void Reset();
 
   // Incremented before each passive evaluation; plugins use it to know

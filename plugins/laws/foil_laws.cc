@@ -26,9 +26,13 @@ Vec3 AllenLift(double rho, double chord, double cl, const Vec3& v_rel,
 }
 
 Vec3 AllenDrag(double rho, double chord, double cd, double cd_linear,
+               const Vec3& v_rel, double v_rel_cross_b1) {
+  return 0.5 * rho * chord * (cd_linear + cd * v_rel_cross_b1) * v_rel;
+}
+
+Vec3 AllenDrag(double rho, double chord, double cd, double cd_linear,
                const Vec3& v_rel, const Vec3& b1) {
-  return 0.5 * rho * chord *
-         (cd_linear * v_rel + cd * v_rel.cross(b1).norm() * v_rel);
+  return AllenDrag(rho, chord, cd, cd_linear, v_rel, v_rel.cross(b1).norm());
 }
 
 SectionCoefficients DickinsonCoefficients(double alpha_rad) {
@@ -69,16 +73,19 @@ FoilForces ComputeFoilForces(const FoilSection& section, const Vec3& v_rel,
                              const Vec3& b1, const Vec3& e3) {
   FoilForces out;
   const Vec3 v = InPlane(v_rel, e3);
-  const double speed = v.norm();
-  if (speed == 0.0) return out;
+  if (v.squaredNorm() == 0.0) return out;  // the Allen laws need no |v|
   const double b = section.span;
   if (section.law == ForceLaw::kAllen) {
     out.lift = b * AllenLift(section.rho, section.chord, section.cl, v, b1);
-    out.drag = b * AllenDrag(section.rho, section.chord, section.cd,
-                             section.cd_linear, v, b1);
+    // v and b1 lie in the plane normal to e3, so v x b1 is along e3 and its
+    // length needs no square root.
+    out.drag =
+        b * AllenDrag(section.rho, section.chord, section.cd, section.cd_linear,
+                      v, std::fabs(v.cross(b1).dot(e3)));
     return out;
   }
   const SectionCoefficients c = Coefficients(section, AngleOfAttack(v, b1, e3));
+  const double speed = v.norm();
   const double q_lb = 0.5 * section.rho * speed * speed * section.chord * b;
   const Vec3 v_hat = v / speed;
   out.lift = q_lb * c.cl * e3.cross(v_hat);

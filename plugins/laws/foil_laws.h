@@ -43,7 +43,10 @@ Vec3 AllenLift(double rho, double chord, double cl, const Vec3& v_rel,
                const Vec3& b1);
 
 // (3.16): f_D = (rho l / 2)(C_D,lin v_rel + C_D |v_rel x b1| v_rel), per
-// unit span.
+// unit span, with |v_rel x b1| given.
+Vec3 AllenDrag(double rho, double chord, double cd, double cd_linear,
+               const Vec3& v_rel, double v_rel_cross_b1);
+// The same with |v_rel x b1| computed.
 Vec3 AllenDrag(double rho, double chord, double cd, double cd_linear,
                const Vec3& v_rel, const Vec3& b1);
 

@@ -12,6 +12,7 @@ struct PrescribedMotion {
   Eigen::VectorXd tau;   // the generalised forces on the prescribed dofs
   Eigen::MatrixXd h_ff;  // workspace: H_FF, factored in place
   Eigen::VectorXd a_f;   // workspace: the free accelerations
+  Eigen::VectorXd inverse_pivots, scratch;  // workspace of the factor
 };
 
 // The coordinates 0..n-1 that are not in `dofs`, in increasing order.
