@@ -35,8 +35,9 @@ AccelerationSolver::AccelerationSolver(const mjModel* m,
     const int adr = m->M_rowadr[i];
     for (int k = adr; k < adr + m->M_rownnz[i]; ++k) {
       const int j = m->M_colind[k];
-      if (j == i) mass_diagonal_.push_back({k, i, i});
-      if (j < i) mass_lower_.push_back({k, i, j});
+      const MassEntry entry{k, static_cast<size_t>(i), static_cast<size_t>(j)};
+      if (j == i) mass_diagonal_.push_back(entry);
+      if (j < i) mass_lower_.push_back(entry);
     }
   }
   f_.resize(nv);
