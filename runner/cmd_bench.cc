@@ -130,7 +130,7 @@ Result RunCase(const BenchCase& c, int steps, int repeats) {
   } else {
     // Setting the state costs both the same (a copy of time, qpos, qvel).
     const auto recorded = static_cast<long>(states.size());
-    plugin_work = [&] {
+    plugin_work = [&, recorded] {
       sim->Reset();
       for (long i = 0; i < n; ++i) {
         mj_setState(sim->model(), sim->data(),
@@ -139,7 +139,7 @@ Result RunCase(const BenchCase& c, int steps, int repeats) {
         sim->Step();
       }
     };
-    bare_work = [&] {
+    bare_work = [&, recorded] {
       mj_resetData(bare_m, bare_d);
       for (long i = 0; i < n; ++i) {
         mj_setState(bare_m, bare_d,

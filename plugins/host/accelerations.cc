@@ -140,15 +140,15 @@ void AccelerationSolver::AddReaction(const mjData* d,
                                      mjtNum* qfrc_passive) const {
   // (M + A) a* = f + E_P tau, so -A a* = M a* - f - E_P tau: one product
   // with MuJoCo's sparse M instead of one per added-mass plugin.
-  const double* qacc = motion_.qacc.data();
+  const double* a_star = motion_.qacc.data();
   for (Eigen::Index i = 0; i < f_.size(); ++i) qfrc_passive[i] -= f_[i];
   for (const MassEntry& e : mass_diagonal_) {
-    qfrc_passive[e.row] += d->M[e.sparse] * qacc[e.row];
+    qfrc_passive[e.row] += d->M[e.sparse] * a_star[e.row];
   }
   for (const MassEntry& e : mass_lower_) {
     const double m_ij = d->M[e.sparse];
-    qfrc_passive[e.row] += m_ij * qacc[e.col];
-    qfrc_passive[e.col] += m_ij * qacc[e.row];
+    qfrc_passive[e.row] += m_ij * a_star[e.col];
+    qfrc_passive[e.col] += m_ij * a_star[e.row];
   }
   for (size_t k = 0; k < dofs_.size(); ++k) {
     qfrc_passive[dofs_[k]] -= motion_.tau[static_cast<Eigen::Index>(k)];
