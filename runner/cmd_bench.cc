@@ -129,22 +129,20 @@ Result RunCase(const BenchCase& c, int steps, int repeats) {
     };
   } else {
     // Setting the state costs both the same (a copy of time, qpos, qvel).
-    const auto recorded = static_cast<long>(states.size());
-    plugin_work = [&, recorded] {
+    const auto state = [&states](long i) {
+      return states[static_cast<size_t>(i) % states.size()].data();
+    };
+    plugin_work = [&, state] {
       sim->Reset();
       for (long i = 0; i < n; ++i) {
-        mj_setState(sim->model(), sim->data(),
-                    states[static_cast<size_t>(i % recorded)].data(),
-                    kSharedState);
+        mj_setState(sim->model(), sim->data(), state(i), kSharedState);
         sim->Step();
       }
     };
-    bare_work = [&, recorded] {
+    bare_work = [&, state] {
       mj_resetData(bare_m, bare_d);
       for (long i = 0; i < n; ++i) {
-        mj_setState(bare_m, bare_d,
-                    states[static_cast<size_t>(i % recorded)].data(),
-                    kSharedState);
+        mj_setState(bare_m, bare_d, state(i), kSharedState);
         mj_step(bare_m, bare_d);
       }
     };

@@ -23,7 +23,6 @@ AccelerationSolver::AccelerationSolver(const mjModel* m,
     }
   }
   other_actuators_ = static_cast<size_t>(m->nu) > servo_actuators;
-  servo_drives_all_actuators_ = !prescribed_.empty() && !other_actuators_;
   const int nv = static_cast<int>(m->nv);
   free_ = laws::OtherDofs(nv, dofs_);
   bias_.resize(nv);
@@ -53,8 +52,7 @@ const Eigen::MatrixXd& AccelerationSolver::AddedMassMatrix(const mjModel* m,
 }
 
 bool AccelerationSolver::AnyAppliedWrench(const mjModel* m, const mjData* d) {
-  // One branch for the usual all-zero case: OR the bit patterns (a -0.0
-  // counts as applied, which is harmless).
+  // OR the bit patterns: a -0.0 counts as applied, which is harmless.
   const auto n = 6 * static_cast<size_t>(m->nbody);
   uint64_t bits = 0;
   for (size_t i = 6; i < n; ++i) {

@@ -39,7 +39,8 @@ class AccelerationSolver {
   // actuation is on. Otherwise it runs after the passive forces and
   // computes the bias and the other actuators' forces itself.
   bool InActuationStage(const mjModel* m) const {
-    return servo_drives_all_actuators_ && !mjDISABLED(mjDSBL_ACTUATION);
+    return !prescribed_.empty() && !other_actuators_ &&
+           !mjDISABLED(mjDSBL_ACTUATION);
   }
   // A(q), the added mass in joint coordinates (nv x nv).
   const Eigen::MatrixXd& AddedMassMatrix(const mjModel* m, const mjData* d);
@@ -53,6 +54,8 @@ class AccelerationSolver {
 
  private:
   void SmoothForce(const mjModel* m, mjData* d);
+  // Whether any body has an xfrc_applied: one branch for the usual all-zero
+  // case (mju_isZero's early exit costs more on this hot path).
   static bool AnyAppliedWrench(const mjModel* m, const mjData* d);
   // Adds -A a* to qfrc_passive.
   void AddReaction(const mjData* d, mjtNum* qfrc_passive) const;
@@ -64,7 +67,6 @@ class AccelerationSolver {
   std::vector<int> dofs_;         // every prescribed dof, in order
   std::vector<int> free_;         // the others
   bool other_actuators_ = false;  // actuators that no servo drives
-  bool servo_drives_all_actuators_ = false;
   bool warned_ = false;
   std::vector<mjtNum> bias_;
   struct MassEntry {
