@@ -59,6 +59,34 @@ TEST_P(PlainStep, AgreesWithTheHookedStepperToRoundOff) {
   EXPECT_GT(plain->data()->qpos[0], 1.0);  // it swims
 }
 
+TEST_P(PlainStep, AppliedForcesAgreeWithTheHookedStepper) {
+  // The solve adds qfrc_applied and J^T xfrc_applied to the smooth force;
+  // the hooked stepper leaves both to MuJoCo.
+  auto plain = StartedTuna(GetParam(), Stepper::kMuJoCo);
+  auto hooked = StartedTuna(GetParam(), Stepper::kHooked);
+  const int fin = mj_name2id(plain->model(), mjOBJ_BODY, "fin1");
+  ASSERT_GT(fin, 0);
+  for (Simulation* sim : {plain.get(), hooked.get()}) {
+    mjtNum* w = sim->data()->xfrc_applied + 6 * fin;
+    w[1] = 40.0;  // N along y
+    w[5] = 3.0;   // N m about z
+    sim->data()->qfrc_applied[2] = -5.0;
+  }
+  double worst = 0;
+  for (int i = 0; i < 1000; ++i) {
+    plain->Step();
+    hooked->Step();
+    worst = std::max(worst, MaxStateDifference(plain->model(), plain->data(),
+                                               hooked->data()));
+  }
+  EXPECT_LT(worst, 1e-9);
+  // The applied forces move it: without them the tuna swims straight.
+  auto free_tuna = StartedTuna(GetParam(), Stepper::kMuJoCo);
+  for (int i = 0; i < 1000; ++i) free_tuna->Step();
+  EXPECT_GT(std::fabs(plain->data()->qpos[2] - free_tuna->data()->qpos[2]),
+            1e-2);
+}
+
 TEST_P(PlainStep, SolvesAlikeInTheActuationAndThePassiveStage) {
   // The tuna's actuators are all the servo's: the solve runs in MuJoCo's
   // actuation stage with its qfrc_bias. One idle motor more sends it to the
