@@ -23,6 +23,12 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
+if(FINWING_BUILD_TESTS)
+  enable_testing()
+  include(FinwingTesting)
+endif()
+
+# Each layer uses only the ones above it here (docs/architecture.md).
 add_subdirectory(plugins)
 add_subdirectory(models)
 add_subdirectory(assets)
@@ -30,7 +36,6 @@ add_subdirectory(render)
 add_subdirectory(runner)
 
 if(FINWING_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()
 

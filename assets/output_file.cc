@@ -8,17 +8,19 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
+#include <sstream>
 #include <stdexcept>
-#include <vector>
 
 namespace finwing::assets {
+namespace fs = std::filesystem;
 
-OutputFile::OutputFile(std::string path, const std::string& what)
-    : path_(std::move(path)), what_(what) {
+OutputFile::OutputFile(std::string path, std::string what)
+    : path_(std::move(path)), what_(std::move(what)) {
   if (path_.empty()) throw std::runtime_error(what_ + ": empty output path");
   struct stat st {};
   if (stat(path_.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) {
-    throw std::runtime_error(what_ + " " + path_ +
+    throw std::runtime_error(Where() +
                              ": is a directory, expected a file name");
   }
   std::vector<char> templ(path_.begin(), path_.end());
@@ -27,7 +29,7 @@ OutputFile::OutputFile(std::string path, const std::string& what)
   templ.push_back('\0');
   const int fd = mkstemp(templ.data());
   if (fd < 0) {
-    throw std::runtime_error(what_ + " " + path_ + ": cannot write there (" +
+    throw std::runtime_error(Where() + ": cannot write there (" +
                              std::strerror(errno) + ")");
   }
   // mkstemp makes the file 0600; give it the mode a plain creat() would.
@@ -39,36 +41,86 @@ OutputFile::OutputFile(std::string path, const std::string& what)
 }
 
 OutputFile::~OutputFile() {
-  if (!committed_) std::remove(temp_path_.c_str());
+  if (committed_) return;
+  out_.close();
+  std::remove(temp_path_.c_str());
+}
+
+std::string OutputFile::Where() const {
+  return what_.empty() ? path_ : what_ + " " + path_;
+}
+
+std::ofstream& OutputFile::stream() {
+  if (!out_.is_open()) {
+    out_.open(temp_path_, std::ios::binary | std::ios::trunc);
+    if (!out_) {
+      throw std::runtime_error(Where() + ": cannot write there (" +
+                               std::strerror(errno) + ")");
+    }
+  }
+  return out_;
 }
 
 void OutputFile::Commit() {
+  if (out_.is_open()) {
+    out_.flush();
+    if (!out_)
+      throw std::runtime_error(Where() + ": write failed (disk full?)");
+    out_.close();
+  }
   if (std::rename(temp_path_.c_str(), path_.c_str()) != 0) {
-    throw std::runtime_error(what_ + " " + path_ + ": cannot rename " +
-                             temp_path_ + " onto it (" + std::strerror(errno) +
-                             ")");
+    throw std::runtime_error(Where() + ": cannot rename " + temp_path_ +
+                             " onto it (" + std::strerror(errno) + ")");
   }
   committed_ = true;
 }
 
 void OutputFile::WriteAndCommit(const std::string& bytes) {
-  std::FILE* f = std::fopen(temp_path_.c_str(), "wb");
-  if (!f) {
-    throw std::runtime_error(what_ + " " + path_ + ": cannot write (" +
-                             std::strerror(errno) + ")");
-  }
-  const size_t n = std::fwrite(bytes.data(), 1, bytes.size(), f);
-  const bool closed = std::fclose(f) == 0;
-  if (n != bytes.size() || !closed) {
-    throw std::runtime_error(what_ + " " + path_ + ": write failed (" +
-                             std::strerror(errno) + ")");
-  }
+  stream().write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   Commit();
 }
 
 void WriteFileAtomically(const std::string& path, const std::string& bytes,
                          const std::string& what) {
   OutputFile(path, what).WriteAndCommit(bytes);
+}
+
+void EnsureOutputDir(const std::string& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir)) {
+    throw std::runtime_error(dir + ": cannot create the output folder" +
+                             (ec ? " (" + ec.message() + ")" : ""));
+  }
+  if (::access(dir.c_str(), W_OK) != 0) {
+    throw std::runtime_error(dir + ": the output folder is not writable");
+  }
+}
+
+OutputFolder::OutputFolder(const std::string& dir) {
+  std::error_code ec;
+  for (fs::path p = fs::path(dir).lexically_normal();
+       !p.empty() && !fs::exists(p, ec); p = p.parent_path()) {
+    created_.insert(created_.begin(), p.string());
+    if (p == p.parent_path()) break;
+  }
+  EnsureOutputDir(dir);
+}
+
+OutputFolder::~OutputFolder() {
+  if (keep_) return;
+  for (auto it = created_.rbegin(); it != created_.rend(); ++it) {
+    std::error_code ec;
+    if (!fs::remove(*it, ec)) break;  // not empty (or gone): leave it
+  }
+}
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot read the file");
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
 }
 
 }  // namespace finwing::assets

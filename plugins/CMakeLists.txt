@@ -1,13 +1,17 @@
+# The pure layers first: configuration, gait descriptions (no MuJoCo).
+add_subdirectory(config)
+add_subdirectory(gait)
+
 # libfinwing: finwing's MuJoCo engine plugins (one folder each, registering
 # itself when the library loads), the plugin host and the force laws. Any
 # MuJoCo program can load it (mj_loadPluginLibrary) or link it
-# (find_package(finwing); target finwing::finwing).
+# (find_package(finwing); target finwing::finwing). The pure layers are
+# compiled into it, so that it stands alone.
 add_library(finwing SHARED
   laws/foil_laws.cc
   laws/downwash.cc
   laws/added_mass.cc
   laws/prescribed_motion.cc
-  host/config.cc
   host/medium.cc
   host/registry.cc
   host/plugin_set.cc
@@ -29,12 +33,8 @@ add_library(finwing SHARED
   damper/register.cc
   balance/balance_plugin.cc
   balance/register.cc
-  gait/waveform.cc
-  gait/gait.cc
-  gait/crank_rocker.cc
-  gait/gait_servo_plugin.cc
-  gait/input_waveforms.cc
-  gait/register.cc
+  gait_servo/gait_servo_plugin.cc
+  gait_servo/register.cc
   vibration/vibration_plugin.cc
   vibration/register.cc
 )
@@ -44,15 +44,16 @@ target_include_directories(finwing PUBLIC
   $<INSTALL_INTERFACE:include/finwing>)
 target_link_libraries(finwing
   PUBLIC mujoco::mujoco Eigen3::Eigen
-  PRIVATE finwing_flags Threads::Threads ${CMAKE_DL_LIBS})
+  PRIVATE finwing_config_objects finwing_gait_objects finwing_flags Threads::Threads
+    ${CMAKE_DL_LIBS})
 set_target_properties(finwing PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 # Calls inside the library bind to its own functions (no PLT, inlining
 # across its symbols): nobody interposes finwing's functions, and a step
 # makes dozens of such calls per evaluation.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  target_compile_options(finwing PRIVATE -fno-semantic-interposition)
+  foreach(t finwing finwing_config_objects finwing_gait_objects)
+    target_compile_options(${t} PRIVATE -fno-semantic-interposition)
+  endforeach()
 endif()
 target_link_options(finwing PRIVATE -Wl,-Bsymbolic-functions)
-
-add_subdirectory(averaging)

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <numbers>
 
+#include "plugins/config/config.h"
 #include "plugins/gait/crank_rocker.h"
 #include "plugins/gait/gait.h"
-#include "plugins/host/config.h"
 
 namespace finwing::gait {
 namespace {

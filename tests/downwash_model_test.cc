@@ -2,11 +2,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <numbers>
+#include <sstream>
 
 #include "plugins/foil/foil_plugin.h"
 #include "plugins/host/simulation.h"
-#include "runner/io.h"
 
 namespace finwing {
 namespace {
@@ -17,7 +18,10 @@ constexpr const char* kKutta = R"(<config key="form" value="kutta"/>)";
 constexpr const char* kEq331 = R"(<config key="form" value="eq331"/>)";
 
 std::string Tuna() {
-  return cli::ReadFile(std::string(FINWING_MODELS_DIR) + "/tuna.xml");
+  std::ifstream in(std::string(FINWING_MODELS_DIR) + "/tuna.xml");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 // The tuna's text (edited), its meshes read from the models directory.

@@ -11,7 +11,7 @@
 #include "models/generator/fish_generator.h"
 #include "models/generator/morphology.h"
 #include "models/generator/ornithopter_generator.h"
-#include "plugins/host/config.h"
+#include "plugins/config/config.h"
 
 namespace finwing::mjcf {
 namespace {

@@ -12,7 +12,7 @@
 #include <iterator>
 #include <string>
 
-#include "plugins/gait/gait_servo_plugin.h"
+#include "plugins/gait_servo/gait_servo_plugin.h"
 #include "plugins/host/accelerations.h"
 #include "plugins/host/simulation.h"
 #include "tests/test_models.h"

@@ -1,38 +1,34 @@
 #include "models/generator/fish_generator.h"
 
-#include <charconv>
 #include <cmath>
 #include <sstream>
 #include <vector>
 
 #include "models/generator/mjcf_common.h"
+#include "plugins/config/number_text.h"
 
 namespace finwing::fish {
 namespace {
 
 constexpr const char* kGait = "gait";  // the gait servo instance
 
-std::string Num(double v) {
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char buf[64];
-  auto r = std::to_chars(buf, buf + sizeof(buf), v);
-  return std::string(buf, r.ptr);
-}
-
 mjcf::ConfigPairs Foil(const Morphology& m, int k, const std::string& site,
                        double chord) {
-  mjcf::ConfigPairs c = {
-      {"site", site},           {"chord", Num(chord)},
-      {"span", Num(m.span[k])}, {"cl", Num(m.cl[k])},
-      {"cd", Num(m.cd[k])},     {"cd_linear", Num(m.cd_linear[k])}};
+  mjcf::ConfigPairs c = {{"site", site},
+                         {"chord", FormatNumber(chord)},
+                         {"span", FormatNumber(m.span[k])},
+                         {"cl", FormatNumber(m.cl[k])},
+                         {"cd", FormatNumber(m.cd[k])},
+                         {"cd_linear", FormatNumber(m.cd_linear[k])}};
   const double bd = k == 0 ? m.bd_body : m.bd_fin[k - 1];
-  if (bd > 0) c.emplace_back("bd", Num(bd));
+  if (bd > 0) c.emplace_back("bd", FormatNumber(bd));
   return c;
 }
 
 std::string List(const std::vector<double>& v) {
   std::string out;
-  for (size_t k = 0; k < v.size(); ++k) out += (k ? "," : "") + Num(v[k]);
+  for (size_t k = 0; k < v.size(); ++k)
+    out += (k ? "," : "") + FormatNumber(v[k]);
   return out;
 }
 
@@ -40,9 +36,10 @@ std::string List(const std::vector<double>& v) {
 // at its midpoint; I about z, half of it about x and y (a thin plate).
 void Link(std::ostream& os, const std::string& indent, double l, double mass,
           double inertia) {
-  os << indent << "<inertial pos=\"" << Num(-l / 2) << " 0 0\" mass=\""
-     << Num(mass) << "\" diaginertia=\"" << Num(inertia / 2) << " "
-     << Num(inertia / 2) << " " << Num(inertia) << "\"/>\n";
+  os << indent << "<inertial pos=\"" << FormatNumber(-l / 2) << " 0 0\" mass=\""
+     << FormatNumber(mass) << "\" diaginertia=\"" << FormatNumber(inertia / 2)
+     << " " << FormatNumber(inertia / 2) << " " << FormatNumber(inertia)
+     << "\"/>\n";
 }
 
 }  // namespace
@@ -61,18 +58,19 @@ std::string FishMjcf(const Morphology& m, const FishModelOptions& o) {
         "by the gait servo in body-relative\n     angles (3.7). -->\n";
   os << "<mujoco model=\"" << o.name << "\">\n"
      << "  <compiler angle=\"radian\" autolimits=\"true\"/>\n"
-     << "  <option timestep=\"" << Num(o.timestep) << "\" integrator=\""
-     << o.integrator
+     << "  <option timestep=\"" << FormatNumber(o.timestep)
+     << "\" integrator=\"" << o.integrator
      << "\" gravity=\"0 0 0\" density=\"0\" viscosity=\"0\"/>\n";
   // Plugins: the medium, the foils (body, fins), the peduncle dampers, the
   // downwash, the added mass and the gait servo on every peduncle and fin.
   std::vector<mjcf::PluginInstance> plugins;
   mjcf::ConfigPairs medium = {
-      {"density", Num(m.density)},
-      {"velocity", Num(m.velocity[0]) + "," + Num(m.velocity[1]) + "," +
-                       Num(m.velocity[2])}};
+      {"density", FormatNumber(m.density)},
+      {"velocity", FormatNumber(m.velocity[0]) + "," +
+                       FormatNumber(m.velocity[1]) + "," +
+                       FormatNumber(m.velocity[2])}};
   if (!std::isnan(m.viscosity))
-    medium.emplace_back("viscosity", Num(m.viscosity));
+    medium.emplace_back("viscosity", FormatNumber(m.viscosity));
   plugins.push_back({mjcf::kMedium, "medium", medium});
   plugins.push_back({mjcf::kFoil, "body", Foil(m, 0, "body_qc", lb)});
   std::string foils = "body";
@@ -84,10 +82,10 @@ std::string FishMjcf(const Morphology& m, const FishModelOptions& o) {
     joints.push_back(PeduncleName(i));
     joints.push_back(FinName(i));
     if (m.bd_peduncle[i] > 0) {
-      plugins.push_back(
-          {mjcf::kDamper,
-           PeduncleName(i) + "_damper",
-           {{"body", PeduncleName(i)}, {"bd", Num(m.bd_peduncle[i])}}});
+      plugins.push_back({mjcf::kDamper,
+                         PeduncleName(i) + "_damper",
+                         {{"body", PeduncleName(i)},
+                          {"bd", FormatNumber(m.bd_peduncle[i])}}});
     }
   }
   if (m.downwash) {
@@ -143,27 +141,29 @@ std::string FishMjcf(const Morphology& m, const FishModelOptions& o) {
     os << "      <geom type=\"mesh\" mesh=\"body_mesh\" rgba=\"0.35 0.45 0.6 "
           "1\"/>\n";
   } else {
-    os << "      <geom type=\"ellipsoid\" pos=\"" << Num(-lb / 2)
-       << " 0 0\" size=\"" << Num(lb / 2) << " " << Num(0.08 * lb) << " "
-       << Num(0.12 * lb) << "\" rgba=\"0.35 0.45 0.6 1\"/>\n";
+    os << "      <geom type=\"ellipsoid\" pos=\"" << FormatNumber(-lb / 2)
+       << " 0 0\" size=\"" << FormatNumber(lb / 2) << " "
+       << FormatNumber(0.08 * lb) << " " << FormatNumber(0.12 * lb)
+       << "\" rgba=\"0.35 0.45 0.6 1\"/>\n";
   }
   os << "      <site name=\"nose\" pos=\"0 0 0\"/>\n"
-     << "      <site name=\"body_qc\" pos=\"" << Num(-lb / 4) << " 0 0\"/>\n";
+     << "      <site name=\"body_qc\" pos=\"" << FormatNumber(-lb / 4)
+     << " 0 0\"/>\n";
   std::string indent = "      ";
   double parent_length = lb;
   for (int i = 0; i < m.links; ++i) {
     const double lp = m.peduncle_length(i), lf = m.fin_length(i);
     os << indent << "<body name=\"" << PeduncleName(i) << "\" pos=\""
-       << Num(-parent_length) << " 0 0\">\n";
+       << FormatNumber(-parent_length) << " 0 0\">\n";
     indent += "  ";
     os << indent << "<joint name=\"" << PeduncleName(i) << "\"/>\n";
     Link(os, indent, lp, m.mass_peduncle[i], m.peduncle_inertia(i));
-    os << indent << "<geom type=\"capsule\" fromto=\"0 0 0 " << Num(-lp)
-       << " 0 0\" size=\"" << Num(0.02 * m.l0)
+    os << indent << "<geom type=\"capsule\" fromto=\"0 0 0 "
+       << FormatNumber(-lp) << " 0 0\" size=\"" << FormatNumber(0.02 * m.l0)
        << "\" rgba=\"0.4 0.5 0.65 "
           "1\"/>\n";
-    os << indent << "<body name=\"" << FinName(i) << "\" pos=\"" << Num(-lp)
-       << " 0 0\">\n";
+    os << indent << "<body name=\"" << FinName(i) << "\" pos=\""
+       << FormatNumber(-lp) << " 0 0\">\n";
     indent += "  ";
     os << indent << "<joint name=\"" << FinName(i) << "\"/>\n";
     Link(os, indent, lf, m.mass_fin[i], m.fin_inertia(i));
@@ -172,14 +172,16 @@ std::string FishMjcf(const Morphology& m, const FishModelOptions& o) {
          << "<geom type=\"mesh\" mesh=\"fin_mesh\" rgba=\"0.85 0.55 "
             "0.2 1\"/>\n";
     } else {
-      os << indent << "<geom type=\"box\" pos=\"" << Num(-lf / 2)
-         << " 0 0\" size=\"" << Num(lf / 2) << " " << Num(0.004 * m.l0) << " "
-         << Num(0.06 * m.l0) << "\" rgba=\"0.85 0.55 0.2 1\"/>\n";
+      os << indent << "<geom type=\"box\" pos=\"" << FormatNumber(-lf / 2)
+         << " 0 0\" size=\"" << FormatNumber(lf / 2) << " "
+         << FormatNumber(0.004 * m.l0) << " " << FormatNumber(0.06 * m.l0)
+         << "\" rgba=\"0.85 0.55 0.2 1\"/>\n";
     }
     os << indent << "<site name=\"" << FinName(i) << "_qc\" pos=\""
-       << Num(-lf / 4) << " 0 0\"/>\n";
+       << FormatNumber(-lf / 4) << " 0 0\"/>\n";
     if (i + 1 == m.links) {
-      os << indent << "<site name=\"tail\" pos=\"" << Num(-lf) << " 0 0\"/>\n";
+      os << indent << "<site name=\"tail\" pos=\"" << FormatNumber(-lf)
+         << " 0 0\"/>\n";
     }
     parent_length = lf;
   }

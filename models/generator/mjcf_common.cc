@@ -1,11 +1,11 @@
 #include "models/generator/mjcf_common.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <sstream>
 
-#include "plugins/host/config.h"
+#include "plugins/config/config.h"
+#include "plugins/config/number_text.h"
 
 namespace finwing::mjcf {
 namespace {
@@ -77,7 +77,7 @@ std::string PluginActuator(const std::string& name, const std::string& joint,
                            const std::string& instance, double gear) {
   std::string out = "<plugin name=\"" + AttributeText(name) + "\" joint=\"" +
                     AttributeText(joint) + "\"";
-  if (gear != 1) out += " gear=\"" + Number(gear) + "\"";
+  if (gear != 1) out += " gear=\"" + FormatNumber(gear) + "\"";
   return out + " plugin=\"" + AttributeText(plugin) + "\" instance=\"" +
          AttributeText(instance) + "\"/>";
 }
@@ -135,13 +135,6 @@ std::string AttributeText(const std::string& value) {
     }
   }
   return out;
-}
-
-std::string Number(double v) {
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char buf[64];
-  auto r = std::to_chars(buf, buf + sizeof(buf), v);
-  return std::string(buf, r.ptr);
 }
 
 }  // namespace finwing::mjcf

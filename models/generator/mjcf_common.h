@@ -60,7 +60,4 @@ std::string CommentText(const std::string& text);
 // `value` with &, <, > and " escaped, for an attribute value in quotes.
 std::string AttributeText(const std::string& value);
 
-// Shortest text that reads back to the same double; "inf" / "-inf".
-std::string Number(double v);
-
 }  // namespace finwing::mjcf

@@ -1,11 +1,12 @@
 #include "models/generator/morphology.h"
 
 #include <toml++/toml.h>
-#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <map>
 #include <sstream>
+
+#include "plugins/config/number_text.h"
 
 namespace finwing::fish {
 namespace {
@@ -38,16 +39,10 @@ constexpr const char* kDownwash = "downwash";
 constexpr const char* kDownwashForm = "downwash_form";
 constexpr const char* kAddedMassForm = "added_mass_form";
 
-std::string Num(double v) {
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char buf[64];
-  auto r = std::to_chars(buf, buf + sizeof(buf), v);
-  return std::string(buf, r.ptr);
-}
-
 std::string List(const std::vector<double>& v) {
   std::string s;
-  for (size_t i = 0; i < v.size(); ++i) s += (i ? "," : "") + Num(v[i]);
+  for (size_t i = 0; i < v.size(); ++i)
+    s += (i ? "," : "") + FormatNumber(v[i]);
   return s;
 }
 
@@ -107,7 +102,8 @@ Morphology Morphology::FromConfig(Config& c) {
   for (double b : m.beta) sum += b;
   if (std::fabs(sum - 1.0) > 1e-9) {
     throw ConfigError(c.KeyMessage(
-        kBeta, "beta_b + sum(beta) must be 1 (3.66), got " + Num(sum)));
+        kBeta,
+        "beta_b + sum(beta) must be 1 (3.66), got " + FormatNumber(sum)));
   }
   const Range pos = Range::Positive();
   m.mass_body = c.RequiredNumber(kMassBody, pos, "kg");
@@ -176,12 +172,13 @@ void Morphology::Check(const std::string& where) const {
 
 std::string Morphology::ToConfigString() const {
   std::ostringstream os;
-  os << kLinks << "=" << links << " " << kL0 << "=" << Num(l0) << " " << kBetaB
-     << "=" << Num(beta_b) << " " << kBeta << "=" << List(beta) << " " << kBetaF
-     << "=" << List(beta_f) << " " << kMassBody << "=" << Num(mass_body) << " "
-     << kMassPeduncle << "=" << List(mass_peduncle) << " " << kMassFin << "="
-     << List(mass_fin);
-  if (inertia_body) os << " " << kInertiaBody << "=" << Num(*inertia_body);
+  os << kLinks << "=" << links << " " << kL0 << "=" << FormatNumber(l0) << " "
+     << kBetaB << "=" << FormatNumber(beta_b) << " " << kBeta << "="
+     << List(beta) << " " << kBetaF << "=" << List(beta_f) << " " << kMassBody
+     << "=" << FormatNumber(mass_body) << " " << kMassPeduncle << "="
+     << List(mass_peduncle) << " " << kMassFin << "=" << List(mass_fin);
+  if (inertia_body)
+    os << " " << kInertiaBody << "=" << FormatNumber(*inertia_body);
   if (inertia_peduncle) {
     os << " " << kInertiaPeduncle << "=" << List(*inertia_peduncle);
   }
@@ -189,12 +186,14 @@ std::string Morphology::ToConfigString() const {
   os << " " << kCl << "=" << List(cl) << " " << kCd << "=" << List(cd) << " "
      << kCdLinear << "=" << List(cd_linear) << " " << kCGamma << "="
      << List(c_gamma) << " " << kSpan << "=" << List(span) << " " << kVortexSpan
-     << "=" << List(vortex_span) << " " << kBdBody << "=" << Num(bd_body) << " "
-     << kBdPeduncle << "=" << List(bd_peduncle) << " " << kBdFin << "="
-     << List(bd_fin) << " " << kDensity << "=" << Num(density) << " "
-     << kVelocity << "=" << Num(velocity[0]) << "," << Num(velocity[1]) << ","
-     << Num(velocity[2]);
-  if (!std::isnan(viscosity)) os << " " << kViscosity << "=" << Num(viscosity);
+     << "=" << List(vortex_span) << " " << kBdBody << "="
+     << FormatNumber(bd_body) << " " << kBdPeduncle << "=" << List(bd_peduncle)
+     << " " << kBdFin << "=" << List(bd_fin) << " " << kDensity << "="
+     << FormatNumber(density) << " " << kVelocity << "="
+     << FormatNumber(velocity[0]) << "," << FormatNumber(velocity[1]) << ","
+     << FormatNumber(velocity[2]);
+  if (!std::isnan(viscosity))
+    os << " " << kViscosity << "=" << FormatNumber(viscosity);
   os << " " << kAddedMass << "=" << (added_mass ? "true" : "false") << " "
      << kDownwash << "=" << (downwash ? "true" : "false") << " "
      << kDownwashForm << "=" << downwash_form << " " << kAddedMassForm << "="
@@ -308,7 +307,7 @@ std::map<std::string, std::string> ToMap(const std::string& config_string) {
 
 std::string TomlScalar(const toml::node& node, const std::string& where,
                        const std::string& key) {
-  if (auto v = node.as_floating_point()) return Num(v->get());
+  if (auto v = node.as_floating_point()) return FormatNumber(v->get());
   if (auto v = node.as_integer()) return std::to_string(v->get());
   if (auto v = node.as_boolean()) return v->get() ? "true" : "false";
   if (auto v = node.as_string()) return v->get();

@@ -1,23 +1,17 @@
 #include "models/generator/ornithopter_generator.h"
 
-#include <charconv>
 #include <cmath>
 #include <numbers>
 #include <sstream>
 
 #include "models/generator/mjcf_common.h"
-#include "plugins/host/config.h"
+#include "plugins/config/config.h"
+#include "plugins/config/number_text.h"
 
 namespace finwing::ornithopter {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-
-std::string Num(double v) {
-  char buf[64];
-  auto r = std::to_chars(buf, buf + sizeof(buf), v);
-  return std::string(buf, r.ptr);
-}
 
 void Require(bool ok, const std::string& option, const std::string& what) {
   if (!ok) throw ConfigError(option + ": " + what);
@@ -26,28 +20,29 @@ void Require(bool ok, const std::string& option, const std::string& what) {
 void Positive(double v, const std::string& option, const std::string& unit) {
   Require(v > 0 && std::isfinite(v), option,
           "expected a positive number" + (unit.empty() ? "" : " in " + unit) +
-              ", got " + Num(v));
+              ", got " + FormatNumber(v));
 }
 
 // A thin plate of mass m, chord c (x) and width w (y) about its centre.
 std::string PlateInertia(double m, double c, double w) {
   const double t = 1e-4;  // membrane thickness, keeps the inertia positive
-  return Num(m * (w * w + t * t) / 12) + " " + Num(m * (c * c + t * t) / 12) +
-         " " + Num(m * (c * c + w * w) / 12);
+  return FormatNumber(m * (w * w + t * t) / 12) + " " +
+         FormatNumber(m * (c * c + t * t) / 12) + " " +
+         FormatNumber(m * (c * c + w * w) / 12);
 }
 
 mjcf::ConfigPairs FoilData(const OrnithopterDesign& d, const std::string& site,
                            double chord, double span) {
   mjcf::ConfigPairs c = {{"site", site},
-                         {"chord", Num(chord)},
-                         {"span", Num(span)},
+                         {"chord", FormatNumber(chord)},
+                         {"span", FormatNumber(span)},
                          {"law", d.law}};
   if (d.law != "dickinson") {
-    c.emplace_back("cl", Num(d.cl));
-    c.emplace_back("cd", Num(d.cd));
+    c.emplace_back("cl", FormatNumber(d.cl));
+    c.emplace_back("cd", FormatNumber(d.cd));
   }
-  if (d.law == "flat_plate") c.emplace_back("cd0", Num(d.cd0));
-  if (d.cd_linear > 0) c.emplace_back("cd_linear", Num(d.cd_linear));
+  if (d.law == "flat_plate") c.emplace_back("cd0", FormatNumber(d.cd0));
+  if (d.cd_linear > 0) c.emplace_back("cd_linear", FormatNumber(d.cd_linear));
   return c;
 }
 
@@ -55,17 +50,19 @@ mjcf::ConfigPairs FoilData(const OrnithopterDesign& d, const std::string& site,
 // flap_r).
 mjcf::ConfigPairs GaitData(const OrnithopterDesign& d) {
   const double mean = 0.5 * (d.flap_up_deg - d.flap_down_deg);
-  mjcf::ConfigPairs c = {
-      {"mapping", "joint"}, {"shape", d.drive}, {"omega_hz", Num(d.freq_hz)}};
+  mjcf::ConfigPairs c = {{"mapping", "joint"},
+                         {"shape", d.drive},
+                         {"omega_hz", FormatNumber(d.freq_hz)}};
   if (d.drive == "rocker") {
-    c.emplace_back("crank_m", Num(d.rocker.crank));
-    c.emplace_back("coupler_m", Num(d.rocker.coupler));
-    c.emplace_back("rocker_m", Num(d.rocker.rocker));
-    c.emplace_back("ground_m", Num(d.rocker.ground));
+    c.emplace_back("crank_m", FormatNumber(d.rocker.crank));
+    c.emplace_back("coupler_m", FormatNumber(d.rocker.coupler));
+    c.emplace_back("rocker_m", FormatNumber(d.rocker.rocker));
+    c.emplace_back("ground_m", FormatNumber(d.rocker.ground));
   } else {
-    c.emplace_back("amp_deg", Num(0.5 * (d.flap_up_deg + d.flap_down_deg)));
+    c.emplace_back("amp_deg",
+                   FormatNumber(0.5 * (d.flap_up_deg + d.flap_down_deg)));
   }
-  c.emplace_back("mean_deg", Num(mean));
+  c.emplace_back("mean_deg", FormatNumber(mean));
   c.emplace_back("phase_deg", "0");
   return c;
 }
@@ -91,39 +88,43 @@ void Wing(std::ostream& os, const OrnithopterDesign& d, char side,
   in += "  ";
   // The flapping hinge along the fuselage x axis; positive = wing up.
   os << in << "<joint name=\"" << FlapJoint(side) << "\" type=\"hinge\" axis=\""
-     << Num(sy) << " 0 0\"/>\n";
+     << FormatNumber(sy) << " 0 0\"/>\n";
   const double r = 0.001;  // spar radius
-  os << in << "<inertial pos=\"0 " << Num(sy * half / 2) << " 0\" mass=\""
-     << Num(spar) << "\" diaginertia=\"" << Num(spar * half * half / 12) << " "
-     << Num(spar * r * r / 2) << " " << Num(spar * half * half / 12)
-     << "\"/>\n";
-  os << in << "<geom type=\"capsule\" fromto=\"0 0 0 0 " << Num(sy * half)
-     << " 0\" size=\"" << Num(r) << "\" rgba=\"0.2 0.2 0.2 1\"/>\n";
+  os << in << "<inertial pos=\"0 " << FormatNumber(sy * half / 2)
+     << " 0\" mass=\"" << FormatNumber(spar) << "\" diaginertia=\""
+     << FormatNumber(spar * half * half / 12) << " "
+     << FormatNumber(spar * r * r / 2) << " "
+     << FormatNumber(spar * half * half / 12) << "\"/>\n";
+  os << in << "<geom type=\"capsule\" fromto=\"0 0 0 0 "
+     << FormatNumber(sy * half) << " 0\" size=\"" << FormatNumber(r)
+     << "\" rgba=\"0.2 0.2 0.2 1\"/>\n";
   for (size_t i = 0; i < elements.size(); ++i) {
     const BladeElement& e = elements[i];
     const std::string name = ElementName(side, static_cast<int>(i) + 1);
-    os << in << "<body name=\"" << name << "\" pos=\"0 " << Num(sy * e.mid())
-       << " 0\">\n";
+    os << in << "<body name=\"" << name << "\" pos=\"0 "
+       << FormatNumber(sy * e.mid()) << " 0\">\n";
     in += "  ";
     if (!d.rigid) {
       // The strip twists about the spar on its own spring and damper;
       // axis -y makes positive twist nose up on both wings.
       const double k = TwistStiffness(d.twist_gj, half, e);
       os << in << "<joint name=\"twist_" << side << i + 1
-         << "\" type=\"hinge\" axis=\"0 -1 0\" stiffness=\"" << Num(k)
-         << "\" damping=\"" << Num(d.twist_beta * k) << "\"/>\n";
+         << "\" type=\"hinge\" axis=\"0 -1 0\" stiffness=\"" << FormatNumber(k)
+         << "\" damping=\"" << FormatNumber(d.twist_beta * k) << "\"/>\n";
     }
     const double m = membrane * e.area() / wing_area;
-    os << in << "<inertial pos=\"" << Num(-e.chord / 2) << " 0 0\" mass=\""
-       << Num(m) << "\" diaginertia=\"" << PlateInertia(m, e.chord, e.width())
-       << "\"/>\n";
-    os << in << "<geom type=\"box\" pos=\"" << Num(-e.chord / 2)
-       << " 0 0\" size=\"" << Num(e.chord / 2) << " " << Num(e.width() / 2)
+    os << in << "<inertial pos=\"" << FormatNumber(-e.chord / 2)
+       << " 0 0\" mass=\"" << FormatNumber(m) << "\" diaginertia=\""
+       << PlateInertia(m, e.chord, e.width()) << "\"/>\n";
+    os << in << "<geom type=\"box\" pos=\"" << FormatNumber(-e.chord / 2)
+       << " 0 0\" size=\"" << FormatNumber(e.chord / 2) << " "
+       << FormatNumber(e.width() / 2)
        << " 0.0003\" rgba=\"0.85 0.55 0.2 0.8\"/>\n";
     // Foil frame: x = chord axis b1 (trailing -> leading edge), z = span
     // axis (root -> tip), y = the normal (plugins/foil/foil_plugin.h).
-    os << in << "<site name=\"" << name << "_qc\" pos=\"" << Num(-e.chord / 4)
-       << " 0 0\" zaxis=\"0 " << Num(sy) << " 0\"/>\n";
+    os << in << "<site name=\"" << name << "_qc\" pos=\""
+       << FormatNumber(-e.chord / 4) << " 0 0\" zaxis=\"0 " << FormatNumber(sy)
+       << " 0\"/>\n";
     in.resize(in.size() - 2);
     os << in << "</body>\n";
   }
@@ -153,9 +154,9 @@ void Validate(const OrnithopterDesign& d) {
   Positive(d.mac, "--mac", "m");
   Positive(d.mass, "--mass", "kg");
   Require(d.flap_up_deg >= 0 && d.flap_up_deg <= 90, "--flap-up-deg",
-          "expected [0, 90] deg, got " + Num(d.flap_up_deg));
+          "expected [0, 90] deg, got " + FormatNumber(d.flap_up_deg));
   Require(d.flap_down_deg >= 0 && d.flap_down_deg <= 90, "--flap-down-deg",
-          "expected [0, 90] deg, got " + Num(d.flap_down_deg));
+          "expected [0, 90] deg, got " + FormatNumber(d.flap_down_deg));
   const std::string problem =
       PlanformProblem(Planform{d.span, d.chord_stations, d.chord_shape},
                       "--chord-stations/--chord-shape");
@@ -169,21 +170,21 @@ void Validate(const OrnithopterDesign& d) {
   for (auto [v, option] :
        {std::pair{d.cl, "--cl"}, {d.cd, "--cd"}, {d.cd0, "--cd0"}}) {
     Require(v >= 0 && v <= 100, option,
-            "expected a coefficient in [0, 100], got " + Num(v));
+            "expected a coefficient in [0, 100], got " + FormatNumber(v));
   }
   Require(d.cd_linear >= 0 && std::isfinite(d.cd_linear), "--cd-linear",
-          "expected [0, inf) m/s, got " + Num(d.cd_linear));
+          "expected [0, inf) m/s, got " + FormatNumber(d.cd_linear));
   Positive(d.wing_mass, "--wing-mass", "kg");
   Require(d.spar_fraction > 0 && d.spar_fraction < 1, "--spar-fraction",
-          "expected (0, 1), got " + Num(d.spar_fraction));
+          "expected (0, 1), got " + FormatNumber(d.spar_fraction));
   Positive(d.tail_mass, "--tail-mass", "kg");
   Require(d.mass > 2 * d.wing_mass + (d.tail ? d.tail_mass : 0), "--mass",
           "the wings and the tail weigh more than the ornithopter (" +
-              Num(d.mass) + " kg)");
+              FormatNumber(d.mass) + " kg)");
   if (!d.rigid) {
     Positive(d.twist_gj, "--twist-gj", "N m^2/rad");
     Require(d.twist_beta >= 0 && std::isfinite(d.twist_beta), "--twist-beta",
-            "expected [0, inf) s, got " + Num(d.twist_beta));
+            "expected [0, inf) s, got " + FormatNumber(d.twist_beta));
   }
   if (d.tail) {
     Positive(d.tail_span, "--tail-span", "m");
@@ -192,7 +193,8 @@ void Validate(const OrnithopterDesign& d) {
     Require(d.tail_le_x < root_te, "--tail-le-x",
             "the tail's leading edge must lie behind the wing root's trailing "
             "edge (x < " +
-                Num(root_te) + " m), got " + Num(d.tail_le_x));
+                FormatNumber(root_te) + " m), got " +
+                FormatNumber(d.tail_le_x));
     Require(d.tail_elements >= 1 && d.tail_elements <= 20, "--tail-elements",
             "expected a whole number in [1, 20], got " +
                 std::to_string(d.tail_elements));
@@ -204,7 +206,7 @@ void Validate(const OrnithopterDesign& d) {
     Require(why.empty(), "--crank/--coupler/--rocker-arm/--ground", why);
   }
   Require(d.freq_hz > 0 && d.freq_hz <= 1000, "--freq-hz",
-          "expected (0, 1000] Hz, got " + Num(d.freq_hz));
+          "expected (0, 1000] Hz, got " + FormatNumber(d.freq_hz));
   Require(d.alpha_range_deg[0] < d.alpha_range_deg[1] &&
               d.alpha_range_deg[0] >= -90 && d.alpha_range_deg[1] <= 90,
           "--alpha-range-deg", "expected min,max with -90 <= min < max <= 90");
@@ -212,8 +214,9 @@ void Validate(const OrnithopterDesign& d) {
               d.alpha_deg <= d.alpha_range_deg[1],
           "--alpha-deg",
           "expected an angle within the sting's range [" +
-              Num(d.alpha_range_deg[0]) + ", " + Num(d.alpha_range_deg[1]) +
-              "] deg, got " + Num(d.alpha_deg));
+              FormatNumber(d.alpha_range_deg[0]) + ", " +
+              FormatNumber(d.alpha_range_deg[1]) + "] deg, got " +
+              FormatNumber(d.alpha_deg));
   Positive(d.re, "--re", "");
   Positive(d.density, "--density", "kg/m^3");
   Positive(d.viscosity, "--viscosity", "m^2/s");
@@ -234,12 +237,13 @@ std::string OrnithopterMjcf(const OrnithopterDesign& d) {
         "not this file.\n"
      << "     Ornithopter of Ch. 5 in a wind tunnel (docs/ornithopter.md). "
         "Span "
-     << Num(d.span) << " m, MAC " << Num(p.MeanAerodynamicChord())
-     << " m,\n     planform area " << Num(p.Area()) << " m^2 (AR "
-     << Num(p.AspectRatio()) << "), chords";
+     << FormatNumber(d.span) << " m, MAC "
+     << FormatNumber(p.MeanAerodynamicChord()) << " m,\n     planform area "
+     << FormatNumber(p.Area()) << " m^2 (AR " << FormatNumber(p.AspectRatio())
+     << "), chords";
   for (size_t k = 0; k < p.chords.size(); ++k) {
-    os << " " << Num(p.chords[k]) << " m at eta " << Num(p.stations[k])
-       << (k + 1 < p.chords.size() ? "," : "");
+    os << " " << FormatNumber(p.chords[k]) << " m at eta "
+       << FormatNumber(p.stations[k]) << (k + 1 < p.chords.size() ? "," : "");
   }
   os << ";\n     " << d.elements << " blade elements per wing ("
      << (d.rigid ? "rigid" : "passive twist") << "), law " << d.law << ", tail "
@@ -249,15 +253,15 @@ std::string OrnithopterMjcf(const OrnithopterDesign& d) {
      << "  <compiler angle=\"radian\" autolimits=\"true\"/>\n"
      << "  <!-- Gravity off: the balance is tared with the model in place "
         "(Sec. 5.1.2). -->\n"
-     << "  <option timestep=\"" << Num(d.timestep)
+     << "  <option timestep=\"" << FormatNumber(d.timestep)
      << "\" integrator=\"RK4\" gravity=\"0 0 0\" density=\"0\" "
         "viscosity=\"0\"/>\n";
   std::vector<mjcf::PluginInstance> plugins;
   plugins.push_back({mjcf::kMedium,
                      "medium",
-                     {{"density", Num(d.density)},
-                      {"velocity", Num(d.speed()) + ",0,0"},
-                      {"viscosity", Num(d.viscosity)}}});
+                     {{"density", FormatNumber(d.density)},
+                      {"velocity", FormatNumber(d.speed()) + ",0,0"},
+                      {"viscosity", FormatNumber(d.viscosity)}}});
   std::string foils;
   for (char side : {'l', 'r'}) {
     for (size_t i = 0; i < elements.size(); ++i) {
@@ -283,14 +287,15 @@ std::string OrnithopterMjcf(const OrnithopterDesign& d) {
          {{"foils", foils + "," + tail_foils}, {"receivers", tail_foils}}});
   }
   plugins.push_back({mjcf::kGaitServo, kServo, GaitData(d)});
-  plugins.push_back({mjcf::kBalance,
-                     kBalance,
-                     {{"site", kBalanceSite},
-                      {"model_body", kFuselageBody},
-                      {"area", Num(p.Area())},
-                      {"chord", Num(d.mac)},
-                      {"alpha_range_deg", Num(d.alpha_range_deg[0]) + "," +
-                                              Num(d.alpha_range_deg[1])}}});
+  plugins.push_back(
+      {mjcf::kBalance,
+       kBalance,
+       {{"site", kBalanceSite},
+        {"model_body", kFuselageBody},
+        {"area", FormatNumber(p.Area())},
+        {"chord", FormatNumber(d.mac)},
+        {"alpha_range_deg", FormatNumber(d.alpha_range_deg[0]) + "," +
+                                FormatNumber(d.alpha_range_deg[1])}}});
   os << mjcf::Extension(plugins);
   os << "  <visual>\n    <global offwidth=\"1920\" offheight=\"1080\"/>\n"
      << "  </visual>\n";
@@ -308,32 +313,35 @@ std::string OrnithopterMjcf(const OrnithopterDesign& d) {
      << "      <site name=\"" << kBalanceSite << "\"/>\n"
      << "      <geom type=\"cylinder\" fromto=\"0 0 0 0 0 -0.2\" "
         "size=\"0.003\" rgba=\"0.6 0.6 0.6 1\"/>\n"
-     << "      <body name=\"" << kFuselageBody << "\" quat=\"" << Num(q[0])
-     << " " << Num(q[1]) << " " << Num(q[2]) << " " << Num(q[3]) << "\">\n"
-     << "        <inertial pos=\"-0.03 0 -0.01\" mass=\"" << Num(fuselage_mass)
-     << "\" diaginertia=\"" << Num(fuselage_mass * 2.5e-5 / 2) << " "
-     << Num(fuselage_mass * fl * fl / 12) << " "
-     << Num(fuselage_mass * fl * fl / 12) << "\"/>\n"
+     << "      <body name=\"" << kFuselageBody << "\" quat=\""
+     << FormatNumber(q[0]) << " " << FormatNumber(q[1]) << " "
+     << FormatNumber(q[2]) << " " << FormatNumber(q[3]) << "\">\n"
+     << "        <inertial pos=\"-0.03 0 -0.01\" mass=\""
+     << FormatNumber(fuselage_mass) << "\" diaginertia=\""
+     << FormatNumber(fuselage_mass * 2.5e-5 / 2) << " "
+     << FormatNumber(fuselage_mass * fl * fl / 12) << " "
+     << FormatNumber(fuselage_mass * fl * fl / 12) << "\"/>\n"
      << "        <geom type=\"capsule\" fromto=\"0.06 0 -0.01 "
-     << Num(0.06 - fl)
+     << FormatNumber(0.06 - fl)
      << " 0 -0.01\" size=\"0.004\" rgba=\"0.35 0.45 0.6 "
         "1\"/>\n";
   Wing(os, d, 'l', elements, wing_area);
   Wing(os, d, 'r', elements, wing_area);
   if (d.tail) {
     const double w = d.tail_span / d.tail_elements;
-    os << "        <body name=\"tail\" pos=\"" << Num(d.tail_le_x)
+    os << "        <body name=\"tail\" pos=\"" << FormatNumber(d.tail_le_x)
        << " 0 0\">\n"
-       << "          <inertial pos=\"" << Num(-d.tail_chord / 2)
-       << " 0 0\" mass=\"" << Num(d.tail_mass) << "\" diaginertia=\""
+       << "          <inertial pos=\"" << FormatNumber(-d.tail_chord / 2)
+       << " 0 0\" mass=\"" << FormatNumber(d.tail_mass) << "\" diaginertia=\""
        << PlateInertia(d.tail_mass, d.tail_chord, d.tail_span) << "\"/>\n"
-       << "          <geom type=\"box\" pos=\"" << Num(-d.tail_chord / 2)
-       << " 0 0\" size=\"" << Num(d.tail_chord / 2) << " "
-       << Num(d.tail_span / 2) << " 0.0005\" rgba=\"0.85 0.55 0.2 0.8\"/>\n";
+       << "          <geom type=\"box\" pos=\""
+       << FormatNumber(-d.tail_chord / 2) << " 0 0\" size=\""
+       << FormatNumber(d.tail_chord / 2) << " " << FormatNumber(d.tail_span / 2)
+       << " 0.0005\" rgba=\"0.85 0.55 0.2 0.8\"/>\n";
     for (int k = 0; k < d.tail_elements; ++k) {
       const double y = -d.tail_span / 2 + (k + 0.5) * w;
       os << "          <site name=\"tail" << k + 1 << "_qc\" pos=\""
-         << Num(-d.tail_chord / 4) << " " << Num(y)
+         << FormatNumber(-d.tail_chord / 4) << " " << FormatNumber(y)
          << " 0\" zaxis=\"0 1 "
             "0\"/>\n";
     }

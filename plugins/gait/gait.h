@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "plugins/config/config.h"
 #include "plugins/gait/crank_rocker.h"
 #include "plugins/gait/waveform.h"
-#include "plugins/host/config.h"
 
 namespace finwing::gait {
 

@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "plugins/config/config.h"
 #include "plugins/gait/waveform.h"
-#include "plugins/host/config.h"
 
 namespace finwing::gait {
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "plugins/host/config.h"
+#include "plugins/config/config.h"
 
 namespace finwing {
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "plugins/host/config.h"
+#include "plugins/config/config.h"
 
 namespace finwing {
 

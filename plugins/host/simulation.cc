@@ -401,4 +401,10 @@ void Simulation::Reset() {
   std::fill(std::begin(warnings_seen_), std::end(warnings_seen_), 0);
 }
 
+Integrator ParseIntegrator(const std::string& name) {
+  if (name == "rk4" || name == "RK4") return Integrator::kRK4;
+  if (name == "euler" || name == "Euler") return Integrator::kEuler;
+  throw ConfigError("--integrator: expected rk4 or euler, got '" + name + "'");
+}
+
 }  // namespace finwing

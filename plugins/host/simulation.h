@@ -24,6 +24,10 @@ enum class Integrator {
   kRK4,    // classical 4th-order Runge-Kutta (MuJoCo's mj_RungeKutta)
 };
 
+// "rk4" | "euler" (or "RK4" | "Euler") -> Integrator; throws ConfigError
+// naming --integrator.
+Integrator ParseIntegrator(const std::string& name);
+
 enum class Stepper {
   // mj_forward, then mj_Euler / mj_RungeKutta: exactly what mj_step does.
   // The plugins supply the added mass as a passive force (accelerations.h).

@@ -5,7 +5,7 @@
 #include <numbers>
 #include <set>
 
-#include "plugins/host/config.h"
+#include "plugins/config/config.h"
 
 namespace finwing::optimize {
 namespace {

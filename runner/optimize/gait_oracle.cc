@@ -1,5 +1,6 @@
 #include "runner/optimize/gait_oracle.h"
 
+#include "plugins/config/number_text.h"
 #include "plugins/host/simulation.h"
 
 namespace finwing::optimize {
@@ -20,8 +21,8 @@ GaitSample GaitOracle::At(double amp_deg, double omega_hz) {
     if (it != cache_.end()) return it->second;
   }
   auto gait = models_.GaitFor(grid_index_);
-  gait["amp_deg"] = sweep::FormatDouble(amp_deg);
-  gait["omega_hz"] = sweep::FormatDouble(omega_hz);
+  gait["amp_deg"] = FormatNumber(amp_deg);
+  gait["omega_hz"] = FormatNumber(omega_hz);
   GaitSample s;
   try {
     const auto r = sweep::RunFishGait(

@@ -3,8 +3,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "plugins/host/config.h"
-#include "runner/io.h"
+#include "assets/output_file.h"
+#include "plugins/config/config.h"
 
 namespace finwing::optimize {
 namespace {
@@ -69,7 +69,7 @@ nlohmann::json ReadSweepMeta(const std::string& dir,
     }
   }
   try {
-    nlohmann::json meta = nlohmann::json::parse(cli::ReadFile(meta_path));
+    nlohmann::json meta = nlohmann::json::parse(assets::ReadFile(meta_path));
     for (const auto& k : keys) (void)meta.at(k);
     return meta;
   } catch (const std::exception& e) {

@@ -8,7 +8,7 @@
 #include <set>
 #include <sstream>
 
-#include "plugins/host/config.h"
+#include "plugins/config/config.h"
 
 namespace finwing::sweep {
 namespace {

@@ -6,8 +6,9 @@
 #include <set>
 #include <sstream>
 
-#include "plugins/host/config.h"
-#include "runner/io.h"
+#include "assets/output_file.h"
+#include "plugins/config/config.h"
+#include "plugins/config/number_text.h"
 #include "runner/sweep/grid_runner.h"
 
 namespace finwing::sweep {
@@ -42,7 +43,7 @@ void CheckKeys(const toml::table& table, const std::set<std::string>& allowed,
 }
 
 std::string Scalar(const toml::node& node, const std::string& where) {
-  if (auto v = node.as_floating_point()) return FormatDouble(v->get());
+  if (auto v = node.as_floating_point()) return FormatNumber(v->get());
   if (auto v = node.as_integer()) return std::to_string(v->get());
   if (auto v = node.as_boolean()) return v->get() ? "true" : "false";
   if (auto v = node.as_string()) return v->get();
@@ -73,7 +74,7 @@ double Number(const toml::table& t, const std::string& key, double fallback,
   if (auto i = node->as_integer()) v = static_cast<double>(i->get());
   if (!v || !std::isfinite(*v) || !range.Contains(*v)) {
     throw ConfigError(where + ": expected a number in " + range.ToString() +
-                      (v ? ", got " + FormatDouble(*v) : ""));
+                      (v ? ", got " + FormatNumber(*v) : ""));
   }
   return *v;
 }
@@ -247,9 +248,9 @@ void ReadRun(const toml::table& root, const std::string& path, Experiment& e) {
                              Range::Any(), path, "run.");
     if (!(r.average_from < r.duration)) {
       throw ConfigError(path + ": key 'run.average_from' (" +
-                        FormatDouble(r.average_from) +
+                        FormatNumber(r.average_from) +
                         " s) must be before run.duration (" +
-                        FormatDouble(r.duration) + " s)");
+                        FormatNumber(r.duration) + " s)");
     }
   }
   if (const toml::table* s = Section(root, "steady", path)) {
@@ -311,9 +312,9 @@ void ReadRun(const toml::table& root, const std::string& path, Experiment& e) {
       if (*r.timestep > window) {
         throw ConfigError(
             Where(path, *s->get("timestep"), "solver.timestep") + ": " +
-            FormatDouble(*r.timestep) +
+            FormatNumber(*r.timestep) +
             " s is longer than the averaging window of the run (" +
-            FormatDouble(window) + " s)");
+            FormatNumber(window) + " s)");
       }
     }
   }
@@ -330,7 +331,7 @@ Experiment LoadExperiment(const std::string& path) {
   }
   Experiment e;
   e.path = path;
-  e.text = cli::ReadFile(path);
+  e.text = assets::ReadFile(path);
   toml::table root;
   try {
     root = toml::parse(e.text, path);
@@ -367,30 +368,30 @@ std::string CanonicalPlan(const Experiment& e) {
   for (const auto& [k, v] : e.gait) os << "gait." << k << "=" << v << "\n";
   for (const auto& a : e.axes) {
     os << "axis." << a.name << "=";
-    for (double v : a.values) os << FormatDouble(v) << ",";
+    for (double v : a.values) os << FormatNumber(v) << ",";
     os << "\n";
   }
   const RunPlan& r = e.run;
   os << "fixed_horizon=" << r.fixed_horizon;
   if (r.fixed_horizon) {
-    os << "\nduration=" << FormatDouble(r.duration)
-       << "\naverage_from=" << FormatDouble(r.average_from);
+    os << "\nduration=" << FormatNumber(r.duration)
+       << "\naverage_from=" << FormatNumber(r.average_from);
   } else {
     const auto& c = r.steady;
-    os << "\nmax_time=" << FormatDouble(r.max_time)
-       << "\nsteady=" << FormatDouble(c.rtol) << ","
-       << FormatDouble(c.speed_atol) << "," << FormatDouble(c.turn_atol) << ","
-       << c.min_block_periods << "," << FormatDouble(c.min_block_time) << ","
-       << c.passes << "," << FormatDouble(c.min_time);
+    os << "\nmax_time=" << FormatNumber(r.max_time)
+       << "\nsteady=" << FormatNumber(c.rtol) << ","
+       << FormatNumber(c.speed_atol) << "," << FormatNumber(c.turn_atol) << ","
+       << c.min_block_periods << "," << FormatNumber(c.min_block_time) << ","
+       << c.passes << "," << FormatNumber(c.min_time);
   }
-  os << "\ninitial_speed=" << FormatDouble(r.initial_speed)
+  os << "\ninitial_speed=" << FormatNumber(r.initial_speed)
      << "\nintegrator=" << (r.integrator == Integrator::kRK4 ? "rk4" : "euler");
   if (r.timestep) {
-    os << "\ntimestep=" << FormatDouble(*r.timestep);
+    os << "\ntimestep=" << FormatNumber(*r.timestep);
   } else {
     os << "\nsteps_per_period=" << r.timestep_rule.steps_per_period
-       << "\nmax_timestep=" << FormatDouble(r.timestep_rule.max_timestep)
-       << "\nmax_stroke_step=" << FormatDouble(r.timestep_rule.max_stroke_step)
+       << "\nmax_timestep=" << FormatNumber(r.timestep_rule.max_timestep)
+       << "\nmax_stroke_step=" << FormatNumber(r.timestep_rule.max_stroke_step)
        << "\ntimestep_divisor=" << r.timestep_rule.divisor;
   }
   os << "\n";

@@ -6,14 +6,15 @@
 #include <set>
 #include <sstream>
 
+#include "assets/output_file.h"
 #include "models/generator/fish_generator.h"
 #include "models/generator/morphology.h"
+#include "plugins/config/config.h"
+#include "plugins/config/number_text.h"
 #include "plugins/gait/gait.h"
-#include "plugins/gait/gait_servo_plugin.h"
-#include "plugins/host/config.h"
-#include "runner/gait_run.h"
-#include "runner/io.h"
-#include "runner/provenance.h"
+#include "plugins/gait_servo/gait_servo_plugin.h"
+#include "runner/output/provenance.h"
+#include "runner/run/gait_run.h"
 
 namespace finwing::sweep {
 namespace {
@@ -38,7 +39,7 @@ void SetMorphologyValue(std::map<std::string, std::string>& values,
                         const std::string& where) {
   const auto open = key.find('[');
   if (open == std::string::npos) {
-    values[key] = FormatDouble(value);
+    values[key] = FormatNumber(value);
     return;
   }
   const std::string base = key.substr(0, open);
@@ -61,7 +62,7 @@ void SetMorphologyValue(std::map<std::string, std::string>& values,
                       std::to_string(element) + " is out of range [0, " +
                       std::to_string(items.size()) + ")");
   }
-  items[element] = FormatDouble(value);
+  items[element] = FormatNumber(value);
   std::string joined;
   for (const auto& s : items) joined += (joined.empty() ? "" : ",") + s;
   values[base] = joined;
@@ -163,7 +164,7 @@ FishModels::FishModels(const Experiment& experiment)
         rest /= axis.values.size();
         SetMorphologyValue(values, axis.name, v,
                            where + ": axis '" + axis.name + "'");
-        suffix = " " + axis.name + "=" + FormatDouble(v) + suffix;
+        suffix = " " + axis.name + "=" + FormatNumber(v) + suffix;
       }
       label = where + ": model" + suffix;
       const fish::Morphology morph =
@@ -174,7 +175,7 @@ FishModels::FishModels(const Experiment& experiment)
       xml = fish::FishMjcf(morph, options);
     } else {
       label = e.model_file;
-      xml = cli::ReadFile(e.model_file);
+      xml = assets::ReadFile(e.model_file);
     }
     auto sim =
         base ? Simulation::FromXml(xml, label) : Simulation::Load(e.model_file);
@@ -186,13 +187,13 @@ FishModels::FishModels(const Experiment& experiment)
                         ": the model needs exactly one gait_servo "
                         "plugin to sweep gaits");
     }
-    if (!cli::ModelMorphology(sim->model(), label)) {
+    if (!run::ModelMorphology(sim->model(), label)) {
       throw ConfigError(at +
                         ": the model is not a generated fish (no "
                         "finwing:morphology text); sweeps need its "
                         "morphology for J_SL and body lengths");
     }
-    hashes_[label] = cli::Sha256Hex(xml);
+    hashes_[label] = output::Sha256Hex(xml);
     models_.emplace_back(mj_copyModel(nullptr, sim->model()));
     sources_.push_back(label);
   }
@@ -228,7 +229,7 @@ std::map<std::string, std::string> FishModels::GaitFor(size_t index) const {
   auto gait = experiment_.gait;
   const auto point = grid_.Point(index);
   for (int a : gait_axes_) {
-    gait[experiment_.axes[a].name] = FormatDouble(point[a]);
+    gait[experiment_.axes[a].name] = FormatNumber(point[a]);
   }
   return gait;
 }
@@ -244,7 +245,7 @@ std::string FishModels::Fingerprint() const {
   std::string text = CanonicalPlan(experiment_);
   for (const auto& [label, hash] : hashes_) text += "model " + hash + "\n";
   for (const auto& c : columns_) text += c + ",";
-  return cli::Sha256Hex(text);
+  return output::Sha256Hex(text);
 }
 
 PointResult RunFishGait(const RunPlan& plan, const mjModel* model,
@@ -256,7 +257,7 @@ PointResult RunFishGait(const RunPlan& plan, const mjModel* model,
   servo->SetGait(gait_keys, origin);
   const gait::Gait& gait = servo->gait();
   const double period = gait.period();
-  cli::RunSettings settings;
+  run::RunSettings settings;
   settings.record = false;
   settings.initial_speed = plan.initial_speed;
   settings.integrator = plan.integrator;
@@ -281,9 +282,9 @@ PointResult RunFishGait(const RunPlan& plan, const mjModel* model,
                                 : plan.max_time / 3;
     settings.steady_state = MakeSteadyStateHook(plan.steady, period, &trace);
   }
-  cli::GaitRun steady_run(*sim, settings);
+  run::GaitRun steady_run(*sim, settings);
   PointResult r;
-  const cli::RunSummary s = steady_run.Run();
+  const run::RunSummary s = steady_run.Run();
   const double amp = gait.amplitude.empty() ? std::nan("") : gait.amplitude[0];
   r.values = {s.omega_hz,
               amp * kDeg,
@@ -307,17 +308,17 @@ PointResult RunFishGait(const RunPlan& plan, const mjModel* model,
     if (d->warning[w].number > 0) {
       r.status = "diverged";
       r.reason = "MuJoCo warning " + std::to_string(w) +
-                 " at t = " + FormatDouble(d->time) + " s";
+                 " at t = " + FormatNumber(d->time) + " s";
       return r;
     }
   }
   if (!plan.fixed_horizon && !trace.converged) {
     r.status = "not_steady";
     r.reason = "speed and turn rate not converged within max_time " +
-               FormatDouble(plan.max_time) + " s (last block changes " +
-               FormatDouble(trace.speed_change) + " m/s, " +
-               FormatDouble(trace.turn_change) + " rad/s); means over t >= " +
-               FormatDouble(settings.average_from) + " s";
+               FormatNumber(plan.max_time) + " s (last block changes " +
+               FormatNumber(trace.speed_change) + " m/s, " +
+               FormatNumber(trace.turn_change) + " rad/s); means over t >= " +
+               FormatNumber(settings.average_from) + " s";
   }
   return r;
 }

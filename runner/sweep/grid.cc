@@ -3,7 +3,7 @@
 #include <charconv>
 #include <limits>
 
-#include "plugins/host/config.h"
+#include "plugins/config/config.h"
 
 namespace finwing::sweep {
 

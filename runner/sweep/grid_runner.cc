@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -13,10 +12,11 @@
 #include <stdexcept>
 #include <thread>
 
-#include "plugins/host/config.h"
+#include "assets/output_file.h"
+#include "plugins/config/config.h"
+#include "plugins/config/number_text.h"
 #include "plugins/host/simulation.h"
-#include "runner/io.h"
-#include "runner/progress.h"
+#include "runner/output/progress.h"
 #include "runner/sweep/journal.h"
 #include "runner/sweep/mpi_context.h"
 
@@ -110,7 +110,7 @@ void Finish(const Grid& grid, const GridRunOptions& o, const Journal& journal,
 void RunThreads(const Grid& grid, const EvaluatorFactory& factory,
                 const GridRunOptions& o, Journal& journal,
                 const std::vector<size_t>& todo, GridRunReport& report,
-                cli::ProgressBar& progress) {
+                output::ProgressBar& progress) {
   const int threads =
       std::max(1, std::min<int>(o.threads, std::max<size_t>(todo.size(), 1)));
   report.workers = threads;
@@ -164,7 +164,7 @@ void RunThreads(const Grid& grid, const EvaluatorFactory& factory,
 // Rank 0 of an MPI run: hands out points, journals the results.
 void RunMpiMaster(const GridRunOptions& o, Journal& journal,
                   const std::vector<size_t>& todo, GridRunReport& report,
-                  cli::ProgressBar& progress) {
+                  output::ProgressBar& progress) {
   const MpiContext& mpi = Mpi();
   report.workers = mpi.size() - 1;
   size_t next = 0;
@@ -237,7 +237,7 @@ void RunMpiWorker(const Grid& grid, const EvaluatorFactory& factory,
           std::chrono::duration<double>(Clock::now() - t0).count();
       report.busy_seconds += busy;
       ++report.evaluated;
-      message = FormatDouble(busy) + "\n" + EncodeJournalLine(row);
+      message = FormatNumber(busy) + "\n" + EncodeJournalLine(row);
       tag = kTagResult;
     } catch (const std::exception& e) {
       message = std::string("point ") + std::to_string(index) + ": " + e.what();
@@ -247,14 +247,6 @@ void RunMpiWorker(const Grid& grid, const EvaluatorFactory& factory,
 }
 
 }  // namespace
-
-std::string FormatDouble(double v) {
-  if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char buf[64];
-  const auto [ptr, ec] = std::to_chars(buf, buf + sizeof(buf), v);
-  return std::string(buf, ptr);
-}
 
 std::vector<std::string> GridCsvHeader(
     const Grid& grid, const std::vector<std::string>& columns) {
@@ -280,11 +272,11 @@ void WriteGridCsv(const std::string& path, const Grid& grid,
   text += "\n";
   for (const auto& row : rows) {
     text += std::to_string(row.index);
-    for (double v : grid.Point(row.index)) text += "," + FormatDouble(v);
-    for (double v : row.result.values) text += "," + FormatDouble(v);
+    for (double v : grid.Point(row.index)) text += "," + FormatNumber(v);
+    for (double v : row.result.values) text += "," + FormatNumber(v);
     text += "," + row.result.status + "," + CsvField(row.result.reason) + "\n";
   }
-  cli::WriteFileAtomic(path, text);
+  assets::WriteFileAtomically(path, text);
 }
 
 GridRunReport RunGrid(const Grid& grid, const EvaluatorFactory& factory,
@@ -299,14 +291,14 @@ GridRunReport RunGrid(const Grid& grid, const EvaluatorFactory& factory,
         std::chrono::duration<double>(Clock::now() - wall0).count();
     return report;
   }
-  cli::EnsureOutputDir(o.out_dir);
+  assets::EnsureOutputDir(o.out_dir);
   Journal journal(o.out_dir + "/journal.tsv", o.fingerprint, o.result_columns);
   const auto todo = Todo(grid, o.shard, journal.rows(), report.points);
   report.resumed = report.points - todo.size();
   InterruptScope interrupt_scope;
   {
-    cli::ProgressBar progress(o.label, static_cast<double>(report.points),
-                              "points", o.progress);
+    output::ProgressBar progress(o.label, static_cast<double>(report.points),
+                                 "points", o.progress);
     if (mpi.active()) {
       RunMpiMaster(o, journal, todo, report, progress);
     } else if (!todo.empty()) {

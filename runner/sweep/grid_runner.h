@@ -118,7 +118,4 @@ void WriteGridCsv(const std::string& path, const Grid& grid,
                   const std::vector<std::string>& columns,
                   std::vector<GridRow> rows);
 
-// The shortest text that reads back to the same double ("nan", "inf").
-std::string FormatDouble(double v);
-
 }  // namespace finwing::sweep

@@ -12,8 +12,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "plugins/host/config.h"
-#include "runner/io.h"
+#include "assets/output_file.h"
+#include "plugins/config/config.h"
+#include "plugins/config/number_text.h"
 
 namespace finwing::sweep {
 namespace {
@@ -81,7 +82,7 @@ uint32_t Crc32(const std::string& bytes) {
 
 std::string EncodeJournalLine(const GridRow& row) {
   std::string body = std::to_string(row.index) + "\t" + row.result.status;
-  for (double v : row.result.values) body += "\t" + FormatDouble(v);
+  for (double v : row.result.values) body += "\t" + FormatNumber(v);
   std::string reason = row.result.reason;
   for (char& c : reason) {
     if (c == '\t' || c == '\n' || c == '\r') c = ' ';
@@ -125,9 +126,9 @@ Journal::Journal(const std::string& path, const std::string& fingerprint,
   const std::string header = HeaderBody(fingerprint, columns);
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) {
-    cli::WriteFileAtomic(path, Seal(header));
+    assets::WriteFileAtomically(path, Seal(header));
   } else {
-    const std::string text = cli::ReadFile(path);
+    const std::string text = assets::ReadFile(path);
     const size_t first = text.find('\n');
     const auto got = Unseal(text.substr(0, first));
     if (!got || got->rfind(kMagic, 0) != 0) {

@@ -18,7 +18,7 @@ double RemainingChange(double a, double b, double c) {
   return std::fabs(d1) * r / (1 - r);
 }
 
-cli::SteadyStateHook MakeSteadyStateHook(const SteadyStateCriterion& c,
+run::SteadyStateHook MakeSteadyStateHook(const SteadyStateCriterion& c,
                                          double period,
                                          SteadyStateTrace* trace) {
   const int block =
@@ -30,7 +30,7 @@ cli::SteadyStateHook MakeSteadyStateHook(const SteadyStateCriterion& c,
   };
   auto state = std::make_shared<State>();
   if (trace) *trace = SteadyStateTrace{false, block, 0, NAN, NAN};
-  return [c, block, state, trace](const std::vector<cli::PeriodMean>& p) {
+  return [c, block, state, trace](const std::vector<run::PeriodMean>& p) {
     const int n = static_cast<int>(p.size());
     if (n % block != 0) return 0;
     double u = 0, r = 0;

@@ -18,7 +18,7 @@
 
 #include <string>
 
-#include "runner/gait_run.h"
+#include "runner/run/gait_run.h"
 
 namespace finwing::sweep {
 
@@ -40,9 +40,9 @@ struct SteadyStateTrace {
   double turn_change = 0;   // [rad/s]
 };
 
-// The hook for RunSettings::steady_state; `trace` (optional, must outlive
+// The hook for run::RunSettings::steady_state; `trace` (optional, must outlive
 // the run) receives the last state of the test.
-cli::SteadyStateHook MakeSteadyStateHook(const SteadyStateCriterion& c,
+run::SteadyStateHook MakeSteadyStateHook(const SteadyStateCriterion& c,
                                          double period,
                                          SteadyStateTrace* trace);
 

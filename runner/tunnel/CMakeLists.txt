@@ -1,5 +1,5 @@
-# Wind-tunnel sweeps of the ornithopter, the linear model (5.1) and trim
-# on the grid runner of runner/sweep.
+# finwing_tunnel: wind-tunnel sweeps of the ornithopter, the linear model
+# (5.1) and trim, on the grid runner of runner/sweep.
 add_library(finwing_tunnel STATIC
   mjcf_text.cc
   tunnel_model.cc
@@ -7,9 +7,13 @@ add_library(finwing_tunnel STATIC
   linear_model.cc
   trim.cc
   tunnel_sweep.cc
-  cmd_tunnel.cc
-  cmd_trim.cc
 )
 target_link_libraries(finwing_tunnel
-  PUBLIC finwing_sweep finwing_runner
+  PUBLIC finwing_sweep finwing_optimize
   PRIVATE finwing_flags)
+
+if(FINWING_BUILD_TESTS)
+  finwing_gtest(tunnel_test LABEL model LINK finwing_tunnel
+    DEFINES FINWING_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+  finwing_gtest(ornithopter_test LABEL model LINK finwing_tunnel)
+endif()

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <map>
 
-#include "plugins/host/config.h"
+#include "plugins/config/config.h"
 #include "runner/optimize/linear_fit.h"
 
 namespace finwing::tunnel {

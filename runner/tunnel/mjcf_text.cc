@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "models/generator/mjcf_common.h"
-#include "plugins/host/config.h"
+#include "plugins/config/config.h"
 
 namespace finwing::tunnel {
 namespace {

@@ -2,13 +2,14 @@
 
 #include <cmath>
 
+#include "assets/output_file.h"
 #include "models/generator/mjcf_common.h"
 #include "plugins/balance/balance_plugin.h"
+#include "plugins/config/number_text.h"
 #include "plugins/gait/gait.h"
-#include "plugins/gait/gait_servo_plugin.h"
+#include "plugins/gait_servo/gait_servo_plugin.h"
 #include "plugins/host/simulation.h"
-#include "runner/io.h"
-#include "runner/provenance.h"
+#include "runner/output/provenance.h"
 #include "runner/sweep/grid_runner.h"
 #include "runner/tunnel/mjcf_text.h"
 
@@ -29,7 +30,7 @@ mjModel* Compile(const std::string& xml, const std::string& label) {
 
 std::string List(const std::vector<double>& v) {
   std::string out;
-  for (double x : v) out += (out.empty() ? "" : ",") + sweep::FormatDouble(x);
+  for (double x : v) out += (out.empty() ? "" : ",") + FormatNumber(x);
   return out;
 }
 
@@ -37,8 +38,8 @@ std::string List(const std::vector<double>& v) {
 
 TunnelModel::TunnelModel(const std::string& path) : path_(path) {
   auto sim = Simulation::Load(path);
-  xml_ = cli::ReadFile(path);
-  sha256_ = cli::Sha256Hex(xml_);
+  xml_ = assets::ReadFile(path);
+  sha256_ = output::Sha256Hex(xml_);
   const auto balances = sim->plugins().All<BalancePlugin>();
   if (balances.size() != 1) {
     throw ConfigError(path +
@@ -103,10 +104,10 @@ void TunnelModel::Prepare(const std::vector<double>& re_values) {
   for (double re : re_values) {
     if (flapping_.count(re)) continue;
     auto medium = InstanceConfig(xml_, mjcf::kMedium, "", path_);
-    medium["velocity"] = sweep::FormatDouble(Speed(re)) + ",0,0";
+    medium["velocity"] = FormatNumber(Speed(re)) + ",0,0";
     const std::string xml =
         WithInstanceConfig(xml_, mjcf::kMedium, "", medium, path_);
-    const std::string label = path_ + " (Re = " + sweep::FormatDouble(re) + ")";
+    const std::string label = path_ + " (Re = " + FormatNumber(re) + ")";
     flapping_[re] = Compile(xml, label);
     held_[re] =
         Compile(WithInstanceConfig(xml, mjcf::kGaitServo, servo_instance_,
@@ -119,7 +120,7 @@ const mjModel* TunnelModel::Find(const std::map<double, mjModel*>& models,
                                  double re) const {
   const auto it = models.find(re);
   if (it == models.end()) {
-    throw std::logic_error("TunnelModel: Re " + sweep::FormatDouble(re) +
+    throw std::logic_error("TunnelModel: Re " + FormatNumber(re) +
                            " was not prepared");
   }
   return it->second;

@@ -8,7 +8,8 @@
 
 #include "models/generator/ornithopter_generator.h"
 #include "plugins/balance/balance_plugin.h"
-#include "plugins/gait/gait_servo_plugin.h"
+#include "plugins/config/number_text.h"
+#include "plugins/gait_servo/gait_servo_plugin.h"
 #include "plugins/host/simulation.h"
 #include "runner/sweep/grid_runner.h"
 
@@ -70,8 +71,7 @@ TunnelResult RunTunnelPoint(const TunnelModel& model, double alpha, double re,
     m->body_quat[4 * balance->model_body() + i] = q[i];
   double period = settings.hold_period;
   if (flapping) {
-    servo->SetGait({{gait::kOmegaHz, sweep::FormatDouble(freq_hz)}},
-                   "--freq-hz");
+    servo->SetGait({{gait::kOmegaHz, FormatNumber(freq_hz)}}, "--freq-hz");
     period = servo->gait().period();
   }
   // N samples tile each period exactly; held wings need no resolution of a

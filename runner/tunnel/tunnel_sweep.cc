@@ -5,9 +5,10 @@
 #include <sstream>
 #include <thread>
 
-#include "plugins/host/config.h"
-#include "runner/io.h"
-#include "runner/provenance.h"
+#include "assets/output_file.h"
+#include "plugins/config/config.h"
+#include "plugins/config/number_text.h"
+#include "runner/output/provenance.h"
 #include "runner/sweep/axis.h"
 #include "runner/sweep/journal.h"
 #include "runner/tunnel/linear_model.h"
@@ -16,8 +17,6 @@ namespace finwing::tunnel {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-
-std::string Num(double v) { return sweep::FormatDouble(v); }
 
 // Degrees back from radians, without the round-off digits.
 std::string Degrees(double rad) {
@@ -31,7 +30,7 @@ std::string Settings(const TunnelSettings& s) {
   return "settle_periods=" + std::to_string(s.settle_periods) +
          " periods=" + std::to_string(s.periods) +
          " min_steps=" + std::to_string(s.min_steps) +
-         " hold_period=" + Num(s.hold_period);
+         " hold_period=" + FormatNumber(s.hold_period);
 }
 
 void CheckSettings(const TunnelSettings& s) {
@@ -53,7 +52,7 @@ void CheckSettings(const TunnelSettings& s) {
   }
   if (!(s.hold_period > 0) || !std::isfinite(s.hold_period)) {
     throw ConfigError("--hold-period: expected a positive time in s, got " +
-                      Num(s.hold_period));
+                      FormatNumber(s.hold_period));
   }
 }
 
@@ -66,10 +65,11 @@ void WriteTunnelCsv(const std::string& path, const sweep::Grid& grid,
   for (const auto& [index, row] : rows) {
     const auto p = grid.Point(index);
     const auto& v = row.result.values;
-    text += Num(p[0]) + "," + Num(p[1]) + "," + Num(v[0]) + "," + Num(p[2]);
+    text += FormatNumber(p[0]) + "," + FormatNumber(p[1]) + "," +
+            FormatNumber(v[0]) + "," + FormatNumber(p[2]);
     for (size_t i = 1; i < v.size(); ++i) {
       text += ',';
-      text += Num(v[i]);
+      text += FormatNumber(v[i]);
     }
     std::string reason = row.result.reason;
     for (char& ch : reason) {
@@ -77,7 +77,7 @@ void WriteTunnelCsv(const std::string& path, const sweep::Grid& grid,
     }
     text += "," + row.result.status + "," + reason + "\n";
   }
-  cli::WriteFileAtomic(path, text);
+  assets::WriteFileAtomically(path, text);
 }
 
 }  // namespace
@@ -105,10 +105,11 @@ sweep::Grid TunnelGrid(const TunnelOptions& o, const TunnelModel& model) {
   for (double a : alpha.values) {
     if (a * kDeg < model.alpha_min() - 1e-12 ||
         a * kDeg > model.alpha_max() + 1e-12) {
-      throw ConfigError(
-          "--alpha-deg: " + Num(a) + " deg is outside the sting's range [" +
-          Degrees(model.alpha_min()) + ", " + Degrees(model.alpha_max()) +
-          "] deg (" + model.path() + ", balance alpha_range_deg)");
+      throw ConfigError("--alpha-deg: " + FormatNumber(a) +
+                        " deg is outside the sting's range [" +
+                        Degrees(model.alpha_min()) + ", " +
+                        Degrees(model.alpha_max()) + "] deg (" + model.path() +
+                        ", balance alpha_range_deg)");
     }
   }
   sweep::Axis re = sweep::ParseAxis("re", o.re, "--re");
@@ -117,7 +118,7 @@ sweep::Grid TunnelGrid(const TunnelOptions& o, const TunnelModel& model) {
       throw ConfigError(
           "--re: a Reynolds number must be positive (U = Re nu "
           "/ c), got " +
-          Num(r));
+          FormatNumber(r));
     }
   }
   sweep::Axis f = sweep::ParseAxis("freq_hz", o.freq_hz, "--freq-hz");
@@ -126,7 +127,7 @@ sweep::Grid TunnelGrid(const TunnelOptions& o, const TunnelModel& model) {
       throw ConfigError(
           "--freq-hz: a flapping frequency must be in [0, 1000] "
           "Hz (0: wings held still), got " +
-          Num(v));
+          FormatNumber(v));
     }
   }
   return sweep::Grid({alpha, re, f});
@@ -173,13 +174,13 @@ TunnelReport RunTunnel(const TunnelOptions& o) {
   std::string plan = "model " + model.sha256() + "\n" + Settings(o.settings);
   for (const auto& a : grid.axes()) {
     plan += "\n" + a.name + ":";
-    for (double v : a.values) plan += " " + Num(v);
+    for (double v : a.values) plan += " " + FormatNumber(v);
   }
   for (const auto& c : TunnelColumns()) {
     plan += '\n';
     plan += c;
   }
-  const std::string fingerprint = cli::Sha256Hex(plan);
+  const std::string fingerprint = output::Sha256Hex(plan);
   sweep::GridRunOptions run;
   run.out_dir = o.out;
   run.fingerprint = fingerprint;
@@ -228,18 +229,18 @@ TunnelReport RunTunnel(const TunnelOptions& o) {
       {"model_5_1",
        "C_L = C_L,k k + C_L,k0; C_D = C_D,k k + C_D,k0 per "
        "(alpha, Re); 3sigma = 3 standard errors"}};
-  nlohmann::json j = {{"provenance", cli::Provenance()},
+  nlohmann::json j = {{"provenance", output::Provenance()},
                       {"model", setup},
                       {"definitions", definitions},
                       {"fits", fits}};
-  cli::WriteFileAtomic(o.out + "/fits.json", j.dump(2) + "\n");
+  assets::WriteFileAtomically(o.out + "/fits.json", j.dump(2) + "\n");
   nlohmann::json axes = nlohmann::json::array();
   for (const auto& a : grid.axes()) {
     axes.push_back({{"key", a.name}, {"spec", a.spec}, {"values", a.values}});
   }
   nlohmann::json status = nlohmann::json::object();
   for (const auto& [k, v] : report.run.status_counts) status[k] = v;
-  nlohmann::json t = {{"provenance", cli::Provenance()},
+  nlohmann::json t = {{"provenance", output::Provenance()},
                       {"model", setup},
                       {"definitions", definitions},
                       {"axes", axes},
@@ -252,7 +253,7 @@ TunnelReport RunTunnel(const TunnelOptions& o) {
                         {"resumed", report.run.resumed},
                         {"evaluated", report.run.evaluated}}},
                       {"status", status}};
-  cli::WriteFileAtomic(o.out + "/tunnel.json", t.dump(2) + "\n");
+  assets::WriteFileAtomically(o.out + "/tunnel.json", t.dump(2) + "\n");
   return report;
 }
 

@@ -9,7 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "runner/cli_util.h"
+#include "plugins/config/config.h"
+#include "plugins/host/simulation.h"
 #include "tests/fuzz/fuzz_util.h"
 
 namespace {
@@ -26,7 +27,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   for (std::string line; std::getline(lines, line);) tokens.push_back(line);
 
   try {
-    const auto pairs = finwing::cli::ParsePairs(tokens, "--gait");
+    const auto pairs = finwing::ParsePairs(tokens, "--gait");
     Require(pairs.size() == tokens.size());
     for (const auto& [key, value] : pairs) {
       Require(!key.empty() && key.find('=') == std::string::npos);
@@ -37,7 +38,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   }
   for (const auto& token : tokens) {
     try {
-      finwing::cli::ParseIntegrator(token);
+      finwing::ParseIntegrator(token);
     } catch (const finwing::ConfigError& e) {
       Require(StartsWith(e.what(), "--integrator: "));
     }

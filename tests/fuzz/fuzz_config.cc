@@ -10,7 +10,7 @@
 #include <memory>
 #include <string>
 
-#include "plugins/host/config.h"
+#include "plugins/config/config.h"
 #include "tests/fuzz/fuzz_util.h"
 
 namespace {

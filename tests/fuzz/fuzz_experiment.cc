@@ -15,7 +15,7 @@
 #include <sstream>
 #include <string>
 
-#include "plugins/host/config.h"
+#include "plugins/config/config.h"
 #include "runner/sweep/axis.h"
 #include "runner/sweep/experiment.h"
 #include "tests/fuzz/fuzz_util.h"

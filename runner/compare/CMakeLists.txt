@@ -1,0 +1,20 @@
+# finwing_compare: the plugin model against the analytic model (and MuJoCo's
+# ellipsoid fluid model) on one fish and gait: speeds, turn rates, nose paths.
+add_library(finwing_compare STATIC
+  compare.cc
+)
+target_link_libraries(finwing_compare
+  PUBLIC finwing_run finwing_analytic
+  PRIVATE finwing_flags)
+
+if(FINWING_BUILD_TESTS)
+  # The plugin model's mass matrix and accelerations against the analytic
+  # model's, link by link, and the whole comparison over the gait matrix.
+  foreach(name analytic_mass_matrix_test analytic_acceleration_test)
+    finwing_gtest(${name} LABEL model LINK finwing_compare)
+  endforeach()
+  finwing_gtest(analytic_compare_test LABEL model LINK finwing_compare)
+  if(FINWING_SANITIZE)
+    target_compile_definitions(analytic_compare_test PRIVATE FINWING_SANITIZE=1)
+  endif()
+endif()

@@ -1,0 +1,38 @@
+#include "runner/output/validators.h"
+
+#include <cstdlib>
+
+#include "plugins/config/config.h"
+
+namespace finwing::output {
+
+CLI::Validator NumberCheck(std::function<bool(double)> ok,
+                           std::function<std::string(double)> message) {
+  return CLI::Validator(
+      [ok = std::move(ok), message = std::move(message)](std::string& text) {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (end == text.c_str() || *end != '\0') return std::string();
+        if (!ok(v)) throw ConfigError(message(v));
+        return std::string();
+      },
+      "");
+}
+
+CLI::Validator NumberCheck(std::function<bool(double)> ok,
+                           const std::string& message) {
+  return NumberCheck(std::move(ok), [message](double) { return message; });
+}
+
+CLI::Validator TextCheck(
+    std::function<bool(const std::string&)> ok,
+    std::function<std::string(const std::string&)> message) {
+  return CLI::Validator(
+      [ok = std::move(ok), message = std::move(message)](std::string& text) {
+        if (!ok(text)) throw ConfigError(message(text));
+        return std::string();
+      },
+      "");
+}
+
+}  // namespace finwing::output

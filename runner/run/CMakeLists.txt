@@ -1,0 +1,16 @@
+# finwing_run: one gait run of a model (period means, impulses, costs, the
+# time series) and its outputs; the same tree without plugins (bench).
+add_library(finwing_run STATIC
+  gait_run.cc
+  run_output.cc
+  bare_model.cc
+)
+target_link_libraries(finwing_run
+  PUBLIC finwing finwing_gait finwing_models finwing_output
+  PRIVATE finwing_flags)
+
+if(FINWING_BUILD_TESTS)
+  finwing_gtest(fish_test LABEL model LINK finwing_run)
+  finwing_gtest(foil_heave_pitch_test LABEL model LINK finwing_run
+    DEFINES FINWING_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+endif()

@@ -1,0 +1,393 @@
+#include "runner/run/gait_run.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <numbers>
+#include <sstream>
+
+#include "plugins/foil/foil_plugin.h"
+#include "runner/output/progress.h"
+
+namespace finwing::run {
+namespace {
+
+constexpr int kPeriodSamples = 4096;
+
+// "0.05 s", shortest form (std::to_string would print 0.050000).
+std::string Seconds(double t) {
+  std::ostringstream os;
+  os << t << " s";
+  return os.str();
+}
+
+int JointDof(const mjModel* m, const char* name) {
+  const int j = mj_name2id(m, mjOBJ_JOINT, name);
+  return j < 0 ? -1 : m->jnt_dofadr[j];
+}
+
+}  // namespace
+
+std::optional<fish::Morphology> ModelMorphology(const mjModel* m,
+                                                const std::string& source) {
+  for (int i = 0; i < m->ntext; ++i) {
+    if (std::strcmp(m->names + m->name_textadr[i], kMorphologyText) != 0) {
+      continue;
+    }
+    Config config(source + ": <text name=\"" + kMorphologyText + "\">",
+                  m->text_data + m->text_adr[i]);
+    return fish::Morphology::FromConfig(config);
+  }
+  return std::nullopt;
+}
+
+double CostEnergy(const GaitServoPlugin& servo) {
+  const double T = servo.gait().period();
+  double sum = 0;
+  for (int i = 0; i < kPeriodSamples; ++i) {
+    for (const auto& p : servo.CoordinatePaths(T * i / kPeriodSamples)) {
+      sum += p.accel * p.accel;
+    }
+  }
+  return std::sqrt(sum / kPeriodSamples);
+}
+
+double StrokeLength(const GaitServoPlugin& servo,
+                    const fish::Morphology& morphology) {
+  const double T = servo.gait().period();
+  const int n = 2 * morphology.links;
+  std::vector<double> lo(n, 1e300), hi(n, -1e300), length(n);
+  for (int i = 0; i < morphology.links; ++i) {
+    length[2 * i] = morphology.peduncle_length(i);
+    length[2 * i + 1] = morphology.fin_length(i);
+  }
+  for (int s = 0; s < kPeriodSamples; ++s) {
+    const auto paths = servo.CoordinatePaths(T * s / kPeriodSamples);
+    // Body frame: link k points along (-cos phi_k, -sin phi_k); the lateral
+    // coordinate of its trailing edge is -sum_{j<=k} l_j sin phi_j.
+    double y = 0;
+    for (int k = 0; k < n; ++k) {
+      y -= length[k] * std::sin(paths[k].value);
+      lo[k] = std::min(lo[k], y);
+      hi[k] = std::max(hi[k], y);
+    }
+  }
+  double sl = 0;
+  for (int k = 0; k < n; ++k) sl = std::max(sl, hi[k] - lo[k]);
+  return sl;
+}
+
+GaitRun::GaitRun(Simulation& sim, const RunSettings& settings)
+    : sim_(sim), settings_(settings) {
+  const std::string& where = sim.source();
+  if (!(settings.duration > 0) || !std::isfinite(settings.duration)) {
+    throw ConfigError(where + ": --duration must be > 0 s, got " +
+                      std::to_string(settings.duration));
+  }
+  if (!(settings.average_from >= 0) ||
+      !(settings.average_from < settings.duration)) {
+    throw ConfigError(where + ": the averaging window starts at " +
+                      std::to_string(settings.average_from) +
+                      " s, not before the end of the run (--duration " +
+                      std::to_string(settings.duration) +
+                      " s); use a longer --duration or an earlier "
+                      "--average-from");
+  }
+  if (settings.timestep) {
+    if (!(*settings.timestep > 0)) {
+      throw ConfigError(where + ": --timestep must be > 0 s, got " +
+                        Seconds(*settings.timestep));
+    }
+    sim.set_timestep(*settings.timestep);
+  }
+  if (settings.integrator) sim.set_integrator(*settings.integrator);
+  auto servos = sim.plugins().All<GaitServoPlugin>();
+  if (servos.size() > 1) {
+    throw ConfigError(where + ": more than one gait_servo instance");
+  }
+  servo_ = servos.empty() ? nullptr : servos[0];
+  if (!settings.gait.empty()) {
+    if (!servo_) {
+      throw ConfigError(where + ": " + settings.gait_origin +
+                        " given but the model has no gait_servo plugin");
+    }
+    servo_->SetGait(settings.gait, settings.gait_origin);
+  }
+  morphology_ = ModelMorphology(sim.model(), where);
+  const mjModel* m = sim.model();
+  x_dof_ = JointDof(m, "x");
+  y_dof_ = JointDof(m, "y");
+  theta_dof_ = JointDof(m, "theta");
+  summary_.fish = morphology_ && x_dof_ >= 0 && y_dof_ >= 0 &&
+                  theta_dof_ >= 0 && servo_ != nullptr;
+  const double period = servo_ ? servo_->gait().period() : settings.duration;
+  sample_interval_ = settings.sample_interval > 0
+                         ? settings.sample_interval
+                         : std::min(0.005, period / 40);
+}
+
+void GaitRun::Sample() {
+  const mjModel* m = sim_.model();
+  const mjData* d = sim_.data();
+  const auto foils = sim_.plugins().All<FoilPlugin>();
+  if (series_.columns.empty()) {
+    auto& c = series_.columns;
+    c.push_back("t");
+    if (summary_.fish) {
+      for (const char* s : {"x", "y", "theta", "vx", "vy", "omega"}) {
+        c.push_back(s);
+      }
+    }
+    if (servo_) {
+      const bool body_relative = servo_->body_relative();
+      for (int j : servo_->joint_ids()) {
+        const std::string name = m->names + m->name_jntadr[j];
+        c.push_back((body_relative ? "phi_" : "q_") + name);
+      }
+      for (int j : servo_->joint_ids()) {
+        c.push_back(std::string("torque_") + (m->names + m->name_jntadr[j]));
+      }
+    } else {
+      for (int j = 0; j < m->njnt; ++j) {
+        if (m->jnt_type[j] == mjJNT_HINGE || m->jnt_type[j] == mjJNT_SLIDE) {
+          c.push_back(std::string("q_") + (m->names + m->name_jntadr[j]));
+        }
+      }
+    }
+    for (const auto* f : foils) {
+      for (const char* s :
+           {"_lift_x", "_lift_y", "_drag_x", "_drag_y", "_alpha"}) {
+        c.push_back(f->instance_name() + s);
+      }
+    }
+  }
+  auto& v = series_.values;
+  v.push_back(d->time);
+  if (summary_.fish) {
+    for (int dof : {x_dof_, y_dof_, theta_dof_}) {
+      v.push_back(d->qpos[m->jnt_qposadr[m->dof_jntid[dof]]]);
+    }
+    for (int dof : {x_dof_, y_dof_, theta_dof_}) v.push_back(d->qvel[dof]);
+  }
+  if (servo_) {
+    double phi = 0;
+    for (int j : servo_->joint_ids()) {
+      const double q = d->qpos[m->jnt_qposadr[j]];
+      phi = servo_->body_relative() ? phi + q : q;
+      v.push_back(phi);
+    }
+    for (int dof : servo_->dofs()) v.push_back(d->qfrc_actuator[dof]);
+  } else {
+    for (int j = 0; j < m->njnt; ++j) {
+      if (m->jnt_type[j] == mjJNT_HINGE || m->jnt_type[j] == mjJNT_SLIDE) {
+        v.push_back(d->qpos[m->jnt_qposadr[j]]);
+      }
+    }
+  }
+  for (const auto* f : foils) {
+    const auto& s = f->state();
+    v.insert(v.end(),
+             {s.lift.x(), s.lift.y(), s.drag.x(), s.drag.y(), s.alpha()});
+  }
+}
+
+void GaitRun::Observe() {
+  const mjModel* m = sim_.model();
+  const mjData* d = sim_.data();
+  const double t = d->time;
+  const double h = t - last_time_;
+  // Force impulses: trapezoid between successive step starts.
+  const auto foils = sim_.plugins().All<FoilPlugin>();
+  Eigen::Vector3d total = Eigen::Vector3d::Zero();
+  for (size_t k = 0; k < foils.size(); ++k) {
+    const Eigen::Vector3d f = foils[k]->state().lift + foils[k]->state().drag;
+    if (t > 0) summary_.impulses[k].impulse += 0.5 * h * (f + last_force_[k]);
+    last_force_[k] = f;
+    total += f;
+  }
+  if (t > 0 && servo_) {
+    // Per-period impulses: split the step at a period boundary, the force
+    // interpolated linearly, so each period covers exactly [kT, (k+1)T].
+    const double T = servo_->gait().period();
+    const double boundary = (period_index_ + 1) * T;
+    if (t >= boundary - 1e-12 * T) {
+      const double a = std::clamp((boundary - last_time_) / h, 0.0, 1.0);
+      const Eigen::Vector3d f_b = last_total_ + a * (total - last_total_);
+      period_impulse_ += 0.5 * a * h * (last_total_ + f_b);
+      summary_.period_impulses.push_back(period_impulse_);
+      period_impulse_ = 0.5 * (1 - a) * h * (f_b + total);
+      ++period_index_;
+    } else {
+      period_impulse_ += 0.5 * h * (last_total_ + total);
+    }
+  }
+  last_total_ = total;
+  if (servo_) {
+    const auto paths = servo_->JointPaths(t);
+    for (size_t k = 0; k < servo_->joint_ids().size(); ++k) {
+      const double q = d->qpos[m->jnt_qposadr[servo_->joint_ids()[k]]];
+      summary_.max_tracking_error =
+          std::max(summary_.max_tracking_error, std::fabs(q - paths[k].value));
+    }
+  }
+  if (settings_.record && t >= next_sample_ - 1e-12) {
+    Sample();
+    next_sample_ += sample_interval_;
+  }
+  last_time_ = t;
+  const double dt = sim_.timestep();
+  if (settings_.steady_state && summary_.fish) {
+    // Rectangle rule over [t, t + dt) for the period holding t.
+    period_speed_ += dt * std::hypot(d->qvel[x_dof_], d->qvel[y_dof_]);
+    period_turn_ += dt * d->qvel[theta_dof_];
+    double power = 0;
+    for (int dof : servo_->dofs())
+      power += d->qfrc_actuator[dof] * d->qvel[dof];
+    period_power_ += dt * power;
+    period_time_ += dt;
+  }
+  if (t + 1e-12 < settings_.average_from || t >= settings_.duration - 1e-12) {
+    return;
+  }
+  // Rectangle rule over [t, t + dt) inside the window.
+  if (summary_.fish) {
+    if (!window_started_) {
+      window_started_ = true;
+      window_start_nose_ =
+          Eigen::Vector2d(d->qpos[m->jnt_qposadr[m->dof_jntid[x_dof_]]],
+                          d->qpos[m->jnt_qposadr[m->dof_jntid[y_dof_]]]);
+    }
+    speed_integral_ += dt * std::hypot(d->qvel[x_dof_], d->qvel[y_dof_]);
+    turn_integral_ += dt * d->qvel[theta_dof_];
+  }
+  if (servo_) {
+    double power = 0;
+    for (int dof : servo_->dofs())
+      power += d->qfrc_actuator[dof] * d->qvel[dof];
+    power_integral_ += dt * power;
+  }
+  window_time_ += dt;
+}
+
+int GaitRun::ClosePeriod() {
+  const mjModel* m = sim_.model();
+  const mjData* d = sim_.data();
+  PeriodMean p;
+  p.t_end = d->time;
+  p.speed = period_speed_ / period_time_;
+  p.turn_rate = period_turn_ / period_time_;
+  p.power = period_power_ / period_time_;
+  p.nose = Eigen::Vector2d(d->qpos[m->jnt_qposadr[m->dof_jntid[x_dof_]]],
+                           d->qpos[m->jnt_qposadr[m->dof_jntid[y_dof_]]]);
+  period_means_.push_back(p);
+  period_speed_ = period_turn_ = period_power_ = period_time_ = 0;
+  return settings_.steady_state(period_means_);
+}
+
+void GaitRun::AverageLastPeriods(int k) {
+  const mjModel* m = sim_.model();
+  const int n = static_cast<int>(period_means_.size());
+  k = std::clamp(k, 1, n);
+  double speed = 0, turn = 0, power = 0;
+  for (int i = n - k; i < n; ++i) {
+    speed += period_means_[i].speed;
+    turn += period_means_[i].turn_rate;
+    power += period_means_[i].power;
+  }
+  RunSummary& s = summary_;
+  s.steady_stop = true;
+  s.mean_speed = speed / k;
+  s.turn_rate = turn / k;
+  s.mean_power = power / k;
+  const PeriodMean& last = period_means_.back();
+  const Eigen::Vector2d start_nose =
+      n > k ? period_means_[n - k - 1].nose
+            : Eigen::Vector2d(m->qpos0[m->jnt_qposadr[m->dof_jntid[x_dof_]]],
+                              m->qpos0[m->jnt_qposadr[m->dof_jntid[y_dof_]]]);
+  s.average_start = n > k ? period_means_[n - k - 1].t_end : 0.0;
+  s.progress_speed =
+      (last.nose - start_nose).norm() / (last.t_end - s.average_start);
+}
+
+void GaitRun::Start() {
+  mjData* d = sim_.data();
+  sim_.Reset();
+  if (servo_) servo_->SetStateOnPath(sim_.model(), d);
+  double v0 = settings_.initial_speed;
+  if (std::isnan(v0)) v0 = summary_.fish ? 0.3 : 0.0;
+  if (summary_.fish) d->qvel[x_dof_] = v0;
+}
+
+RunSummary GaitRun::Run(output::ProgressBar* progress) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  mjData* d = sim_.data();
+  const mjModel* m = sim_.model();
+  // A step longer than the averaging window leaves no sample to average.
+  if (sim_.timestep() > settings_.duration - settings_.average_from) {
+    throw ConfigError(
+        sim_.source() + ": the time step " + Seconds(sim_.timestep()) +
+        " is longer than the averaging window [" +
+        Seconds(settings_.average_from) + ", " + Seconds(settings_.duration) +
+        "]; give a smaller --timestep or a longer --duration");
+  }
+  Start();
+  const auto foils = sim_.plugins().All<FoilPlugin>();
+  summary_.impulses.clear();
+  for (const auto* f : foils) summary_.impulses.push_back({f->instance_name()});
+  last_force_.assign(foils.size(), Eigen::Vector3d::Zero());
+  sim_.set_step_observer([this] { Observe(); });
+  const double dt = sim_.timestep();
+  const long max_steps = std::lround(settings_.duration / dt);
+  const bool hooked = settings_.steady_state && summary_.fish;
+  const double period = servo_ ? servo_->gait().period() : settings_.duration;
+  period_means_.clear();
+  period_speed_ = period_turn_ = period_power_ = period_time_ = 0;
+  int stop_periods = 0;
+  long steps = 0;
+  while (steps < max_steps && stop_periods == 0) {
+    sim_.Step();
+    ++steps;
+    if (progress && (steps & 255) == 0) progress->Update(d->time);
+    if (hooked && d->time >= (period_means_.size() + 1) * period - 1e-9 * dt) {
+      stop_periods = ClosePeriod();
+    }
+  }
+  sim_.set_step_observer(nullptr);
+  sim_.Forward();
+  Observe();  // the final state closes the impulses and the series
+  if (progress) progress->Finish();
+  RunSummary& s = summary_;
+  s.steps = steps;
+  s.sim_time = d->time;
+  if (servo_) {
+    s.omega_hz = servo_->gait().omega_hz();
+    s.period = servo_->gait().period();
+    s.cost_energy = CostEnergy(*servo_);
+    if (!s.steady_stop) s.mean_power = power_integral_ / window_time_;
+  }
+  if (stop_periods > 0) AverageLastPeriods(stop_periods);
+  if (s.fish) {
+    const fish::Morphology& morph = *morphology_;
+    s.body_length = morph.l0;
+    s.total_mass = morph.total_mass();
+    if (!s.steady_stop) {
+      s.mean_speed = speed_integral_ / window_time_;
+      s.turn_rate = turn_integral_ / window_time_;
+      const Eigen::Vector2d nose(d->qpos[m->jnt_qposadr[m->dof_jntid[x_dof_]]],
+                                 d->qpos[m->jnt_qposadr[m->dof_jntid[y_dof_]]]);
+      s.progress_speed = (nose - window_start_nose_).norm() / window_time_;
+      s.average_start = settings_.average_from;
+    }
+    s.mean_speed_bl = s.mean_speed / morph.l0;
+    s.stroke_length = StrokeLength(*servo_, morph);
+    s.strouhal = s.omega_hz * s.stroke_length / s.mean_speed;
+    s.cost_of_transport = s.mean_power / (s.total_mass * s.mean_speed);
+  }
+  s.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0)
+          .count();
+  return s;
+}
+
+}  // namespace finwing::run
