@@ -29,8 +29,13 @@ OutputFile::OutputFile(std::string path, std::string what)
   templ.push_back('\0');
   const int fd = mkstemp(templ.data());
   if (fd < 0) {
-    throw std::runtime_error(Where() + ": cannot write there (" +
-                             std::strerror(errno) + ")");
+    // A table or JSON file (no role): say what to check.
+    throw std::runtime_error(
+        what_.empty()
+            ? path_ +
+                  ": cannot write the file (check that the folder "
+                  "exists and is writable)"
+            : Where() + ": cannot write there (" + std::strerror(errno) + ")");
   }
   // mkstemp makes the file 0600; give it the mode a plain creat() would.
   const mode_t mask = umask(0);

@@ -17,7 +17,8 @@ CLI::Validator NumberCheck(std::function<bool(double)> ok,
 CLI::Validator NumberCheck(std::function<bool(double)> ok,
                            const std::string& message);
 // A text value that must satisfy `ok`; else ConfigError(message(value)).
-CLI::Validator TextCheck(std::function<bool(const std::string&)> ok,
-                         std::function<std::string(const std::string&)> message);
+CLI::Validator TextCheck(
+    std::function<bool(const std::string&)> ok,
+    std::function<std::string(const std::string&)> message);
 
 }  // namespace finwing::output

@@ -147,6 +147,10 @@ def main():
     parser.add_argument("--jobs", default=os.cpu_count() or 1, type=int,
                         help="runs at once (default: one per core); each "
                         "has its own working folder")
+    parser.add_argument("--only", nargs="+", metavar="SUBCOMMAND",
+                        help="run only the command lines of these "
+                        "subcommands (a quick loop; the full run checks "
+                        "that every subcommand is covered)")
     args = parser.parse_args()
     cases_dir = args.cases.resolve()
     args.finwing = str(Path(args.finwing).resolve())
@@ -172,6 +176,8 @@ def main():
             raise CatalogueError(f"{expect}: no input file {expect.stem} "
                                  "beside it and no 'command:' line")
         for command in lines:
+            if args.only and shlex.split(command)[0] not in args.only:
+                continue
             used.add(shlex.split(command)[0])
             jobs.append((f"{expect.relative_to(cases_dir)} [{command}]",
                          case["why"],
@@ -192,7 +198,7 @@ def main():
     known = subcommands(args.finwing)
     if not known:
         raise CatalogueError("`finwing --help` lists no subcommands")
-    missing = [c for c in known if c not in used]
+    missing = [c for c in known if c not in used and not args.only]
     for name in missing:
         failures.append((f"subcommand '{name}'", "no bad-input case runs it",
                          ["add a case or a commands.txt line for it"]))
