@@ -7,11 +7,18 @@ install(TARGETS finwing EXPORT finwingTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS finwing_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The wheel's libmujoco lives in the Python environment of the build; an
+# install gets its own copy beside libfinwing ($ORIGIN/../lib), so that it
+# runs without the source tree and its .venv/.
+if(NOT MUJOCO_ROOT)
+  install(FILES ${FINWING_MUJOCO_LIBRARY} DESTINATION ${CMAKE_INSTALL_LIBDIR})
+endif()
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/plugins/
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/finwing/plugins
   FILES_MATCHING PATTERN "*.h")
+# The program finds its data in ../share/finwing (runner/output/paths.h).
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/models/
-  DESTINATION ${CMAKE_INSTALL_DATADIR}/finwing/models
+  DESTINATION share/finwing/models
   FILES_MATCHING PATTERN "*.xml" PATTERN "*.obj" PATTERN "*.stl"
   PATTERN "generator" EXCLUDE)
 install(EXPORT finwingTargets NAMESPACE finwing::

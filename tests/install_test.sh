@@ -19,3 +19,37 @@ cmake --build "$TMP/consumer" >/dev/null
 LD_LIBRARY_PATH="$TMP/prefix/lib:${LD_LIBRARY_PATH:-}" \
   "$TMP/consumer/consumer" "$TMP/prefix/share/finwing/models/bench_three_foils.xml"
 test -x "$TMP/prefix/bin/finwing"
+
+# The installed program on its own: the source tree (and the build inside
+# it) hidden under an empty folder, only its Python environment (.venv/, the
+# interpreter of the plots) left. It finds its models and plotting scripts
+# in share/finwing, runs a bundled model and draws the Ch. 4 figures of a
+# small optimization.
+mkdir -p "$TMP/data" "$TMP/venv"
+cp -r "$SOURCE/tests/bad_inputs/good/optimize" "$SOURCE/tests/bad_inputs/good/sweep" \
+  "$TMP/data/"
+run_installed() {
+  # cart-fin runs its bundled model, found through share/finwing/models.
+  "$TMP/prefix/bin/finwing" cart-fin --duration 7 --no-plot --quiet \
+    --out "$TMP/cart_fin" >/dev/null
+  "$TMP/prefix/bin/finwing" plot "$TMP/data/optimize" --sweep "$TMP/data/sweep" \
+    --out "$TMP/plots" >/dev/null
+}
+export -f run_installed
+export TMP SOURCE
+if unshare -m true 2>/dev/null; then
+  unshare -m bash -c '
+    set -euo pipefail
+    mount --bind "$SOURCE/.venv" "$TMP/venv"
+    mount -t tmpfs none "$SOURCE"
+    mkdir -p "$SOURCE/.venv"
+    mount --bind "$TMP/venv" "$SOURCE/.venv"
+    test ! -e "$SOURCE/CMakeLists.txt"
+    run_installed'
+else
+  echo "install_test: no mount namespace here; the installed program runs" \
+    "beside the source tree" >&2
+  run_installed
+fi
+test -s "$TMP/plots/fig4_6_contours.png"
+test -s "$TMP/cart_fin/cart_fin.json"

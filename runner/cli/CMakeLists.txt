@@ -23,8 +23,6 @@ add_executable(finwing_cli
   cmd_waveform.cc
 )
 set_target_properties(finwing_cli PROPERTIES OUTPUT_NAME finwing)
-set_source_files_properties(cmd_plot.cc PROPERTIES
-  COMPILE_DEFINITIONS "FINWING_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\";FINWING_PYTHON=\"${FINWING_PYTHON}\"")
 target_link_libraries(finwing_cli PRIVATE
   finwing_run finwing_compare finwing_averaging finwing_sweep
   finwing_optimize finwing_tunnel finwing_render finwing_assets

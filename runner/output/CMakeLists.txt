@@ -23,16 +23,21 @@ add_library(finwing_output STATIC
 )
 target_include_directories(finwing_output PUBLIC
   ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
-# The source folder is compiled into the two files that look there, not into
-# every unit: the others then compile to the same objects from any clone
-# (ccache).
-set_source_files_properties(paths.cc plot.cc PROPERTIES
-  COMPILE_DEFINITIONS "FINWING_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\";FINWING_PYTHON=\"${FINWING_PYTHON}\"")
+# The build's Python is compiled into the one file that looks for it, not
+# into every unit: the others then compile to the same objects from any
+# clone (ccache).
+set_source_files_properties(paths.cc PROPERTIES
+  COMPILE_DEFINITIONS "FINWING_PYTHON=\"${FINWING_PYTHON}\"")
 target_link_libraries(finwing_output
   PUBLIC finwing finwing_assets nlohmann_json::nlohmann_json CLI11::CLI11
   PRIVATE finwing_flags OpenSSL::Crypto)
 
-# The plotting scripts the commands call (plot.cc looks in share/finwing/plots
-# next to the installed models).
+# The plotting scripts the commands call, in share/finwing/plots next to the
+# installed models (paths.h); the build tree gets the same layout as links.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scripts/plots/
   DESTINATION share/finwing/plots FILES_MATCHING PATTERN "*.py")
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/finwing)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/models
+  ${CMAKE_BINARY_DIR}/share/finwing/models SYMBOLIC)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/scripts/plots
+  ${CMAKE_BINARY_DIR}/share/finwing/plots SYMBOLIC)

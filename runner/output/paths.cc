@@ -8,33 +8,35 @@
 namespace finwing::output {
 namespace fs = std::filesystem;
 
-namespace {
-
-fs::path ExecutableDir() {
+std::string DataDir() {
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  return ec ? fs::path(".") : exe.parent_path();
+  const fs::path dir =
+      (ec ? fs::path(".") : exe.parent_path()) / "../share/finwing";
+  return fs::weakly_canonical(dir, ec).string();
 }
-
-}  // namespace
 
 std::string ModelsDir() {
   // NOLINTNEXTLINE(concurrency-mt-unsafe): finwing never calls setenv.
   if (const char* env = std::getenv("FINWING_MODELS")) return env;
-  const fs::path exe_dir = ExecutableDir();
-  for (const fs::path& candidate :
-       {exe_dir / "../../models", exe_dir / "../share/finwing/models",
-        fs::path(FINWING_SOURCE_DIR) / "models"}) {
-    std::error_code ec;
-    if (fs::is_directory(candidate, ec)) {
-      return fs::weakly_canonical(candidate, ec).string();
-    }
-  }
-  return (fs::path(FINWING_SOURCE_DIR) / "models").string();
+  std::error_code ec;
+  // Canonical: the build tree's link names the source's models/.
+  return fs::weakly_canonical(fs::path(DataDir()) / "models", ec).string();
 }
 
 std::string BundledModel(const std::string& file) {
   return (fs::path(ModelsDir()) / file).string();
+}
+
+std::string PlotScript(const std::string& file) {
+  return (fs::path(DataDir()) / "plots" / file).string();
+}
+
+std::string PythonProgram() {
+  // NOLINTNEXTLINE(concurrency-mt-unsafe): finwing never calls setenv.
+  if (const char* env = std::getenv("FINWING_PYTHON")) return env;
+  if (::access(FINWING_PYTHON, X_OK) == 0) return FINWING_PYTHON;
+  return "python3";
 }
 
 }  // namespace finwing::output

@@ -1,5 +1,5 @@
-// PNG plots through Debian's python3-matplotlib: the plotting scripts live in
-// scripts/plots/ (share/finwing/plots when installed).
+// PNG plots through matplotlib: the plotting scripts live in scripts/plots/
+// (share/finwing/plots when installed; output/paths.h finds them).
 #pragma once
 
 #include <string>
@@ -7,8 +7,8 @@
 
 namespace finwing::output {
 
-// Runs scripts/plots/<script> with `args` under the project's Python,
-// .venv/bin/python (or $FINWING_PYTHON). Throws std::runtime_error if it fails.
+// Runs the plotting script `script` with `args` under PythonProgram().
+// Throws std::runtime_error if it fails.
 void RunPlot(const std::string& script, const std::vector<std::string>& args);
 
 }  // namespace finwing::output
