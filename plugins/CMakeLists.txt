@@ -24,6 +24,7 @@ add_library(finwing SHARED
   host/diagnosis.cc
   medium/register.cc
   foil/foil_plugin.cc
+  foil/foil_list.cc
   foil/register.cc
   downwash/downwash_plugin.cc
   downwash/register.cc

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# make lint: clang-format (check only), clang-tidy (.clang-tidy) and cppcheck
+# make lint: clang-format (check only), the layering of the includes,
+# clang-tidy (.clang-tidy) and cppcheck
 # over the project's own C++ sources; fails on any finding. `make format`
 # applies clang-format. LINT_BUILD is the build folder it configures (with
 # clang, the fuzz targets included) for the compile commands.
@@ -23,6 +24,11 @@ status=0
 echo "lint: clang-format (${#sources[@]} files)"
 if ! clang-format-14 --dry-run --Werror "${sources[@]}"; then
   echo "lint: clang-format: run 'make format'"
+  status=1
+fi
+
+echo "lint: layering (docs/architecture.md)"
+if ! python3 scripts/check_layering.py .; then
   status=1
 fi
 

@@ -85,6 +85,20 @@ TEST(BadInput, DuplicatedInstanceName) {
               "density=1000", test::Plugin("foil", "wing", "site=wing_qc"));
 }
 
+TEST(BadInput, FoilListsNameEachFoilOnce) {
+  // The `foils` of added mass and downwash: finwing.foil instances, each
+  // once (FindFoils).
+  const std::string wing = "site=wing_qc chord=0.1 cl=1 cd=1";
+  ExpectError(
+      wing,
+      {"finwing.added_mass instance 'am'", "'foils'", "'wing' is listed twice"},
+      "density=1000", test::Plugin("added_mass", "am", "foils=wing,wing"));
+  ExpectError(wing, {"'foils'", "'fin' is not a finwing.foil instance"},
+              "density=1000", test::Plugin("downwash", "dw", "foils=wing,fin"));
+  ExpectError(wing, {"'foils'", "'medium' is not a finwing.foil instance"},
+              "density=1000", test::Plugin("added_mass", "am", "foils=medium"));
+}
+
 TEST(BadInput, UnknownPluginAndMissingMedium) {
   ExpectError("site=wing_qc chord=0.1 cl=1 cd=1",
               {"finwing.rudder", "not found"}, "density=1000",

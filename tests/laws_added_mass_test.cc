@@ -34,6 +34,16 @@ TEST(AddedMassLaws, KineticEnergySeesOnlyNormalTranslationAndSpin) {
               0.5 * 3.0 * 4 + 0.5 * 0.5 * 9, 1e-12);
 }
 
+// Fossen's planar form in body axes (surge, sway, yaw), the independent
+// reference: tau_A = -M_A nu_dot - C_A(nu) nu with M_A = diag(0, m2, m3) and
+// C_A of Fossen (1994) for 3 DOF; nu = (u, v, r) relative to the fluid.
+Vec3 FossenPlanarReaction(const AddedMass& am, const Vec3& nu,
+                          const Vec3& nu_dot) {
+  const Vec3 m_nu_dot(0.0, am.m2 * nu_dot[1], am.m3 * nu_dot[2]);
+  const Vec3 c_nu(-am.m2 * nu[1] * nu[2], 0.0, am.m2 * nu[1] * nu[0]);
+  return -m_nu_dot - c_nu;
+}
+
 TEST(AddedMassLaws, KirchhoffReactionIsFossensInBodyAxes) {
   // With the whole acceleration in place of its bias part, the law gives the
   // whole reaction; in body axes (surge, sway, yaw) it must be Fossen's

@@ -1,5 +1,6 @@
 #include "plugins/added_mass/added_mass_plugin.h"
 
+#include "plugins/foil/foil_list.h"
 #include "plugins/host/kinematics.h"
 #include "plugins/host/plugin_set.h"
 
@@ -20,19 +21,8 @@ void AddedMassPlugin::Init(const mjModel* m, Config& config,
 }
 
 void AddedMassPlugin::Link(PluginSet& plugins) {
-  for (const auto& name : names_) {
-    auto* foil = plugins.Find<FoilPlugin>(name);
-    if (!foil) {
-      throw ConfigError(where_ + ": key '" + kFoils + "': '" + name +
-                        "' is not a finwing.foil instance");
-    }
-    for (const auto* f : foils_) {
-      if (f == foil) {
-        throw ConfigError(where_ + ": key '" + kFoils + "': '" + name +
-                          "' is listed twice");
-      }
-    }
-    foils_.push_back(foil);
+  foils_ = FindFoils(plugins, names_, where_, kFoils);
+  for (const auto* foil : foils_) {
     added_.push_back(laws::FoilAddedMass(form_, rho_, foil->section().chord,
                                          foil->section().span));
     normal_rows_.emplace_back(nv_, 0.0);

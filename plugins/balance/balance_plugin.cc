@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "plugins/foil/foil_list.h"
 #include "plugins/host/plugin_set.h"
 
 namespace finwing {
@@ -81,18 +82,9 @@ void BalancePlugin::Init(const mjModel* m, Config& config,
 }
 
 void BalancePlugin::Link(PluginSet& plugins) {
-  if (foil_names_.empty()) {
-    foils_ = plugins.All<FoilPlugin>();
-  } else {
-    for (const auto& name : foil_names_) {
-      auto* foil = plugins.Find<FoilPlugin>(name);
-      if (!foil) {
-        throw ConfigError(where_ + ": key '" + kFoils + "': '" + name +
-                          "' is not a finwing.foil instance");
-      }
-      foils_.push_back(foil);
-    }
-  }
+  foils_ = foil_names_.empty()
+               ? plugins.All<FoilPlugin>()
+               : FindFoils(plugins, foil_names_, where_, kFoils);
   for (const auto* foil : foils_) {
     if (!InSubtree(model_, foil->body(), sting_)) {
       throw ConfigError(where_ + ": key '" + kFoils + "': foil '" +

@@ -65,17 +65,12 @@ class BalancePlugin : public Plugin {
   void Describe(std::ostream& os) const override;
 
   int site() const { return site_; }
-  int sting_body() const { return sting_; }
   int model_body() const { return model_body_; }
   double area() const { return area_; }
   double chord() const { return chord_; }
   double alpha_min() const { return alpha_min_; }  // [rad]
   double alpha_max() const { return alpha_max_; }  // [rad]
   const std::vector<FoilPlugin*>& foils() const { return foils_; }
-  // sensordata addresses of the force and torque sensors on the site; the
-  // torque sensor's is -1 when there is none.
-  int force_adr() const { return force_adr_; }
-  int torque_adr() const { return torque_adr_; }
 
   // The load the model puts on the strut, in the world frame, from the
   // sensors of the last forward pass with sensors: force [N] and moment about

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "plugins/foil/foil_list.h"
 #include "plugins/host/plugin_set.h"
 
 namespace finwing {
@@ -26,20 +27,7 @@ void DownwashPlugin::Init(const mjModel* /*m*/, Config& config,
 }
 
 void DownwashPlugin::Link(PluginSet& plugins) {
-  for (const auto& name : names_) {
-    auto* foil = plugins.Find<FoilPlugin>(name);
-    if (!foil) {
-      throw ConfigError(where_ + ": key '" + kFoils + "': '" + name +
-                        "' is not a finwing.foil instance");
-    }
-    for (const auto* f : foils_) {
-      if (f == foil) {
-        throw ConfigError(where_ + ": key '" + kFoils + "': '" + name +
-                          "' is listed twice");
-      }
-    }
-    foils_.push_back(foil);
-  }
+  foils_ = FindFoils(plugins, names_, where_, kFoils);
   if (!span_given_) {
     for (const auto* f : foils_) vortex_span_.push_back(f->section().span);
   }

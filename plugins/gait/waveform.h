@@ -54,8 +54,6 @@ class SquareWaveform : public Waveform {
   std::unique_ptr<Waveform> Clone() const override;
   // The two switching times of the acceleration.
   std::vector<double> Breakpoints() const override;
-  // Acceleration amplitude B of (2.3).
-  double accel_amplitude() const { return b_; }
 
  private:
   double mean_, omega_, phase_, period_, b_;

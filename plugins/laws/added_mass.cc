@@ -40,16 +40,4 @@ Wrench AddedMassBiasWrench(const AddedMass& am, const Vec3& b2, const Vec3& e3,
   return out;
 }
 
-Eigen::Vector3d FossenPlanarReaction(const AddedMass& am,
-                                     const Eigen::Vector3d& nu_r,
-                                     const Eigen::Vector3d& nu_r_dot) {
-  const double u = nu_r[0];
-  const double v = nu_r[1];
-  const double r = nu_r[2];
-  // M_A = diag(X=0, Y=m2, N=m3); C_A from Fossen (1994) for 3 DOF.
-  Eigen::Vector3d m_nu_dot(0.0, am.m2 * nu_r_dot[1], am.m3 * nu_r_dot[2]);
-  Eigen::Vector3d c_nu(-am.m2 * v * r, 0.0, am.m2 * v * u);
-  return -m_nu_dot - c_nu;
-}
-
 }  // namespace finwing::laws

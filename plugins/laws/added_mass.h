@@ -48,11 +48,4 @@ Wrench AddedMassBiasWrench(const AddedMass& am, const Vec3& b2, const Vec3& e3,
                            const Vec3& u, const Vec3& omega,
                            double a_bias_normal, double alpha_bias_spin);
 
-// Fossen's planar form in body axes (surge, sway, yaw) for cross-checks:
-// tau_A = -M_A nu_r_dot - C_A(nu_r) nu_r with M_A = diag(0, m2, m3).
-// nu_r = (u_r, v_r, r): velocity relative to the fluid in body axes.
-Eigen::Vector3d FossenPlanarReaction(const AddedMass& am,
-                                     const Eigen::Vector3d& nu_r,
-                                     const Eigen::Vector3d& nu_r_dot);
-
 }  // namespace finwing::laws

@@ -1,7 +1,8 @@
-// Fuzzes the parsers of command-line values (runner/cli_util.h): key=value
-// tokens (--gait, --set) and the integrator name. The input is the tokens,
-// one a line. Accepted pairs must have a non-empty key without '=' and a
-// non-empty value, one per key; a bad token must be a ConfigError naming the
+// Fuzzes the parsers of command-line values (ParsePairs in
+// plugins/config/config.h, ParseIntegrator in plugins/host/simulation.h):
+// key=value tokens (--gait, --set) and the integrator name. The input is the
+// tokens, one a line. Accepted pairs must have a non-empty key without '=' and
+// a non-empty value, one per key; a bad token must be a ConfigError naming the
 // option.
 #include <cstddef>
 #include <cstdint>
