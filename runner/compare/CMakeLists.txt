@@ -1,7 +1,9 @@
 # finwing_compare: the plugin model against the analytic model (and MuJoCo's
-# ellipsoid fluid model) on one fish and gait: speeds, turn rates, nose paths.
+# ellipsoid fluid model) on one fish and gait: speeds, turn rates, nose paths;
+# `finwing compare`'s report and outputs.
 add_library(finwing_compare STATIC
   compare.cc
+  compare_outputs.cc
 )
 target_link_libraries(finwing_compare
   PUBLIC finwing_run finwing_analytic

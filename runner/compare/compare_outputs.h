@@ -1,0 +1,33 @@
+// `finwing compare`: the comparison of compare.h on one fish, reported in a
+// few lines and, given an output folder, written to compare.json,
+// trajectories.csv and compare.png (docs/analytic.md).
+#pragma once
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "runner/compare/compare.h"
+
+namespace finwing::compare {
+
+struct ComparisonSettings {
+  std::string fish;               // LoadFish's MODEL_OR_MORPHOLOGY
+  std::vector<std::string> gait;  // key=value tokens, after loading the fish
+  CompareSettings models;         // its gait is set from `gait`
+  std::string out;                // output folder; empty: no files
+  bool timing = false;            // also report each model's wall, CPU time
+  // Throw ConfigError, after reporting and writing, when the models
+  // disagree beyond tolerance.
+  bool strict = false;
+};
+
+// Loads the fish, compares the models, prints the result to `report` (before
+// the plot is drawn), writes the output folder and names its files. A plot
+// that cannot be drawn is reported on stderr; the other outputs stand.
+// Throws ConfigError for bad settings; a failed command leaves no output
+// folder.
+CompareResult RunComparison(const ComparisonSettings& settings,
+                            std::ostream& report);
+
+}  // namespace finwing::compare

@@ -1,0 +1,67 @@
+#include "runner/run/model_run.h"
+
+#include <optional>
+
+#include "assets/output_file.h"
+#include "plugins/config/config.h"
+#include "runner/output/progress.h"
+#include "runner/output/provenance.h"
+#include "runner/run/run_output.h"
+
+namespace finwing::run {
+namespace {
+
+nlohmann::json SummaryFile(const ModelRunSettings& settings,
+                           const Simulation& sim, const std::string& gait,
+                           const RunSummary& summary) {
+  nlohmann::json j;
+  j["provenance"] = output::Provenance();
+  j["model"] = {
+      {"file", settings.model},
+      {"sha256", output::Sha256Hex(assets::ReadFile(settings.model))}};
+  j["gait"] = gait;
+  j["settings"] = {
+      {"duration", settings.run.duration},
+      {"average_from", settings.run.average_from},
+      {"timestep", sim.timestep()},
+      {"integrator", sim.integrator() == Integrator::kRK4 ? "RK4" : "Euler"}};
+  j["summary"] = SummaryJson(summary);
+  // The summary's keys also at the top level, where scripts read them.
+  for (auto& [k, v] : j["summary"].items()) j[k] = v;
+  return j;
+}
+
+}  // namespace
+
+RunSummary RunModel(const ModelRunSettings& settings, std::ostream& report) {
+  auto sim = Simulation::Load(settings.model);
+  RunSettings run_settings = settings.run;
+  run_settings.gait = ParsePairs(settings.gait, "--gait");
+  if (!settings.integrator.empty()) {
+    run_settings.integrator = ParseIntegrator(settings.integrator);
+  }
+  run_settings.record = !settings.out.empty();
+  GaitRun run(*sim, run_settings);
+  std::optional<assets::OutputFolder> folder;
+  if (!settings.out.empty()) folder.emplace(settings.out);
+  output::ProgressBar progress("run", run_settings.duration, "sim s",
+                               !settings.quiet);
+  const RunSummary summary = run.Run(&progress);
+  const std::string gait =
+      run.servo() ? run.servo()->gait().ToString(run.servo()->layout())
+                  : "(no gait servo)";
+  report << settings.model << ": " << gait << "\n  " << SummaryLine(summary)
+         << "\n";
+  if (settings.out.empty()) return summary;
+  const std::string& out = settings.out;
+  WriteTimeSeriesCsv(run.series(), out + "/timeseries.csv");
+  assets::WriteFileAtomically(
+      out + "/summary.json",
+      SummaryFile(settings, *sim, gait, summary).dump(2) + "\n");
+  folder->Keep();
+  report << "  wrote " << out << "/timeseries.csv, " << out
+         << "/summary.json\n";
+  return summary;
+}
+
+}  // namespace finwing::run

@@ -1,0 +1,30 @@
+// `finwing run`: one run of a model file with its gait, reported in two lines
+// and, given an output folder, written to timeseries.csv and summary.json.
+#pragma once
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "runner/run/gait_run.h"
+
+namespace finwing::run {
+
+struct ModelRunSettings {
+  std::string model;              // MJCF file
+  std::vector<std::string> gait;  // key=value tokens, after loading the model
+  // Duration, averaging window, initial speed, time-series interval and time
+  // step; its gait, integrator and record are set from the other fields.
+  RunSettings run;
+  std::string integrator;  // "rk4" | "euler"; empty: the model's
+  std::string out;         // output folder; empty: no files
+  bool quiet = false;      // no progress bar
+};
+
+// Loads and runs the model, prints the gait and the summary line to `report`
+// as soon as the run ends, then writes the output folder (if any) and names
+// its files. Throws ConfigError for bad settings, SimulationError when the
+// simulation fails; a failed command leaves no output folder.
+RunSummary RunModel(const ModelRunSettings& settings, std::ostream& report);
+
+}  // namespace finwing::run
