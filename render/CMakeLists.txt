@@ -1,6 +1,7 @@
 # finwing_render: headless OSMesa rendering of finwing models (MuJoCo's scene
 # and context in an off-screen buffer), force overlays, montages, strobe
-# images, PNG frames and H.264 MP4 video.
+# images, PNG frames and H.264 MP4 video; `finwing render`'s request as one
+# call (request.h).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET
@@ -24,9 +25,15 @@ add_library(finwing_render STATIC
   session.cc
   jobs.cc
   video_job.cc
+  request.cc
+  bench.cc
 )
 target_include_directories(finwing_render PUBLIC ${PROJECT_SOURCE_DIR}
   PRIVATE ${LODEPNG_INCLUDE_DIR})
 target_link_libraries(finwing_render
   PUBLIC finwing finwing_assets
   PRIVATE finwing_flags PkgConfig::OSMESA PkgConfig::LIBAV ${LODEPNG_LIBRARY})
+
+if(FINWING_BUILD_TESTS)
+  finwing_gtest(render_request_test LABEL model LINK finwing_render)
+endif()

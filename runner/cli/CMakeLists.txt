@@ -10,7 +10,6 @@ add_executable(finwing_cli
   cmd_compare.cc
   cmd_merge.cc
   cmd_model.cc
-  cmd_model_ornithopter.cc
   cmd_optimize.cc
   cmd_phase_sweep.cc
   cmd_plot.cc

@@ -3,95 +3,19 @@
 //   assets convert IN OUT              any assimp mesh -> .obj/.stl/...
 //   assets foil --chord C --span B --out FILE [--naca 0012 ...]
 //   assets fish --length L --thickness T --out FILE [...]
-#include <nlohmann/json.hpp>
-
-#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <string>
 
-#include "assets/generate.h"
-#include "assets/measure.h"
+#include "assets/actions.h"
 #include "assets/mesh_io.h"
 #include "runner/cli/commands.h"
 
 namespace finwing::cli {
 namespace {
 
-int Axis(const std::string& name) { return name[0] - 'x'; }
-
-nlohmann::json Vector(const Eigen::Vector3d& v) {
-  return {v.x(), v.y(), v.z()};
-}
-
-void Measure(const std::string& file, const assets::MeasureOptions& options,
-             double scale, bool json) {
-  const assets::Mesh mesh = assets::ReadMesh(file, scale);
-  const assets::FoilGeometry g = assets::MeasureFoil(mesh, options, file);
-  if (json) {
-    nlohmann::json j;
-    j["file"] = file;
-    j["units"] = "m, m^2";
-    j["area"] = g.area;
-    j["span"] = g.span;
-    j["mean_chord"] = g.mean_chord;
-    j["mac"] = g.mac;
-    j["max_chord"] = g.max_chord;
-    j["thickness"] = g.thickness;
-    j["thickness_ratio"] = g.thickness_ratio;
-    j["aspect_ratio"] = g.aspect_ratio;
-    j["closed"] = g.closed;
-    j["vertices"] = g.vertices;
-    j["triangles"] = g.triangles;
-    j["quarter_chord"] = Vector(g.quarter_chord);
-    nlohmann::json line = nlohmann::json::array();
-    for (const Eigen::Vector3d& p : g.quarter_chord_line)
-      line.push_back(Vector(p));
-    j["quarter_chord_line"] = line;
-    std::cout << j.dump(2) << "\n";
-    return;
-  }
-  const Eigen::Vector3d& root = g.quarter_chord_line.front();
-  const Eigen::Vector3d& tip = g.quarter_chord_line.back();
-  std::printf(
-      "%s: %d vertices, %d triangles, %s\n"
-      "  planform area   %.6g m^2\n"
-      "  span            %.6g m\n"
-      "  mean chord      %.6g m (area / span)\n"
-      "  MAC             %.6g m (mean aerodynamic chord)\n"
-      "  max chord       %.6g m\n"
-      "  thickness       %.6g m (%.4g of the max chord)\n"
-      "  aspect ratio    %.6g\n"
-      "  quarter chord   (%.6g, %.6g, %.6g) m, chord-weighted mean\n"
-      "  quarter-chord line from (%.6g, %.6g, %.6g) to (%.6g, %.6g, %.6g) m\n"
-      "  foil plugin:    chord=%.6g span=%.6g, site at the quarter chord\n",
-      file.c_str(), g.vertices, g.triangles,
-      g.closed ? "closed (solid)" : "open (sheet)", g.area, g.span,
-      g.mean_chord, g.mac, g.max_chord, g.thickness, g.thickness_ratio,
-      g.aspect_ratio, g.quarter_chord.x(), g.quarter_chord.y(),
-      g.quarter_chord.z(), root.x(), root.y(), root.z(), tip.x(), tip.y(),
-      tip.z(), g.mean_chord, g.span);
-}
-
-void Wrote(const std::string& path, const assets::Mesh& mesh) {
-  std::printf(
-      "%s: %zu vertices, %zu triangles, area %.6g m^2, volume %.6g "
-      "m^3\n",
-      path.c_str(), mesh.vertices.size(), mesh.faces.size(),
-      assets::SurfaceArea(mesh), assets::SignedVolume(mesh));
-}
-
-}  // namespace
-
-void AddAssetsCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand(
-      "assets",
-      "Meshes: measure foil geometry, convert, generate fins, "
-      "wings and fish bodies");
-  cmd->require_subcommand(1);
-  const std::string formats = assets::WritableExtensions();
-
-  auto* measure = cmd->add_subcommand(
+void AddMeasure(CLI::App& cmd) {
+  auto* measure = cmd.add_subcommand(
       "measure",
       "Planform area, span, chords and quarter-chord line of a "
       "fin or wing mesh (x chord, leading edge at +x; z span)");
@@ -117,12 +41,14 @@ void AddAssetsCommand(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   measure->callback([m] {
     assets::MeasureOptions options;
-    options.chord_axis = Axis(m->chord_axis);
-    options.span_axis = Axis(m->span_axis);
-    Measure(m->file, options, m->scale, m->json);
+    options.chord_axis = m->chord_axis[0] - 'x';
+    options.span_axis = m->span_axis[0] - 'x';
+    std::cout << assets::MeasureMeshFile(m->file, options, m->scale, m->json);
   });
+}
 
-  auto* convert = cmd->add_subcommand(
+void AddConvert(CLI::App& cmd, const std::string& formats) {
+  auto* convert = cmd.add_subcommand(
       "convert", "Read any mesh assimp reads, write " + formats +
                      " (MuJoCo reads .obj and .stl)");
   struct ConvertArgs {
@@ -138,13 +64,12 @@ void AddAssetsCommand(CLI::App& app) {
       ->add_option("--scale", c->scale,
                    "metres per input unit, > 0 (0.001 for millimetres)")
       ->check(CLI::PositiveNumber);
-  convert->callback([c] {
-    const assets::Mesh mesh = assets::ReadMesh(c->in, c->scale);
-    assets::WriteMesh(mesh, c->out);
-    Wrote(c->out, mesh);
-  });
+  convert->callback(
+      [c] { std::cout << assets::ConvertMeshFile(c->in, c->out, c->scale); });
+}
 
-  auto* foil = cmd->add_subcommand(
+void AddFoil(CLI::App& cmd, const std::string& formats) {
+  auto* foil = cmd.add_subcommand(
       "foil",
       "A fin or wing: NACA four-digit section, leading edge at x = 0, "
       "trailing edge at x = -chord, span along z centred on 0");
@@ -174,15 +99,15 @@ void AddAssetsCommand(CLI::App& app) {
       ->capture_default_str();
   foil->add_option("--out", f->out, "mesh file: " + formats)->required();
   foil->callback([f] {
-    const assets::Mesh mesh = assets::FoilMesh(f->chord, f->span, f->options);
-    assets::WriteMesh(mesh, f->out);
-    Wrote(f->out, mesh);
+    std::cout << assets::WriteFoilMesh(f->chord, f->span, f->options, f->out);
   });
+}
 
-  auto* fish = cmd->add_subcommand(
-      "fish",
-      "A streamlined fish body: nose at the origin, tail at "
-      "x = -length, width along y, depth along z");
+void AddFish(CLI::App& cmd, const std::string& formats) {
+  auto* fish =
+      cmd.add_subcommand("fish",
+                         "A streamlined fish body: nose at the origin, tail at "
+                         "x = -length, width along y, depth along z");
   struct FishArgs {
     double length = 0, thickness = 0;
     assets::FishBodyOptions options;
@@ -204,11 +129,24 @@ void AddAssetsCommand(CLI::App& app) {
       ->capture_default_str();
   fish->add_option("--out", b->out, "mesh file: " + formats)->required();
   fish->callback([b] {
-    const assets::Mesh mesh =
-        assets::FishBodyMesh(b->length, b->thickness, b->options);
-    assets::WriteMesh(mesh, b->out);
-    Wrote(b->out, mesh);
+    std::cout << assets::WriteFishBodyMesh(b->length, b->thickness, b->options,
+                                           b->out);
   });
+}
+
+}  // namespace
+
+void AddAssetsCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "assets",
+      "Meshes: measure foil geometry, convert, generate fins, "
+      "wings and fish bodies");
+  cmd->require_subcommand(1);
+  const std::string formats = assets::WritableExtensions();
+  AddMeasure(*cmd);
+  AddConvert(*cmd, formats);
+  AddFoil(*cmd, formats);
+  AddFish(*cmd, formats);
 }
 
 }  // namespace finwing::cli

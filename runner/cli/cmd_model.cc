@@ -1,140 +1,161 @@
-// finwing model fish: write the MJCF model of a multi-link fish from a
-// morphology (preset, TOML file, key=value overrides).
-#include <cstdio>
-#include <filesystem>
+// finwing model fish | ornithopter: write the MJCF model of a multi-link
+// fish from a morphology (preset, TOML file, key=value overrides), or of
+// the Ch. 5 ornithopter in a wind tunnel from its design parameters (Table
+// 5.1 defaults).
 #include <iostream>
 #include <memory>
-#include <vector>
+#include <string>
 
-#include "assets/generate.h"
-#include "assets/mesh_io.h"
-#include "assets/output_file.h"
-#include "models/generator/fish_generator.h"
-#include "plugins/host/simulation.h"
+#include "models/generator/fish_model_file.h"
+#include "models/generator/morphology.h"
+#include "models/generator/ornithopter_model_file.h"
 #include "runner/cli/commands.h"
+#include "runner/output/validators.h"
 
 namespace finwing::cli {
 namespace {
 
-struct FishOptions {
-  std::string preset = "text";
-  std::string morphology_file;
-  std::vector<std::string> set;
-  std::vector<std::string> gait;
-  bool no_added_mass = false;
-  bool no_downwash = false;
-  std::string name;
-  double timestep = 1e-3;
-  std::string integrator = "RK4";
-  bool no_meshes = false;
-  std::string out;
-};
+void Print(const mjcf::WrittenModel& model) {
+  std::cout << model.text;
+  std::cerr << model.report;
+}
 
-// Visual meshes next to the model (meshes/NAME_body.obj, NAME_fin.obj): a
-// streamlined body and a swept, tapered NACA 0012 caudal fin. Only the look
-// changes; the physics is the morphology's. Until Keep(), the destructor
-// removes the meshes and the folder it made, so a model that fails to load
-// leaves nothing behind.
-class FishMeshes {
- public:
-  FishMeshes(const fish::Morphology& m, const std::string& name,
-             const std::string& model_path, fish::FishModelOptions* o)
-      : folder_(MeshFolder(model_path)) {
-    namespace fs = std::filesystem;
-    const fs::path base = fs::path(model_path).parent_path();
-    const std::string body = "meshes/" + name + "_body.obj";
-    const std::string fin = "meshes/" + name + "_fin.obj";
-    Write(assets::FishBodyMesh(m.body_length(), 0.22), (base / body).string());
-    const double chord = m.fin_length(m.links - 1);
-    assets::FoilOptions foil;
-    foil.taper = 0.5;
-    foil.sweep_deg = 30;
-    Write(assets::FoilMesh(chord, std::min(m.span.back(), 0.3 * m.l0), foil),
-          (base / fin).string());
-    o->body_mesh = body;
-    o->fin_mesh = fin;
-  }
-  ~FishMeshes() {
-    if (keep_) return;
-    for (const auto& path : written_) std::remove(path.c_str());
-  }
-  FishMeshes(const FishMeshes&) = delete;
-  FishMeshes& operator=(const FishMeshes&) = delete;
+void AddFish(CLI::App& model) {
+  auto* fish = model.add_subcommand(
+      "fish", "A multi-link fish (Sec. 3.2) from a morphology (Fig. 3.14)");
+  auto r = std::make_shared<fish::FishModelRequest>();
+  fish->add_option("--preset", r->preset,
+                   "text (Sec. 3.3, default) | appendix (App. D.2) | "
+                   "carangiform (L=2) | anguilliform (L=4)")
+      ->check(output::TextCheck(
+          [](const std::string& name) {
+            return fish::Preset(name).has_value();
+          },
+          [](const std::string& name) {
+            return "--preset: expected text, appendix, carangiform or "
+                   "anguilliform, got '" +
+                   name + "'";
+          }));
+  fish->add_option("--morphology", r->morphology_file,
+                   "TOML morphology file (keys of docs/models.md)");
+  fish->add_option("--set", r->set,
+                   "Morphology overrides key=value (e.g. beta_f=0.3,0.3)")
+      ->expected(1, -1);
+  fish->add_option("--gait", r->gait, "Default gait of the model, key=value")
+      ->expected(1, -1);
+  fish->add_flag_callback(
+      "--no-added-mass", [r] { r->added_mass = false; },
+      "AM switch off (App. D.1)");
+  fish->add_flag_callback(
+      "--no-downwash", [r] { r->downwash = false; },
+      "DW switch off (App. D.1)");
+  fish->add_option("--name", r->name, "Model name");
+  fish->add_option("--timestep", r->timestep, "Time step [s]")
+      ->check(CLI::PositiveNumber);
+  fish->add_option("--integrator", r->integrator, "RK4 (default) | Euler");
+  fish->add_flag_callback(
+      "--no-meshes", [r] { r->meshes = false; },
+      "Primitive geoms instead of generated meshes/NAME_*.obj");
+  fish->add_option("--out", r->out, "Output file (default stdout)");
+  fish->callback([r] { Print(fish::WriteFishModel(*r)); });
+}
 
-  void Keep() {
-    keep_ = true;
-    folder_.Keep();
-  }
-
- private:
-  static std::string MeshFolder(const std::string& model_path) {
-    return (std::filesystem::path(model_path).parent_path() / "meshes")
-        .string();
-  }
-  void Write(const assets::Mesh& mesh, const std::string& path) {
-    assets::WriteMesh(mesh, path);
-    written_.push_back(path);
-  }
-
-  assets::OutputFolder folder_;  // declared first: removed after the files
-  std::vector<std::string> written_;
-  bool keep_ = false;
-};
-
-void RunFish(const FishOptions& o) {
-  auto preset = fish::Preset(o.preset);
-  if (!preset) {
-    throw ConfigError(
-        "--preset: expected text, appendix, carangiform or "
-        "anguilliform, got '" +
-        o.preset + "'");
-  }
-  fish::Morphology m = o.morphology_file.empty()
-                           ? *preset
-                           : fish::LoadMorphologyFile(o.morphology_file);
-  auto overrides = ParsePairs(o.set, "--set");
-  if (o.no_added_mass) overrides["added_mass"] = "false";
-  if (o.no_downwash) overrides["downwash"] = "false";
-  if (!overrides.empty()) m = fish::WithOverrides(m, overrides, "--set");
-  fish::FishModelOptions options;
-  options.name = o.name.empty() ? o.preset : o.name;
-  options.timestep = o.timestep;
-  options.integrator =
-      o.integrator == "euler" || o.integrator == "Euler" ? "Euler" : "RK4";
-  if (!o.gait.empty()) {
-    std::string gait;
-    for (const auto& [k, v] : ParsePairs(o.gait, "--gait")) {
-      gait += (gait.empty() ? "" : " ") + k + "=" + v;
+// The options as given, without --out, for the file's comment (so that the
+// same options give the same file wherever it is written).
+std::string GivenOptions(const CLI::App& cmd) {
+  std::string text;
+  for (const CLI::Option* opt : cmd.get_options()) {
+    if (opt->count() == 0 || opt->get_name() == "--out" ||
+        opt->get_name() == "--help") {
+      continue;
     }
-    options.gait = gait;
+    text += " " + opt->get_name();
+    const auto results = opt->results();
+    if (opt->get_expected_max() == 0) continue;  // a flag
+    std::string joined;
+    for (const auto& r : results) joined += (joined.empty() ? "" : ",") + r;
+    text += " " + joined;
   }
-  options.comment = "finwing model fish --preset " + o.preset +
-                    (o.morphology_file.empty() ? "" : " --morphology ...");
-  for (const auto& s : o.set) options.comment += " --set " + s;
-  if (o.no_added_mass) options.comment += " --no-added-mass";
-  if (o.no_downwash) options.comment += " --no-downwash";
-  // The model must load, plugins too, before anything is written; the
-  // meshes change only its look.
-  Simulation::FromXml(fish::FishMjcf(m, options),
-                      o.out.empty() || o.out == "-" ? "<generated>" : o.out);
-  if (o.out.empty() || o.out == "-") {
-    std::cout << fish::FishMjcf(m, options);
-    return;
-  }
-  assets::OutputFile file(
-      o.out);  // an unwritable --out fails before the meshes
-  std::unique_ptr<FishMeshes> meshes;
-  if (!o.no_meshes) {
-    meshes = std::make_unique<FishMeshes>(m, options.name, o.out, &options);
-  }
-  file.stream() << fish::FishMjcf(m, options);
-  file.stream().flush();
-  Simulation::Load(file.temp_path());  // meshes resolve next to the file
-  file.Commit();
-  if (meshes) meshes->Keep();
-  std::cerr << "wrote " << o.out << " (L = " << m.links << ", l0 = " << m.l0
-            << " m, added mass " << (m.added_mass ? "on" : "off")
-            << ", downwash " << (m.downwash ? "on" : "off") << ")\n";
+  return text;
+}
+
+// Table 5.1, the planform, the force law, the masses and the twist.
+void AddWingOptions(CLI::App& cmd, ornithopter::OrnithopterDesign& d) {
+  cmd.add_option("--span", d.span, "Total span b [m] (Table 5.1: 0.334)");
+  cmd.add_option("--mac", d.mac, "Mean aerodynamic chord [m] (0.065)");
+  cmd.add_option("--mass", d.mass, "Ornithopter mass W/g [kg] (0.013)");
+  cmd.add_option("--flap-up-deg", d.flap_up_deg,
+                 "Upstroke limit (Gamma)_max [deg] (35)");
+  cmd.add_option("--flap-down-deg", d.flap_down_deg,
+                 "Downstroke limit (Gamma)_min [deg] (20)");
+  cmd.add_option("--chord-stations", d.chord_stations,
+                 "Spanwise stations eta = y/(b/2) of the chords, 0 .. 1")
+      ->delimiter(',');
+  cmd.add_option("--chord-shape", d.chord_shape,
+                 "Relative chords at the stations (scaled to the MAC)")
+      ->delimiter(',');
+  cmd.add_option("--elements", d.elements, "Blade elements per wing (8)");
+  cmd.add_option("--law", d.law, "dickinson (default) | allen | flat_plate");
+  cmd.add_option("--cl", d.cl, "C_L (allen) or C_La (flat_plate) (2 pi)");
+  cmd.add_option("--cd", d.cd, "C_D (allen) or sin^2 term (flat_plate) (2)");
+  cmd.add_option("--cd0", d.cd0, "C_D0 of flat_plate (0.02)");
+  cmd.add_option("--cd-linear", d.cd_linear, "C_D,linear of (3.16) [m/s]");
+  cmd.add_option("--wing-mass", d.wing_mass, "Mass of each wing [kg]");
+  cmd.add_option("--spar-fraction", d.spar_fraction,
+                 "Part of the wing mass on the spar (0.4)");
+  cmd.add_option("--tail-mass", d.tail_mass, "Tail mass [kg]");
+  cmd.add_flag("--rigid", d.rigid, "No passive twist (rigid wings)");
+  cmd.add_option("--twist-gj", d.twist_gj,
+                 "Torsional rigidity GJ of the wing [N m^2/rad] (5e-3)");
+  cmd.add_option("--twist-beta", d.twist_beta,
+                 "Twist damping, stiffness-proportional [s] (1e-3)");
+}
+
+// The tail, the drive and the tunnel's test point.
+void AddTailDriveTunnelOptions(CLI::App& cmd,
+                               ornithopter::OrnithopterModelRequest& r) {
+  ornithopter::OrnithopterDesign& d = r.design;
+  cmd.add_flag_callback(
+      "--no-tail", [&d] { d.tail = false; }, "No horizontal tail");
+  cmd.add_option("--tail-span", d.tail_span, "Tail span [m] (0.14)");
+  cmd.add_option("--tail-chord", d.tail_chord, "Tail chord [m] (0.05)");
+  cmd.add_option("--tail-le-x", d.tail_le_x,
+                 "Tail leading edge, x from the wing root [m] (-0.13)");
+  cmd.add_option("--tail-elements", d.tail_elements, "Tail foils (2)");
+  cmd.add_option("--drive", d.drive, "sine (default) | rocker");
+  cmd.add_option("--crank", d.rocker.crank, "Rocker drive: crank [m]");
+  cmd.add_option("--coupler", d.rocker.coupler, "Rocker drive: coupler [m]");
+  cmd.add_option("--rocker-arm", d.rocker.rocker,
+                 "Rocker drive: rocker arm on the spar [m]");
+  cmd.add_option("--ground", d.rocker.ground,
+                 "Rocker drive: crank axle to flapping hinge [m]");
+  cmd.add_option("--freq-hz", d.freq_hz, "Flapping frequency [Hz] (12)");
+  cmd.add_option("--alpha-deg", d.alpha_deg,
+                 "Angle of attack of the sting [deg] (10)");
+  cmd.add_option("--alpha-range-deg", r.alpha_range_deg,
+                 "The sting's range min,max [deg] (-20,60)")
+      ->delimiter(',');
+  cmd.add_option("--re", d.re, "Reynolds number U MAC / nu (13000)");
+  cmd.add_option("--density", d.density, "Air density [kg/m^3] (1.225)");
+  cmd.add_option("--viscosity", d.viscosity,
+                 "Kinematic viscosity [m^2/s] (1.5e-5)");
+  cmd.add_option("--timestep", d.timestep, "Largest time step [s] (5e-4)");
+  cmd.add_option("--name", d.name, "Model name");
+  cmd.add_option("--out", r.out, "Output file (default stdout)");
+}
+
+void AddOrnithopter(CLI::App& model) {
+  auto* cmd = model.add_subcommand(
+      "ornithopter",
+      "The Ch. 5 ornithopter on a sting in a wind tunnel (Table 5.1)");
+  auto r = std::make_shared<ornithopter::OrnithopterModelRequest>();
+  AddWingOptions(*cmd, r->design);
+  AddTailDriveTunnelOptions(*cmd, *r);
+  cmd->callback([r, cmd] {
+    ornithopter::OrnithopterModelRequest request = *r;
+    request.design.comment = "finwing model ornithopter" + GivenOptions(*cmd);
+    Print(ornithopter::WriteOrnithopterModel(request));
+  });
 }
 
 }  // namespace
@@ -142,31 +163,8 @@ void RunFish(const FishOptions& o) {
 void AddModelCommand(CLI::App& app) {
   auto* model = app.add_subcommand("model", "Write MJCF models");
   model->require_subcommand(1);
-  auto* fish = model->add_subcommand(
-      "fish", "A multi-link fish (Sec. 3.2) from a morphology (Fig. 3.14)");
-  auto o = std::make_shared<FishOptions>();
-  fish->add_option("--preset", o->preset,
-                   "text (Sec. 3.3, default) | appendix (App. D.2) | "
-                   "carangiform (L=2) | anguilliform (L=4)");
-  fish->add_option("--morphology", o->morphology_file,
-                   "TOML morphology file (keys of docs/models.md)");
-  fish->add_option("--set", o->set,
-                   "Morphology overrides key=value (e.g. beta_f=0.3,0.3)")
-      ->expected(1, -1);
-  fish->add_option("--gait", o->gait, "Default gait of the model, key=value")
-      ->expected(1, -1);
-  fish->add_flag("--no-added-mass", o->no_added_mass,
-                 "AM switch off (App. D.1)");
-  fish->add_flag("--no-downwash", o->no_downwash, "DW switch off (App. D.1)");
-  fish->add_option("--name", o->name, "Model name");
-  fish->add_option("--timestep", o->timestep, "Time step [s]")
-      ->check(CLI::PositiveNumber);
-  fish->add_option("--integrator", o->integrator, "RK4 (default) | Euler");
-  fish->add_flag("--no-meshes", o->no_meshes,
-                 "Primitive geoms instead of generated meshes/NAME_*.obj");
-  fish->add_option("--out", o->out, "Output file (default stdout)");
-  fish->callback([o] { RunFish(*o); });
-  AddOrnithopterModelCommand(*model);
+  AddFish(*model);
+  AddOrnithopter(*model);
 }
 
 }  // namespace finwing::cli

@@ -20,8 +20,6 @@ void AddAssetsCommand(CLI::App& app);
 void AddWaveformCommand(CLI::App& app);
 void AddAveragingCommand(CLI::App& app);
 void AddCartFinCommand(CLI::App& app);
-// `finwing model ornithopter`, under the `model` command.
-void AddOrnithopterModelCommand(CLI::App& model);
 void AddTunnelCommand(CLI::App& app);
 void AddTrimCommand(CLI::App& app);
 
