@@ -1,6 +1,6 @@
-# The bundled MJCF models are data; models/generator writes the fish and
-# ornithopter models: their MJCF text from the configuration and gait layers,
-# and (*_model_file.cc) the files of `finwing model`, checked by loading them
+# The bundled MJCF models are data. models/generator writes the fish and
+# ornithopter MJCF text from the configuration and gait layers alone;
+# models/files writes the files of `finwing model`, checked by loading them
 # with the plugins, a fish's with its meshes.
 find_package(tomlplusplus REQUIRED)
 add_library(finwing_models STATIC
@@ -9,14 +9,10 @@ add_library(finwing_models STATIC
   generator/fish_generator.cc
   generator/planform.cc
   generator/ornithopter_generator.cc
-  generator/fish_model_file.cc
-  generator/ornithopter_model_file.cc
 )
 target_include_directories(finwing_models PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(finwing_models
   PUBLIC finwing_config finwing_gait Eigen3::Eigen tomlplusplus::tomlplusplus
-  PRIVATE finwing finwing_assets finwing_flags)
+  PRIVATE finwing_flags)
 
-if(FINWING_BUILD_TESTS)
-  add_subdirectory(generator)
-endif()
+add_subdirectory(files)

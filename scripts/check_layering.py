@@ -22,6 +22,7 @@ ALLOWED = {
     "plugins/laws/": [],
     "plugins/": ["plugins/"],
     "models/": PLUGINS_PURE,
+    "models/files/": ["models/", "plugins/", "assets/"],
     "assets/": [],
     "render/": ["plugins/", "assets/"],
     "runner/output/": ["plugins/", "assets/"],

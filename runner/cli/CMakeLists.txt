@@ -25,4 +25,4 @@ set_target_properties(finwing_cli PROPERTIES OUTPUT_NAME finwing)
 target_link_libraries(finwing_cli PRIVATE
   finwing_run finwing_compare finwing_averaging finwing_sweep
   finwing_optimize finwing_tunnel finwing_render finwing_assets
-  finwing_models CLI11::CLI11 NLopt::nlopt finwing_flags)
+  finwing_models finwing_model_files CLI11::CLI11 NLopt::nlopt finwing_flags)

@@ -6,9 +6,9 @@
 #include <memory>
 #include <string>
 
-#include "models/generator/fish_model_file.h"
+#include "models/files/fish_model_file.h"
+#include "models/files/ornithopter_model_file.h"
 #include "models/generator/morphology.h"
-#include "models/generator/ornithopter_model_file.h"
 #include "runner/cli/commands.h"
 #include "runner/output/validators.h"
 

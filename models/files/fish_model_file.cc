@@ -1,4 +1,4 @@
-#include "models/generator/fish_model_file.h"
+#include "models/files/fish_model_file.h"
 
 #include <algorithm>
 #include <cstdio>

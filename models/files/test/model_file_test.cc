@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <string>
 
-#include "models/generator/fish_model_file.h"
-#include "models/generator/ornithopter_model_file.h"
+#include "models/files/fish_model_file.h"
+#include "models/files/ornithopter_model_file.h"
 #include "plugins/config/config.h"
 #include "tests/temp_dir.h"
 

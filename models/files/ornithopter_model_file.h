@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "models/generator/model_file.h"
+#include "models/files/model_file.h"
 #include "models/generator/ornithopter_generator.h"
 
 namespace finwing::ornithopter {

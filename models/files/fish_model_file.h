@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "models/generator/model_file.h"
+#include "models/files/model_file.h"
 
 namespace finwing::fish {
 

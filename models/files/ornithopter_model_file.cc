@@ -1,4 +1,4 @@
-#include "models/generator/ornithopter_model_file.h"
+#include "models/files/ornithopter_model_file.h"
 
 #include <numbers>
 #include <sstream>
