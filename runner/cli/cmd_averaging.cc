@@ -1,7 +1,6 @@
 // finwing averaging MODEL --inputs J1,J2 --at J=V,... [--out DIR]
 // The equilibrium conditions (2.18) of a model with vibrational inputs, the
 // optimal waveforms and a run (Sec. 2.5): averaging::RunAveragingStudy.
-#include <climits>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -17,33 +16,9 @@ namespace {
 
 using Settings = averaging::AveragingStudySettings;
 
-// A list option of names `parse` knows; given, it replaces `values`.
-template <class T>
-CLI::Option* AddNameList(CLI::App* cmd, const std::string& flag,
-                         std::vector<T>* values,
-                         std::optional<T> (*parse)(const std::string&),
-                         const std::string& expected, const std::string& help) {
-  auto replace = [values, parse](const std::vector<std::string>& names) {
-    values->clear();
-    for (const auto& name : names) values->push_back(*parse(name));
-  };
-  return cmd->add_option_function<std::vector<std::string>>(flag, replace, help)
-      ->delimiter(',')
-      ->check(output::TextCheck(
-          [parse](const std::string& name) { return parse(name).has_value(); },
-          [expected](const std::string& name) {
-            return expected + ", got '" + name + "'";
-          }));
-}
-
 CLI::Validator Positive(const std::string& message) {
   return output::NumberCheck([](double v) { return v > 0 && std::isfinite(v); },
                              message);
-}
-
-// Values an int option holds; others are left to CLI11's conversion error.
-bool IsInt(double v) {
-  return v == std::floor(v) && v >= INT_MIN && v <= INT_MAX;
 }
 
 void AveragingCommand(const Settings& s) {
@@ -87,13 +62,14 @@ void AddConditionOptions(CLI::App* cmd, Settings* s) {
                    "(m or rad), got " +
                    std::to_string(v);
           }));
-  AddNameList(cmd, "--cost", &s->costs, averaging::ParseCost,
-              "--cost: expected amplitude, energy or impulse",
-              "Costs to optimise (energy,amplitude)");
-  AddNameList(cmd, "--families", &s->families, averaging::ParseFamily,
-              "--families: expected square, sine or fourier<l> with l in "
-              "[1, 50]",
-              "Families (square,sine,fourier1,fourier3,fourier5)");
+  output::AddNameList(cmd, "--cost", &s->costs, averaging::ParseCost,
+                      "--cost: expected amplitude, energy or impulse",
+                      "Costs to optimise (energy,amplitude)");
+  output::AddNameList(
+      cmd, "--families", &s->families, averaging::ParseFamily,
+      "--families: expected square, sine or fourier<l> with l in "
+      "[1, 50]",
+      "Families (square,sine,fourier1,fourier3,fourier5)");
   cmd->add_option("--period", s->period, "T of the input waveforms v (2 pi)")
       ->check(Positive("--period: expected T > 0"));
 }
@@ -125,8 +101,8 @@ void AddRunOptions(CLI::App* cmd, Settings* s) {
   cmd->add_option("--last-periods", s->last_periods,
                   "Periods at the end for the mean configuration (10)")
       ->check(
-          output::NumberCheck([](double v) { return !IsInt(v) || v >= 1; },
-                              "--last-periods: expected a whole number >= 1"));
+          output::IntegerCheck([](int n) { return n >= 1; },
+                               "--last-periods: expected a whole number >= 1"));
   cmd->add_flag_callback(
       "--no-plot", [s] { s->plot = false; }, "Do not draw the PNG figures");
   cmd->add_flag_callback(

@@ -1,7 +1,6 @@
 // finwing cart-fin [MODEL] --out DIR [--duration S] [--phase-deg PHI]
 // The fin on a cart of Sec. 3.2.3.5 (Fig. 3.11-3.12), MuJoCo against the
 // averaged dynamics: averaging::RunCartFinStudy.
-#include <climits>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -14,11 +13,6 @@ namespace finwing::cli {
 namespace {
 
 using Settings = averaging::CartFinStudySettings;
-
-// Values an int option holds; others are left to CLI11's conversion error.
-bool IsInt(double v) {
-  return v == std::floor(v) && v >= INT_MIN && v <= INT_MAX;
-}
 
 void CartFinCommand(const Settings& s) {
   averaging::RunCartFinStudy(
@@ -60,11 +54,11 @@ void AddCartFinCommand(CLI::App& app) {
       ->check(steps);
   cmd->add_option("--settle", s->settle_periods,
                   "Compare period means after this many relaxation times (10)")
-      ->check(output::NumberCheck(
-          [](double v) { return !IsInt(v) || v >= 0; },
-          [](double v) {
+      ->check(output::IntegerCheck(
+          [](int n) { return n >= 0; },
+          [](int n) {
             return "--settle: expected a whole number >= 0, got " +
-                   std::to_string(static_cast<int>(v));
+                   std::to_string(n);
           }));
   cmd->add_flag_callback(
       "--no-plot", [s] { s->plot = false; }, "Do not draw the PNG figure");

@@ -3,7 +3,6 @@
 //                           [--families ...] --out DIR
 // Shape parameters and costs of input waveforms, and the waveforms of least
 // cost for given mu conditions: runner/averaging/waveform_study.h.
-#include <climits>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -18,30 +17,6 @@ namespace finwing::cli {
 namespace {
 
 using OptimizationSettings = averaging::WaveformOptimizationSettings;
-
-// A list option of names `parse` knows; given, it replaces `values`.
-template <class T>
-CLI::Option* AddNameList(CLI::App* cmd, const std::string& flag,
-                         std::vector<T>* values,
-                         std::optional<T> (*parse)(const std::string&),
-                         const std::string& expected, const std::string& help) {
-  auto replace = [values, parse](const std::vector<std::string>& names) {
-    values->clear();
-    for (const auto& name : names) values->push_back(*parse(name));
-  };
-  return cmd->add_option_function<std::vector<std::string>>(flag, replace, help)
-      ->delimiter(',')
-      ->check(output::TextCheck(
-          [parse](const std::string& name) { return parse(name).has_value(); },
-          [expected](const std::string& name) {
-            return expected + ", got '" + name + "'";
-          }));
-}
-
-// Values an int option holds; others are left to CLI11's conversion error.
-bool IsInt(double v) {
-  return v == std::floor(v) && v >= INT_MIN && v <= INT_MAX;
-}
 
 struct ParamsOptions {
   std::vector<std::string> keys;
@@ -94,14 +69,15 @@ void AddOptimizeCommand(CLI::App* waveform) {
   opt->add_option("--conditions", s->conditions,
                   "JSON with rows {mu11, mu12, mu22, rhs} (finwing averaging "
                   "output)");
-  AddNameList(opt, "--cost", &s->costs, averaging::ParseCost,
-              "--cost: expected amplitude, energy or impulse",
-              "amplitude,energy,impulse (all)");
-  AddNameList(opt, "--families", &s->families, averaging::ParseFamily,
-              "--families: expected square, sine or fourier<l> with l in "
-              "[1, 50]",
-              "square,sine,fourier<l>,... (square,sine,fourier1,fourier3,"
-              "fourier5)");
+  output::AddNameList(opt, "--cost", &s->costs, averaging::ParseCost,
+                      "--cost: expected amplitude, energy or impulse",
+                      "amplitude,energy,impulse (all)");
+  output::AddNameList(
+      opt, "--families", &s->families, averaging::ParseFamily,
+      "--families: expected square, sine or fourier<l> with l in "
+      "[1, 50]",
+      "square,sine,fourier<l>,... (square,sine,fourier1,fourier3,"
+      "fourier5)");
   opt->add_option("--period", s->period, "T of the inputs (2 pi)")
       ->check(output::NumberCheck(
           [](double v) { return v > 0 && std::isfinite(v); },
@@ -109,11 +85,10 @@ void AddOptimizeCommand(CLI::App* waveform) {
             return "--period: expected T > 0, got " + std::to_string(v);
           }));
   opt->add_option("--starts", s->starts, "Random SLSQP starts per family (12)")
-      ->check(output::NumberCheck(
-          [](double v) { return !IsInt(v) || (v >= 0 && v <= 1000); },
-          [](double v) {
-            return "--starts: expected 0 to 1000, got " +
-                   std::to_string(static_cast<int>(v));
+      ->check(output::IntegerCheck(
+          [](int n) { return n >= 0 && n <= 1000; },
+          [](int n) {
+            return "--starts: expected 0 to 1000, got " + std::to_string(n);
           }));
   opt->add_option("--seed", s->seed, "Random seed (1)");
   opt->add_option("--out", s->out, "Output folder")->required();

@@ -1,5 +1,7 @@
 #include "runner/output/validators.h"
 
+#include <climits>
+#include <cmath>
 #include <cstdlib>
 
 #include "plugins/config/config.h"
@@ -22,6 +24,25 @@ CLI::Validator NumberCheck(std::function<bool(double)> ok,
 CLI::Validator NumberCheck(std::function<bool(double)> ok,
                            const std::string& message) {
   return NumberCheck(std::move(ok), [message](double) { return message; });
+}
+
+CLI::Validator IntegerCheck(std::function<bool(int)> ok,
+                            std::function<std::string(int)> message) {
+  const auto holds_int = [](double v) {
+    return v == std::floor(v) && v >= INT_MIN && v <= INT_MAX;
+  };
+  return NumberCheck(
+      [ok = std::move(ok), holds_int](double v) {
+        return !holds_int(v) || ok(static_cast<int>(v));
+      },
+      [message = std::move(message)](double v) {
+        return message(static_cast<int>(v));
+      });
+}
+
+CLI::Validator IntegerCheck(std::function<bool(int)> ok,
+                            const std::string& message) {
+  return IntegerCheck(std::move(ok), [message](int) { return message; });
 }
 
 CLI::Validator TextCheck(

@@ -6,7 +6,9 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace finwing::output {
 
@@ -16,9 +18,37 @@ CLI::Validator NumberCheck(std::function<bool(double)> ok,
 // The same with a fixed message.
 CLI::Validator NumberCheck(std::function<bool(double)> ok,
                            const std::string& message);
+// A whole number (an int option) that must satisfy `ok`; else
+// ConfigError(message(value)). Values an int cannot hold are left to CLI11's
+// conversion error.
+CLI::Validator IntegerCheck(std::function<bool(int)> ok,
+                            std::function<std::string(int)> message);
+CLI::Validator IntegerCheck(std::function<bool(int)> ok,
+                            const std::string& message);
 // A text value that must satisfy `ok`; else ConfigError(message(value)).
 CLI::Validator TextCheck(
     std::function<bool(const std::string&)> ok,
     std::function<std::string(const std::string&)> message);
+
+// A comma-separated list option of names that `parse` knows; given, it
+// replaces `values`. An unknown name is refused with "<expected>, got
+// '<name>'".
+template <class T>
+CLI::Option* AddNameList(CLI::App* cmd, const std::string& flag,
+                         std::vector<T>* values,
+                         std::optional<T> (*parse)(const std::string&),
+                         const std::string& expected, const std::string& help) {
+  auto replace = [values, parse](const std::vector<std::string>& names) {
+    values->clear();
+    for (const auto& name : names) values->push_back(*parse(name));
+  };
+  return cmd->add_option_function<std::vector<std::string>>(flag, replace, help)
+      ->delimiter(',')
+      ->check(TextCheck(
+          [parse](const std::string& name) { return parse(name).has_value(); },
+          [expected](const std::string& name) {
+            return expected + ", got '" + name + "'";
+          }));
+}
 
 }  // namespace finwing::output
