@@ -1,10 +1,15 @@
 // finwing tunnel MODEL --alpha-deg A --re R --freq-hz F --out DIR: the
-// wind-tunnel campaign of Sec. 5.2 (Figs. 5.6-5.11), resumable and parallel.
+// wind-tunnel campaign of Sec. 5.2 (Figs. 5.6-5.11), resumable and parallel,
+// see runner/tunnel/tunnel_sweep.h.
+#include <cmath>
 #include <iostream>
 #include <memory>
 
+#include "plugins/config/number_text.h"
 #include "runner/cli/commands.h"
 #include "runner/output/plot.h"
+#include "runner/output/validators.h"
+#include "runner/sweep/option_checks.h"
 #include "runner/tunnel/tunnel_sweep.h"
 
 namespace finwing::cli {
@@ -55,15 +60,29 @@ void AddTunnelCommand(CLI::App& app) {
                   "Reynolds numbers U c / nu (6600,13000,21000, Table 5.2)");
   cmd->add_option("--freq-hz", o.freq_hz,
                   "Flapping frequencies [Hz], 0 = held still (0,7,12,15)");
-  cmd->add_option("--out", o.out, "Output folder")->required();
-  cmd->add_option("--threads", o.threads, "Worker threads (0: all cores)");
+  cmd->add_option("--out", o.out, "Output folder")
+      ->required()
+      ->check(output::TextCheck(
+          [](const std::string& text) { return !text.empty(); },
+          [](const std::string&) { return "--out: a folder is required"; }));
+  cmd->add_option("--threads", o.threads, "Worker threads (0: all cores)")
+      ->check(sweep::ThreadsCheck());
   cmd->add_option("--settle-periods", o.settings.settle_periods,
-                  "Periods discarded as transient (2)");
-  cmd->add_option("--periods", o.settings.periods, "Periods averaged (3)");
+                  "Periods discarded as transient (2)")
+      ->check(sweep::WholeNumberInRange("--settle-periods", 0, 1000));
+  cmd->add_option("--periods", o.settings.periods, "Periods averaged (3)")
+      ->check(sweep::WholeNumberInRange("--periods", 1, 1000));
   cmd->add_option("--steps-per-period", o.settings.min_steps,
-                  "Time steps per period at least (200)");
+                  "Time steps per period at least (200)")
+      ->check(sweep::WholeNumberInRange("--steps-per-period", 8, 1000000));
   cmd->add_option("--hold-period", o.settings.hold_period,
-                  "Averaging window length at f = 0 [s] (0.05)");
+                  "Averaging window length at f = 0 [s] (0.05)")
+      ->check(sweep::RealNumberCheck(
+          [](double v) { return v > 0 && std::isfinite(v); },
+          [](double v) {
+            return "--hold-period: expected a positive time in s, got " +
+                   FormatNumber(v);
+          }));
   cmd->add_flag("--no-plots", c->no_plots, "Skip the figures");
   cmd->add_flag("--quiet", c->quiet, "No progress bar");
   cmd->callback([c] { TunnelCommand(*c); });

@@ -62,7 +62,7 @@ std::vector<Slice> MakeSlices(const GridTable& t) {
                         ": optimization needs at least 2 values of "
                         "omega_hz and of amp_deg");
     }
-    Slice s{{}, rows, Surface(x, y), static_cast<double>(rows.front())};
+    Slice s{{}, rows, Surface(x, y)};
     for (size_t k = 0; k < others.size(); ++k) s.fixed[others[k]] = key[k];
     for (size_t c = 0; c < t.columns.size(); ++c) {
       std::vector<double> field(x.size() * y.size(), std::nan(""));

@@ -33,7 +33,6 @@ struct Slice {
   std::map<std::string, double> fixed;  // other axes' values
   std::vector<size_t> rows;             // grid.csv rows of the slice
   Surface surface;                      // fields of the successful runs
-  double representative_row = 0;        // a row index, for its model
 };
 
 // The slices of a table. Needs axes omega_hz and amp_deg. Fields: every

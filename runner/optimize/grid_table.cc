@@ -1,10 +1,9 @@
 #include "runner/optimize/grid_table.h"
 
 #include <fstream>
-#include <sstream>
 
-#include "assets/output_file.h"
 #include "plugins/config/config.h"
+#include "runner/sweep/sweep_folder.h"
 
 namespace finwing::optimize {
 namespace {
@@ -58,31 +57,11 @@ const std::vector<double> GridTable::Values(const std::string& name) const {
   return v;
 }
 
-nlohmann::json ReadSweepMeta(const std::string& dir,
-                             const std::vector<std::string>& keys) {
-  const std::string meta_path = dir + "/sweep.json";
-  for (const auto& p : {meta_path, dir + "/grid.csv"}) {
-    std::ifstream probe(p);
-    if (!probe) {
-      throw ConfigError(p + ": cannot read the file; is " + dir +
-                        " the --out folder of a finished finwing sweep?");
-    }
-  }
-  try {
-    nlohmann::json meta = nlohmann::json::parse(assets::ReadFile(meta_path));
-    for (const auto& k : keys) (void)meta.at(k);
-    return meta;
-  } catch (const std::exception& e) {
-    throw ConfigError(meta_path + ": not a sweep.json of finwing sweep (" +
-                      e.what() + ")");
-  }
-}
-
 GridTable ReadGridTable(const std::string& dir) {
   GridTable t;
   t.dir = dir;
   const std::string csv_path = dir + "/grid.csv";
-  t.meta = ReadSweepMeta(dir, {"axes", "experiment"});
+  t.meta = sweep::ReadSweepMeta(dir, {"axes", "experiment"});
   try {
     for (const auto& a : t.meta.at("axes")) {
       t.axes.push_back(a.at("key").get<std::string>());

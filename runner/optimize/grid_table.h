@@ -25,9 +25,4 @@ struct GridTable {
 
 GridTable ReadGridTable(const std::string& dir);
 
-// DIR/sweep.json of a finished sweep folder (DIR/grid.csv must exist too),
-// with `keys` present; ConfigError naming the file otherwise.
-nlohmann::json ReadSweepMeta(const std::string& dir,
-                             const std::vector<std::string>& keys);
-
 }  // namespace finwing::optimize

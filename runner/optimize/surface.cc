@@ -46,10 +46,6 @@ void Surface::AddField(const std::string& name, std::vector<double> values) {
   fields_[name] = std::move(values);
 }
 
-bool Surface::HasField(const std::string& name) const {
-  return fields_.count(name) > 0;
-}
-
 const std::vector<double>& Surface::Field(const std::string& name) const {
   const auto it = fields_.find(name);
   if (it == fields_.end()) throw std::invalid_argument("no field " + name);
@@ -65,13 +61,6 @@ std::vector<std::string> Surface::FieldNames() const {
 double Surface::At(const std::string& field, const EdgePoint& p) const {
   const auto& f = Field(field);
   return f[p.a] + p.t * (f[p.b] - f[p.a]);
-}
-
-bool Surface::OnGridEdge(size_t a, size_t b) const {
-  const size_t ia = a % nx(), ja = a / nx(), ib = b % nx(), jb = b / nx();
-  if (ia == ib && (ia == 0 || ia == nx() - 1)) return true;
-  if (ja == jb && (ja == 0 || ja == ny() - 1)) return true;
-  return false;
 }
 
 std::vector<Polyline> Surface::Contour(

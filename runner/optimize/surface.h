@@ -44,7 +44,6 @@ class Surface {
 
   // Adds a field (one value per node, NaN where unknown).
   void AddField(const std::string& name, std::vector<double> values);
-  bool HasField(const std::string& name) const;
   const std::vector<double>& Field(const std::string& name) const;
   std::vector<std::string> FieldNames() const;
 
@@ -58,8 +57,6 @@ class Surface {
   // A field at (x, y) inside the grid; NaN outside or on a left-out
   // triangle.
   double Interpolate(const std::string& field, double x, double y) const;
-  // Whether the edge (a, b) lies on the outer edge of the grid.
-  bool OnGridEdge(size_t a, size_t b) const;
 
  private:
   std::vector<double> x_, y_;

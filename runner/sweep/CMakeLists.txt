@@ -1,6 +1,7 @@
 # finwing_sweep: experiments (TOML), their gait grids, the resumable
 # parallel grid runner (threads, MPI, shards) and the fish sweep with
-# steady-state detection.
+# steady-state detection; `finwing sweep` (experiment_sweep.h) and
+# `finwing merge` (shard_merge.h).
 add_library(finwing_sweep STATIC
   axis.cc
   grid.cc
@@ -10,6 +11,10 @@ add_library(finwing_sweep STATIC
   steady_state.cc
   experiment.cc
   fish_sweep.cc
+  option_checks.cc
+  sweep_folder.cc
+  experiment_sweep.cc
+  shard_merge.cc
 )
 target_link_libraries(finwing_sweep
   PUBLIC finwing_run finwing_output finwing_models
@@ -22,6 +27,7 @@ endif()
 
 if(FINWING_BUILD_TESTS)
   finwing_gtest(sweep_axis_test LABEL unit LINK finwing_sweep)
+  finwing_gtest(sweep_option_checks_test LABEL unit LINK finwing_sweep)
   finwing_gtest(sweep_engine_test LABEL model LINK finwing_sweep)
   # The 4 x 4 App. D.2 subsample with the 30 s fixed horizon (minutes): one
   # process, not discovered.

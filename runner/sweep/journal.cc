@@ -151,16 +151,11 @@ Journal::Journal(const std::string& path, const std::string& fingerprint,
       if (nl == std::string::npos) break;  // torn last line: cut below
       const auto row =
           DecodeJournalLine(text.substr(pos, nl - pos), columns.size());
-      if (row) {
-        rows_.emplace(row->index, *row);
-      } else {
-        ++dropped_;
-      }
+      if (row) rows_.emplace(row->index, *row);
       pos = nl + 1;
       good_end = pos;
     }
     if (good_end < text.size()) {
-      ++dropped_;
       if (::truncate(path.c_str(), static_cast<off_t>(good_end)) != 0) {
         throw std::runtime_error(
             path + ": cannot cut the torn last line: " + std::strerror(errno));

@@ -35,7 +35,6 @@ class Journal {
 
   // Rows read back, by index (the first valid line of each index counts).
   const std::map<size_t, GridRow>& rows() const { return rows_; }
-  size_t dropped_lines() const { return dropped_; }
   // Appends one encoded line in a single write and records its row.
   void Append(const GridRow& row, const std::string& line);
   void Sync();
@@ -44,7 +43,6 @@ class Journal {
   std::string path_;
   int fd_ = -1;
   std::map<size_t, GridRow> rows_;
-  size_t dropped_ = 0;
 };
 
 }  // namespace finwing::sweep

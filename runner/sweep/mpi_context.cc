@@ -29,14 +29,6 @@ bool LaunchedByMpi() {
 
 const MpiContext& Mpi() { return MutableMpi(); }
 
-bool MpiBuilt() {
-#ifdef FINWING_HAVE_MPI
-  return true;
-#else
-  return false;
-#endif
-}
-
 #ifdef FINWING_HAVE_MPI
 
 MpiSession::MpiSession() {
@@ -85,11 +77,6 @@ void MpiContext::ReceiveFrom(int from, int& tag, std::string& text) const {
   ReceiveImpl(from, tag, text);
 }
 
-void MpiContext::Abort(int code) const {
-  MPI_Abort(MPI_COMM_WORLD, code);
-  std::abort();
-}
-
 #else
 
 MpiSession::MpiSession() {
@@ -110,7 +97,6 @@ int MpiContext::Receive(int&, std::string&) const {
 void MpiContext::ReceiveFrom(int, int&, std::string&) const {
   throw std::logic_error("MPI not built");
 }
-void MpiContext::Abort(int code) const { std::exit(code); }
 
 #endif
 

@@ -20,7 +20,6 @@ class MpiContext {
   int Receive(int& tag, std::string& text) const;
   // Receives from `from` with any tag.
   void ReceiveFrom(int from, int& tag, std::string& text) const;
-  [[noreturn]] void Abort(int code) const;
 
  private:
   friend class MpiSession;
@@ -42,8 +41,5 @@ class MpiSession {
  private:
   bool initialized_ = false;
 };
-
-// True when this build has MPI.
-bool MpiBuilt();
 
 }  // namespace finwing::sweep

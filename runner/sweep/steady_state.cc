@@ -29,7 +29,7 @@ run::SteadyStateHook MakeSteadyStateHook(const SteadyStateCriterion& c,
     int passed = 0;
   };
   auto state = std::make_shared<State>();
-  if (trace) *trace = SteadyStateTrace{false, block, 0, NAN, NAN};
+  if (trace) *trace = SteadyStateTrace{false, NAN, NAN};
   return [c, block, state, trace](const std::vector<run::PeriodMean>& p) {
     const int n = static_cast<int>(p.size());
     if (n % block != 0) return 0;
@@ -41,7 +41,6 @@ run::SteadyStateHook MakeSteadyStateHook(const SteadyStateCriterion& c,
     state->speed.push_back(u / block);
     state->turn.push_back(r / block);
     const size_t j = state->speed.size();
-    if (trace) trace->blocks = static_cast<int>(j);
     if (j < 3) return 0;
     const auto& U = state->speed;
     const auto& R = state->turn;

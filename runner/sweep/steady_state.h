@@ -34,8 +34,6 @@ struct SteadyStateCriterion {
 
 struct SteadyStateTrace {
   bool converged = false;
-  int block_periods = 0;
-  int blocks = 0;
   double speed_change = 0;  // max(|d_j|, e_j) of the last block [m/s]
   double turn_change = 0;   // [rad/s]
 };

@@ -1,5 +1,6 @@
 # finwing_tunnel: wind-tunnel sweeps of the ornithopter, the linear model
-# (5.1) and trim, on the grid runner of runner/sweep.
+# (5.1) and trim (`finwing trim`: trim_answer.h), on the grid runner of
+# runner/sweep.
 add_library(finwing_tunnel STATIC
   mjcf_text.cc
   tunnel_model.cc
@@ -7,6 +8,7 @@ add_library(finwing_tunnel STATIC
   linear_model.cc
   trim.cc
   tunnel_sweep.cc
+  trim_answer.cc
 )
 target_link_libraries(finwing_tunnel
   PUBLIC finwing_sweep finwing_optimize

@@ -14,14 +14,16 @@
 
 namespace finwing::tunnel {
 
+// The CLI's checks keep each setting in the range given.
 struct TunnelSettings {
-  int settle_periods = 2;  // discarded: the twist's transient
-  int periods = 3;         // averaged; their spread is reported
-  // Steps per flapping period at least (dt = T / N also keeps dt <= the
-  // model's timestep, so that N samples of the balance tile each period
-  // exactly).
+  int settle_periods = 2;  // [0, 1000] discarded: the twist's transient
+  int periods = 3;         // [1, 1000] averaged; their spread is reported
+  // Steps per flapping period at least, [8, 1000000] (dt = T / N also keeps
+  // dt <= the model's timestep, so that N samples of the balance tile each
+  // period exactly).
   int min_steps = 200;
-  // f = 0 has no period: the same number of windows of this length [s].
+  // f = 0 has no period: the same number of windows of this length [s],
+  // > 0.
   double hold_period = 0.05;
 };
 

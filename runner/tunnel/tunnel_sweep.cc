@@ -1,9 +1,7 @@
 #include "runner/tunnel/tunnel_sweep.h"
 
-#include <cmath>
 #include <numbers>
 #include <sstream>
-#include <thread>
 
 #include "assets/output_file.h"
 #include "plugins/config/config.h"
@@ -11,6 +9,7 @@
 #include "runner/output/provenance.h"
 #include "runner/sweep/axis.h"
 #include "runner/sweep/journal.h"
+#include "runner/sweep/option_checks.h"
 #include "runner/tunnel/linear_model.h"
 
 namespace finwing::tunnel {
@@ -31,29 +30,6 @@ std::string Settings(const TunnelSettings& s) {
          " periods=" + std::to_string(s.periods) +
          " min_steps=" + std::to_string(s.min_steps) +
          " hold_period=" + FormatNumber(s.hold_period);
-}
-
-void CheckSettings(const TunnelSettings& s) {
-  if (s.settle_periods < 0 || s.settle_periods > 1000) {
-    throw ConfigError(
-        "--settle-periods: expected a whole number in [0, "
-        "1000], got " +
-        std::to_string(s.settle_periods));
-  }
-  if (s.periods < 1 || s.periods > 1000) {
-    throw ConfigError("--periods: expected a whole number in [1, 1000], got " +
-                      std::to_string(s.periods));
-  }
-  if (s.min_steps < 8 || s.min_steps > 1000000) {
-    throw ConfigError(
-        "--steps-per-period: expected a whole number in [8, "
-        "1000000], got " +
-        std::to_string(s.min_steps));
-  }
-  if (!(s.hold_period > 0) || !std::isfinite(s.hold_period)) {
-    throw ConfigError("--hold-period: expected a positive time in s, got " +
-                      FormatNumber(s.hold_period));
-  }
 }
 
 void WriteTunnelCsv(const std::string& path, const sweep::Grid& grid,
@@ -159,36 +135,110 @@ sweep::PointResult TunnelEvaluator::Evaluate(size_t /*index*/,
   return out;
 }
 
-TunnelReport RunTunnel(const TunnelOptions& o) {
-  CheckSettings(o.settings);
-  if (o.threads < 0) {
-    throw ConfigError(
-        "--threads: expected a whole number >= 1 (0: all "
-        "cores), got " +
-        std::to_string(o.threads));
-  }
-  if (o.out.empty()) throw ConfigError("--out: a folder is required");
-  TunnelModel model(o.model);
-  const sweep::Grid grid = TunnelGrid(o, model);
-  model.Prepare(grid.axes()[1].values);
-  std::string plan = "model " + model.sha256() + "\n" + Settings(o.settings);
+namespace {
+
+// Everything that changes results, for the journal's fingerprint.
+std::string Plan(const TunnelModel& model, const TunnelSettings& settings,
+                 const sweep::Grid& grid) {
+  std::string plan = "model " + model.sha256() + "\n" + Settings(settings);
   for (const auto& a : grid.axes()) {
-    plan += "\n" + a.name + ":";
-    for (double v : a.values) plan += " " + FormatNumber(v);
+    plan.append("\n").append(a.name).append(":");
+    for (double v : a.values) plan.append(" ").append(FormatNumber(v));
   }
   for (const auto& c : TunnelColumns()) {
     plan += '\n';
     plan += c;
   }
-  const std::string fingerprint = output::Sha256Hex(plan);
+  return plan;
+}
+
+// The test setup, in fits.json and tunnel.json.
+nlohmann::json SetupJson(const TunnelModel& model) {
+  return {{"file", model.path()},
+          {"sha256", model.sha256()},
+          {"area_m2", model.area()},
+          {"chord_m", model.chord()},
+          {"density_kg_m3", model.density()},
+          {"viscosity_m2_s", model.viscosity()},
+          {"mass_kg", model.mass()},
+          {"rest_angle_deg", model.rest_angle() / kDeg}};
+}
+
+nlohmann::json Definitions() {
+  return {
+      {"u", "U = Re nu / c (Table 5.2), c the mean aerodynamic chord"},
+      {"k", "k = pi f c / U, the reduced frequency"},
+      {"CL", "cycle-averaged lift (normal to the stream, up) / (q S)"},
+      {"CD", "cycle-averaged drag (along the stream; < 0 is thrust) / (q S)"},
+      {"q", "rho U^2 / 2; S the planform area of the wings"},
+      {"model_5_1",
+       "C_L = C_L,k k + C_L,k0; C_D = C_D,k k + C_D,k0 per "
+       "(alpha, Re); 3sigma = 3 standard errors"}};
+}
+
+// The points with status ok, for the fits of (5.1).
+std::vector<TestPoint> OkPoints(const sweep::Grid& grid,
+                                const std::map<size_t, sweep::GridRow>& rows) {
+  std::vector<TestPoint> points;
+  for (const auto& [index, row] : rows) {
+    if (row.result.status != "ok") continue;
+    const auto p = grid.Point(index);
+    const auto& v = row.result.values;
+    points.push_back({p[0], p[1], v[1], v[2], v[3]});
+  }
+  return points;
+}
+
+void WriteFits(const std::string& path, const nlohmann::json& setup,
+               const std::vector<TestPoint>& points) {
+  nlohmann::json fits = nlohmann::json::array();
+  for (const Fit51& f : FitModel51(points)) fits.push_back(ToJson(f));
+  nlohmann::json j = {{"provenance", output::Provenance()},
+                      {"model", setup},
+                      {"definitions", Definitions()},
+                      {"fits", fits}};
+  assets::WriteFileAtomically(path, j.dump(2) + "\n");
+}
+
+void WriteRunJson(const std::string& path, const sweep::Grid& grid,
+                  const nlohmann::json& setup, const TunnelSettings& settings,
+                  const std::string& fingerprint,
+                  const sweep::GridRunReport& run) {
+  nlohmann::json axes = nlohmann::json::array();
+  for (const auto& a : grid.axes()) {
+    axes.push_back({{"key", a.name}, {"spec", a.spec}, {"values", a.values}});
+  }
+  nlohmann::json status = nlohmann::json::object();
+  for (const auto& [k, v] : run.status_counts) status[k] = v;
+  nlohmann::json t = {{"provenance", output::Provenance()},
+                      {"model", setup},
+                      {"definitions", Definitions()},
+                      {"axes", axes},
+                      {"settings", Settings(settings)},
+                      {"fingerprint", fingerprint},
+                      {"timings",
+                       {{"wall_seconds", run.wall_seconds},
+                        {"busy_seconds", run.busy_seconds},
+                        {"workers", run.workers},
+                        {"resumed", run.resumed},
+                        {"evaluated", run.evaluated}}},
+                      {"status", status}};
+  assets::WriteFileAtomically(path, t.dump(2) + "\n");
+}
+
+}  // namespace
+
+TunnelReport RunTunnel(const TunnelOptions& o) {
+  TunnelModel model(o.model);
+  const sweep::Grid grid = TunnelGrid(o, model);
+  model.Prepare(grid.axes()[1].values);
+  const std::string fingerprint =
+      output::Sha256Hex(Plan(model, o.settings, grid));
   sweep::GridRunOptions run;
   run.out_dir = o.out;
   run.fingerprint = fingerprint;
   run.result_columns = TunnelColumns();
-  run.threads =
-      o.threads > 0
-          ? o.threads
-          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  run.threads = sweep::WorkerThreads(o.threads);
   run.progress = o.progress;
   run.label = "tunnel";
   const TunnelSettings settings = o.settings;
@@ -200,60 +250,13 @@ TunnelReport RunTunnel(const TunnelOptions& o) {
       },
       run);
   sweep::Journal journal(o.out + "/journal.tsv", fingerprint, TunnelColumns());
-  const auto& rows = journal.rows();
-  WriteTunnelCsv(o.out + "/tunnel.csv", grid, rows);
-  std::vector<TestPoint> points;
-  for (const auto& [index, row] : rows) {
-    if (row.result.status != "ok") continue;
-    ++report.ok;
-    const auto p = grid.Point(index);
-    const auto& v = row.result.values;
-    points.push_back({p[0], p[1], v[1], v[2], v[3]});
-  }
-  nlohmann::json fits = nlohmann::json::array();
-  for (const Fit51& f : FitModel51(points)) fits.push_back(ToJson(f));
-  nlohmann::json setup = {{"file", model.path()},
-                          {"sha256", model.sha256()},
-                          {"area_m2", model.area()},
-                          {"chord_m", model.chord()},
-                          {"density_kg_m3", model.density()},
-                          {"viscosity_m2_s", model.viscosity()},
-                          {"mass_kg", model.mass()},
-                          {"rest_angle_deg", model.rest_angle() / kDeg}};
-  nlohmann::json definitions = {
-      {"u", "U = Re nu / c (Table 5.2), c the mean aerodynamic chord"},
-      {"k", "k = pi f c / U, the reduced frequency"},
-      {"CL", "cycle-averaged lift (normal to the stream, up) / (q S)"},
-      {"CD", "cycle-averaged drag (along the stream; < 0 is thrust) / (q S)"},
-      {"q", "rho U^2 / 2; S the planform area of the wings"},
-      {"model_5_1",
-       "C_L = C_L,k k + C_L,k0; C_D = C_D,k k + C_D,k0 per "
-       "(alpha, Re); 3sigma = 3 standard errors"}};
-  nlohmann::json j = {{"provenance", output::Provenance()},
-                      {"model", setup},
-                      {"definitions", definitions},
-                      {"fits", fits}};
-  assets::WriteFileAtomically(o.out + "/fits.json", j.dump(2) + "\n");
-  nlohmann::json axes = nlohmann::json::array();
-  for (const auto& a : grid.axes()) {
-    axes.push_back({{"key", a.name}, {"spec", a.spec}, {"values", a.values}});
-  }
-  nlohmann::json status = nlohmann::json::object();
-  for (const auto& [k, v] : report.run.status_counts) status[k] = v;
-  nlohmann::json t = {{"provenance", output::Provenance()},
-                      {"model", setup},
-                      {"definitions", definitions},
-                      {"axes", axes},
-                      {"settings", Settings(o.settings)},
-                      {"fingerprint", fingerprint},
-                      {"timings",
-                       {{"wall_seconds", report.run.wall_seconds},
-                        {"busy_seconds", report.run.busy_seconds},
-                        {"workers", report.run.workers},
-                        {"resumed", report.run.resumed},
-                        {"evaluated", report.run.evaluated}}},
-                      {"status", status}};
-  assets::WriteFileAtomically(o.out + "/tunnel.json", t.dump(2) + "\n");
+  WriteTunnelCsv(o.out + "/tunnel.csv", grid, journal.rows());
+  const std::vector<TestPoint> points = OkPoints(grid, journal.rows());
+  report.ok = points.size();
+  const nlohmann::json setup = SetupJson(model);
+  WriteFits(o.out + "/fits.json", setup, points);
+  WriteRunJson(o.out + "/tunnel.json", grid, setup, o.settings, fingerprint,
+               report.run);
   return report;
 }
 

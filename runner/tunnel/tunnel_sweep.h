@@ -25,8 +25,8 @@ struct TunnelOptions {
   std::string alpha_deg = "0:50:11";
   std::string re = "6600,13000,21000";  // Table 5.2
   std::string freq_hz = "0,7,12,15";    // Table 5.2 and no flapping
-  std::string out;
-  int threads = 0;  // 0: all cores
+  std::string out;                      // not empty
+  int threads = 0;                      // >= 0 (0: all cores)
   TunnelSettings settings;
   bool progress = true;
 };

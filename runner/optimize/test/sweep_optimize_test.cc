@@ -6,7 +6,9 @@
 
 #include <cmath>
 
+#include "plugins/config/config.h"
 #include "runner/optimize/contour_optimum.h"
+#include "runner/optimize/gait_study.h"
 #include "runner/optimize/linear_fit.h"
 #include "runner/optimize/surface.h"
 
@@ -133,6 +135,28 @@ TEST(FitLine, ExactAndNoisyLines) {
   const auto noisy = FitLine({1, 2, 3, 4}, {1, 3, 2, 4});
   EXPECT_LT(noisy.r2, 0.9);
   EXPECT_TRUE(std::isnan(FitLine({1}, {2}).r2));
+}
+
+// --gamma and --speeds: the axis forms, every value checked.
+std::string ListError(std::vector<double> (*parse)(const std::string&),
+                      const std::string& text) {
+  try {
+    parse(text);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(OptimizeOptions, WeightsAndSpeedsAreCheckedPerValue) {
+  EXPECT_EQ(ParseGammas("0:10:3"), (std::vector<double>{0, 5, 10}));
+  EXPECT_EQ(ListError(ParseGammas, "0,-1"),
+            "--gamma: weights must be >= 0, got -1");
+  EXPECT_EQ(ParseContourSpeeds("1,2"), (std::vector<double>{1, 2}));
+  EXPECT_EQ(ListError(ParseContourSpeeds, "0,1"),
+            "--speeds: speeds must be > 0 BL/s, got 0");
+  EXPECT_NE(ListError(ParseContourSpeeds, "1BL/s").find("--speeds"),
+            std::string::npos);
 }
 
 }  // namespace

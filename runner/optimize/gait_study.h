@@ -1,0 +1,46 @@
+// `finwing optimize`: the gait optimization of a finished sweep
+// (gait_optimization.h, Sec. 4.1.3-4.2.5) written to an output folder:
+//   optimal.csv       every optimum: the slice's axis values, gamma, speed,
+//                     the gait, J (4.9), J_E, J_SL, St, at_boundary
+//   pareto.csv        the Pareto fronts of (J_E, J_SL) (Fig. 4.7)
+//   linear_fits.json  k1 and its rule, the laws (4.10) per slice and gamma,
+//                     the counts of optima; the summaries of the following
+//   refined.csv       (refine) each optimum not at the grid's edge polished
+//                     on new simulations (refine.h)
+//   adaptive.csv,     (adaptive) the adaptive contour search of each slice
+//   adaptive_points.csv  and speed (adaptive_search.h, Sec. 4.3), its optima
+//                     next to the grid's, and the points it ran in order
+#pragma once
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace finwing::optimize {
+
+struct GaitStudySettings {
+  std::string sweep;  // the --out folder of finwing sweep
+  std::vector<double> gammas = {0, 1, 5, 10, 20, 50, 75, 100};  // (4.9)
+  std::vector<double> speeds_bl = {1, 2, 5, 10, 15, 20};  // contours [BL/s]
+  std::string out;                                        // the output folder
+  double k1 = 0;          // (4.9), > 0; else the rule of gait_optimization.h
+  bool refine = false;    // refined.csv
+  bool adaptive = false;  // adaptive.csv, adaptive_points.csv
+  int threads = 0;        // for the new simulations, >= 0 (0: all cores)
+};
+
+// --gamma: the weights gamma of (4.9), a list (sweep/axis.h forms), each
+// >= 0. Throws ConfigError naming --gamma.
+std::vector<double> ParseGammas(const std::string& text);
+// --speeds: the contour speeds [BL/s], each > 0. Throws ConfigError naming
+// --speeds.
+std::vector<double> ParseContourSpeeds(const std::string& text);
+
+// Runs the optimization, writes the files above and reports to `report` as
+// it goes: the slices, k1 and the counts, one line per law, the refine and
+// adaptive results, the files written. Throws ConfigError for a bad sweep
+// folder (or, for refine and adaptive, an experiment file that is gone or
+// changed) before anything is written.
+void RunGaitStudy(const GaitStudySettings& settings, std::ostream& report);
+
+}  // namespace finwing::optimize

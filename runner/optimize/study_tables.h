@@ -1,0 +1,36 @@
+// The tables and JSON of `finwing optimize` (gait_study.h) from the grid
+// optima: each row starts with the values of its slice's other axes.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "runner/optimize/gait_optimization.h"
+
+namespace finwing::optimize {
+
+// "key1,key2,": the slice's other axes, for a CSV header.
+std::string SliceHeader(const Slice& slice);
+// Their values, "v1,v2,".
+std::string SliceValues(const Slice& slice);
+// {"key1": v1, ...}.
+nlohmann::json SliceJson(const Slice& slice);
+
+// optimal.csv and pareto.csv.
+std::string OptimalCsv(const std::vector<Slice>& slices,
+                       const std::vector<GaitOptimum>& optima);
+std::string ParetoCsv(const std::vector<Slice>& slices,
+                      const std::vector<double>& speeds_bl);
+
+// The "laws" of linear_fits.json.
+nlohmann::json LawsJson(const std::vector<Slice>& slices,
+                        const std::vector<GaitLaw>& laws);
+// [min, max] of the Strouhal numbers of all laws; null when none has one.
+nlohmann::json StrouhalRange(const std::vector<GaitLaw>& laws);
+// One line per law: n, R^2 of both fits, the amplitude limits, St range.
+void PrintLaws(std::ostream& report, const std::vector<Slice>& slices,
+               const std::vector<GaitLaw>& laws);
+
+}  // namespace finwing::optimize

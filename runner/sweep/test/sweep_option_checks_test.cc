@@ -1,0 +1,66 @@
+// The CLI11 checks of option_checks.h refuse as the old hand-written checks
+// did: the same message for the value CLI11 assigns ("" is 0), and texts
+// CLI11 cannot convert left to its own error.
+#include <gtest/gtest.h>
+
+#include <CLI/CLI.hpp>
+
+#include "plugins/config/config.h"
+#include "runner/sweep/option_checks.h"
+
+namespace finwing::sweep {
+namespace {
+
+// The ConfigError message of parsing `--x text`, "ok", or "CLI11".
+template <typename T>
+std::string Parse(const CLI::Validator& check, const std::string& text) {
+  CLI::App app;
+  T value{};
+  app.add_option("--x", value)->check(check);
+  std::vector<std::string> args = {text, "--x"};  // CLI11 reads back to front
+  try {
+    app.parse(args);
+  } catch (const ConfigError& e) {
+    return e.what();
+  } catch (const CLI::ParseError&) {
+    return "CLI11";
+  }
+  return "ok";
+}
+
+TEST(SweepOptionChecks, ThreadsRefuseNegativeCounts) {
+  EXPECT_EQ(Parse<int>(ThreadsCheck(), "0"), "ok");
+  EXPECT_EQ(Parse<int>(ThreadsCheck(), "-2"),
+            "--threads: expected a whole number >= 1 (0: all cores), got -2");
+  EXPECT_EQ(Parse<int>(ThreadsCheck(), "-2.5"), "CLI11");
+  EXPECT_EQ(Parse<int>(ThreadsCheck(), "99999999999"), "CLI11");
+}
+
+TEST(SweepOptionChecks, WholeNumbersAreCheckedAsCliElevenReadsThem) {
+  const auto periods = WholeNumberInRange("--periods", 1, 1000);
+  EXPECT_EQ(Parse<int>(periods, "1000"), "ok");
+  EXPECT_EQ(Parse<int>(periods, "0"),
+            "--periods: expected a whole number in [1, 1000], got 0");
+  EXPECT_EQ(Parse<int>(periods, ""),
+            "--periods: expected a whole number in [1, 1000], got 0");
+  EXPECT_EQ(Parse<int>(periods, "-010"),
+            "--periods: expected a whole number in [1, 1000], got -8");
+  EXPECT_EQ(Parse<int>(periods, "1e4"), "CLI11");
+}
+
+TEST(SweepOptionChecks, RealNumbers) {
+  const auto positive =
+      RealNumberCheck([](double v) { return v > 0; }, "--x: must be positive");
+  EXPECT_EQ(Parse<double>(positive, "0.5"), "ok");
+  EXPECT_EQ(Parse<double>(positive, "-1"), "--x: must be positive");
+  EXPECT_EQ(Parse<double>(positive, ""), "--x: must be positive");
+  EXPECT_EQ(Parse<double>(positive, "abc"), "CLI11");
+}
+
+TEST(SweepOptionChecks, WorkerThreads) {
+  EXPECT_EQ(WorkerThreads(3), 3);
+  EXPECT_GE(WorkerThreads(0), 1);
+}
+
+}  // namespace
+}  // namespace finwing::sweep
