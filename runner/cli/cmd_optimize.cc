@@ -7,7 +7,7 @@
 
 #include "runner/cli/commands.h"
 #include "runner/optimize/gait_study.h"
-#include "runner/sweep/option_checks.h"
+#include "runner/output/validators.h"
 
 namespace finwing::cli {
 
@@ -31,15 +31,14 @@ void AddOptimizeCommand(CLI::App& app) {
   cmd->add_option("--k1", s->k1,
                   "Scale k1 of (4.9) (default: the rule of "
                   "linear_fits.json)")
-      ->check(
-          sweep::RealNumberCheck([](double v) { return !(v < 0); },
-                                 "--k1: expected > 0 (0: the default rule)"));
+      ->check(output::NumberCheck([](double v) { return !(v < 0); },
+                                  "--k1: expected > 0 (0: the default rule)"));
   cmd->add_flag("--refine", s->refine,
                 "Polish every optimum with NLopt COBYLA on new simulations");
   cmd->add_flag("--adaptive", s->adaptive,
                 "Adaptive contour search (Sec. 4.3) with simulation counts");
   cmd->add_option("--threads", s->threads, "Threads for new simulations")
-      ->check(sweep::ThreadsCheck());
+      ->check(output::ThreadsCheck());
   cmd->callback([s] { optimize::RunGaitStudy(*s, std::cout); });
 }
 

@@ -6,8 +6,8 @@
 #include <memory>
 
 #include "runner/cli/commands.h"
+#include "runner/output/validators.h"
 #include "runner/sweep/experiment_sweep.h"
-#include "runner/sweep/option_checks.h"
 
 namespace finwing::cli {
 namespace {
@@ -41,7 +41,7 @@ void AddSweepCommand(CLI::App& app) {
                   "journal.tsv)")
       ->required();
   cmd->add_option("--threads", s.threads, "Worker threads (0: all cores)")
-      ->check(sweep::ThreadsCheck());
+      ->check(output::ThreadsCheck());
   cmd->add_option_function<std::string>(
       "--shard",
       [o](const std::string& text) {

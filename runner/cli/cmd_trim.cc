@@ -7,7 +7,7 @@
 #include <memory>
 
 #include "runner/cli/commands.h"
-#include "runner/sweep/option_checks.h"
+#include "runner/output/validators.h"
 #include "runner/tunnel/trim_answer.h"
 
 namespace finwing::cli {
@@ -30,14 +30,14 @@ void AddTrimCommand(CLI::App& app) {
       ->required();
   cmd->add_option("--speed", s->speed, "Flight speed U [m/s]")
       ->check(
-          sweep::RealNumberCheck(PositiveOrUnset, "--speed: must be positive"));
+          output::NumberCheck(PositiveOrUnset, "--speed: must be positive"));
   cmd->add_option("--re", s->re, "Or the Reynolds number U c / nu");
   cmd->add_option("--weight", s->weight, "Weight W [N]")
-      ->check(sweep::RealNumberCheck(PositiveOrUnset,
-                                     "--weight: must be positive"));
+      ->check(
+          output::NumberCheck(PositiveOrUnset, "--weight: must be positive"));
   cmd->add_option("--mass-kg", s->mass,
                   "Or the mass [kg] (default: the model's mass)")
-      ->check(sweep::RealNumberCheck(
+      ->check(output::NumberCheck(
           [](double v) {
             return PositiveOrUnset(v * tunnel::kStandardGravity);
           },

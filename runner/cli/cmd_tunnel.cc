@@ -9,7 +9,6 @@
 #include "runner/cli/commands.h"
 #include "runner/output/plot.h"
 #include "runner/output/validators.h"
-#include "runner/sweep/option_checks.h"
 #include "runner/tunnel/tunnel_sweep.h"
 
 namespace finwing::cli {
@@ -66,18 +65,18 @@ void AddTunnelCommand(CLI::App& app) {
           [](const std::string& text) { return !text.empty(); },
           [](const std::string&) { return "--out: a folder is required"; }));
   cmd->add_option("--threads", o.threads, "Worker threads (0: all cores)")
-      ->check(sweep::ThreadsCheck());
+      ->check(output::ThreadsCheck());
   cmd->add_option("--settle-periods", o.settings.settle_periods,
                   "Periods discarded as transient (2)")
-      ->check(sweep::WholeNumberInRange("--settle-periods", 0, 1000));
+      ->check(output::WholeNumberInRange("--settle-periods", 0, 1000));
   cmd->add_option("--periods", o.settings.periods, "Periods averaged (3)")
-      ->check(sweep::WholeNumberInRange("--periods", 1, 1000));
+      ->check(output::WholeNumberInRange("--periods", 1, 1000));
   cmd->add_option("--steps-per-period", o.settings.min_steps,
                   "Time steps per period at least (200)")
-      ->check(sweep::WholeNumberInRange("--steps-per-period", 8, 1000000));
+      ->check(output::WholeNumberInRange("--steps-per-period", 8, 1000000));
   cmd->add_option("--hold-period", o.settings.hold_period,
                   "Averaging window length at f = 0 [s] (0.05)")
-      ->check(sweep::RealNumberCheck(
+      ->check(output::NumberCheck(
           [](double v) { return v > 0 && std::isfinite(v); },
           [](double v) {
             return "--hold-period: expected a positive time in s, got " +

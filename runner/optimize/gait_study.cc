@@ -9,8 +9,8 @@
 #include "runner/optimize/study_reruns.h"
 #include "runner/optimize/study_tables.h"
 #include "runner/output/provenance.h"
+#include "runner/output/validators.h"
 #include "runner/sweep/axis.h"
-#include "runner/sweep/option_checks.h"
 
 namespace finwing::optimize {
 namespace {

@@ -41,3 +41,7 @@ file(CREATE_LINK ${PROJECT_SOURCE_DIR}/models
   ${CMAKE_BINARY_DIR}/share/finwing/models SYMBOLIC)
 file(CREATE_LINK ${PROJECT_SOURCE_DIR}/scripts/plots
   ${CMAKE_BINARY_DIR}/share/finwing/plots SYMBOLIC)
+
+if(FINWING_BUILD_TESTS)
+  finwing_gtest(validators_test LABEL unit LINK finwing_output)
+endif()

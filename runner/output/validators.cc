@@ -1,24 +1,36 @@
 #include "runner/output/validators.h"
 
-#include <climits>
-#include <cmath>
-#include <cstdlib>
-
 #include "plugins/config/config.h"
 
 namespace finwing::output {
+namespace {
 
-CLI::Validator NumberCheck(std::function<bool(double)> ok,
-                           std::function<std::string(double)> message) {
+// The value CLI11 assigns to a T option from `text` (an empty text is 0);
+// false when it cannot convert it, which CLI11 then reports itself.
+template <typename T>
+bool Assigned(const std::string& text, T& value) {
+  return CLI::detail::lexical_assign<T, T>(text, value);
+}
+
+template <typename T>
+CLI::Validator ValueCheck(std::function<bool(T)> ok,
+                          std::function<std::string(T)> message) {
   return CLI::Validator(
       [ok = std::move(ok), message = std::move(message)](std::string& text) {
-        char* end = nullptr;
-        const double v = std::strtod(text.c_str(), &end);
-        if (end == text.c_str() || *end != '\0') return std::string();
-        if (!ok(v)) throw ConfigError(message(v));
+        T value{};
+        if (Assigned(text, value) && !ok(value)) {
+          throw ConfigError(message(value));
+        }
         return std::string();
       },
       "");
+}
+
+}  // namespace
+
+CLI::Validator NumberCheck(std::function<bool(double)> ok,
+                           std::function<std::string(double)> message) {
+  return ValueCheck<double>(std::move(ok), std::move(message));
 }
 
 CLI::Validator NumberCheck(std::function<bool(double)> ok,
@@ -28,21 +40,30 @@ CLI::Validator NumberCheck(std::function<bool(double)> ok,
 
 CLI::Validator IntegerCheck(std::function<bool(int)> ok,
                             std::function<std::string(int)> message) {
-  const auto holds_int = [](double v) {
-    return v == std::floor(v) && v >= INT_MIN && v <= INT_MAX;
-  };
-  return NumberCheck(
-      [ok = std::move(ok), holds_int](double v) {
-        return !holds_int(v) || ok(static_cast<int>(v));
-      },
-      [message = std::move(message)](double v) {
-        return message(static_cast<int>(v));
-      });
+  return ValueCheck<int>(std::move(ok), std::move(message));
 }
 
 CLI::Validator IntegerCheck(std::function<bool(int)> ok,
                             const std::string& message) {
   return IntegerCheck(std::move(ok), [message](int) { return message; });
+}
+
+CLI::Validator WholeNumberInRange(const std::string& option, int lo, int hi) {
+  return IntegerCheck([lo, hi](int v) { return v >= lo && v <= hi; },
+                      [option, lo, hi](int v) {
+                        return option + ": expected a whole number in [" +
+                               std::to_string(lo) + ", " + std::to_string(hi) +
+                               "], got " + std::to_string(v);
+                      });
+}
+
+CLI::Validator ThreadsCheck() {
+  return IntegerCheck(
+      [](int v) { return v >= 0; },
+      [](int v) {
+        return "--threads: expected a whole number >= 1 (0: all cores), got " +
+               std::to_string(v);
+      });
 }
 
 CLI::Validator TextCheck(

@@ -1,7 +1,8 @@
 // CLI11 validators that refuse a bad option value as finwing refuses any bad
 // input: a ConfigError (exit code 1) whose message names the option and the
-// valid range. A value that is not a number at all is left to CLI11's own
-// conversion error. The validators add nothing to --help.
+// valid range. They check the value CLI11 itself assigns (an empty text is
+// 0); a text it cannot convert (e.g. "1e3" for a whole number) is left to
+// its own conversion error. The validators add nothing to --help.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -19,12 +20,16 @@ CLI::Validator NumberCheck(std::function<bool(double)> ok,
 CLI::Validator NumberCheck(std::function<bool(double)> ok,
                            const std::string& message);
 // A whole number (an int option) that must satisfy `ok`; else
-// ConfigError(message(value)). Values an int cannot hold are left to CLI11's
-// conversion error.
+// ConfigError(message(value)).
 CLI::Validator IntegerCheck(std::function<bool(int)> ok,
                             std::function<std::string(int)> message);
 CLI::Validator IntegerCheck(std::function<bool(int)> ok,
                             const std::string& message);
+// "OPTION: expected a whole number in [lo, hi], got N" outside [lo, hi].
+CLI::Validator WholeNumberInRange(const std::string& option, int lo, int hi);
+// --threads N of the commands that run simulations in parallel: N >= 0
+// (0: one per core).
+CLI::Validator ThreadsCheck();
 // A text value that must satisfy `ok`; else ConfigError(message(value)).
 CLI::Validator TextCheck(
     std::function<bool(const std::string&)> ok,

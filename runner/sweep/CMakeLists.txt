@@ -11,7 +11,6 @@ add_library(finwing_sweep STATIC
   steady_state.cc
   experiment.cc
   fish_sweep.cc
-  option_checks.cc
   sweep_folder.cc
   experiment_sweep.cc
   shard_merge.cc
@@ -27,7 +26,6 @@ endif()
 
 if(FINWING_BUILD_TESTS)
   finwing_gtest(sweep_axis_test LABEL unit LINK finwing_sweep)
-  finwing_gtest(sweep_option_checks_test LABEL unit LINK finwing_sweep)
   finwing_gtest(sweep_engine_test LABEL model LINK finwing_sweep)
   # The 4 x 4 App. D.2 subsample with the 30 s fixed horizon (minutes): one
   # process, not discovered.

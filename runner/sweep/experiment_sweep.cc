@@ -5,9 +5,9 @@
 
 #include "assets/output_file.h"
 #include "runner/output/provenance.h"
+#include "runner/output/validators.h"
 #include "runner/sweep/fish_sweep.h"
 #include "runner/sweep/mpi_context.h"
-#include "runner/sweep/option_checks.h"
 
 namespace finwing::sweep {
 namespace {

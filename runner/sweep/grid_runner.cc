@@ -318,4 +318,9 @@ GridRunReport RunGrid(const Grid& grid, const EvaluatorFactory& factory,
   return report;
 }
 
+int WorkerThreads(int requested) {
+  if (requested > 0) return requested;
+  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
 }  // namespace finwing::sweep

@@ -118,4 +118,7 @@ void WriteGridCsv(const std::string& path, const Grid& grid,
                   const std::vector<std::string>& columns,
                   std::vector<GridRow> rows);
 
+// The worker threads for --threads N: N, or one per core for N = 0.
+int WorkerThreads(int requested);
+
 }  // namespace finwing::sweep

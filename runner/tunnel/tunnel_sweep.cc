@@ -7,9 +7,9 @@
 #include "plugins/config/config.h"
 #include "plugins/config/number_text.h"
 #include "runner/output/provenance.h"
+#include "runner/output/validators.h"
 #include "runner/sweep/axis.h"
 #include "runner/sweep/journal.h"
-#include "runner/sweep/option_checks.h"
 #include "runner/tunnel/linear_model.h"
 
 namespace finwing::tunnel {

@@ -137,5 +137,10 @@ TEST(Journal, LinesRoundTripBitForBit) {
   EXPECT_FALSE(DecodeJournalLine(line.substr(0, line.size() - 1), 4));
 }
 
+TEST(GridRunner, WorkerThreadsAreTheGivenCountOrOnePerCore) {
+  EXPECT_EQ(WorkerThreads(3), 3);
+  EXPECT_GE(WorkerThreads(0), 1);
+}
+
 }  // namespace
 }  // namespace finwing::sweep
