@@ -79,6 +79,19 @@ def problems_of(path, text):
     return problems
 
 
+def cli_problems(root):
+    """runner/cli/ holds main.cc, one cmd_<subcommand>.cc each, and its
+    CMakeLists.txt: the command line and nothing else."""
+    folder = root / "runner/cli"
+    if not folder.is_dir():
+        return []
+    return [f"runner/cli/{p.name}: only main.cc and cmd_*.cc belong in the "
+            "command line; put the code in a library of runner/"
+            for p in sorted(folder.iterdir())
+            if p.name not in ("main.cc", "CMakeLists.txt")
+            and not (p.name.startswith("cmd_") and p.suffix == ".cc")]
+
+
 def main():
     root = Path(sys.argv[1] if len(sys.argv) > 1 else ".").resolve()
     problems = []
@@ -92,9 +105,10 @@ def main():
             if rel.startswith("tests/layering/"):
                 continue  # the check's own test: includes against the layers
             problems += problems_of(rel, path.read_text(errors="replace"))
+    problems += cli_problems(root)
     for p in problems:
         print(p)
-    print(f"layering: {files} files, {len(problems)} includes against the "
+    print(f"layering: {files} files, {len(problems)} findings against the "
           "layers")
     return 1 if problems else 0
 

@@ -154,7 +154,8 @@ set_tests_properties(BundledModelsAreGenerated compare_cli_writes_outputs
   determinism.checker.catches_duplicates_on_resume PROPERTIES LABELS cli)
 
 # The layering of the includes (scripts/check_layering.py, also in make
-# lint), and the check's own test: a tree with three includes against it.
+# lint), and the check's own test: a tree with three includes against it
+# and a helper header in the command line.
 add_test(NAME layering.source_tree
   COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/check_layering.py
     ${PROJECT_SOURCE_DIR})
@@ -162,6 +163,6 @@ add_test(NAME layering.catches_upward_includes
   COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/check_layering.py
     ${CMAKE_CURRENT_SOURCE_DIR}/layering/upward)
 set_tests_properties(layering.catches_upward_includes PROPERTIES
-  PASS_REGULAR_EXPRESSION "3 includes against the layers")
+  PASS_REGULAR_EXPRESSION "4 findings against the layers")
 set_tests_properties(layering.source_tree layering.catches_upward_includes
   PROPERTIES LABELS unit)

@@ -39,7 +39,6 @@ class MujocoSystem : public MechanicalSystem {
   Eigen::VectorXd DriftAcceleration(const Eigen::VectorXd& q,
                                     const Eigen::VectorXd& qd) const override;
 
-  const std::vector<int>& input_dofs() const { return input_dofs_; }
   // The model's qpos0.
   Eigen::VectorXd DefaultConfiguration() const;
   // Parses "JOINT=VALUE,..." (VALUE in m or rad, or with a 'deg' suffix) over

@@ -3,13 +3,13 @@
 //   assets convert IN OUT              any assimp mesh -> .obj/.stl/...
 //   assets foil --chord C --span B --out FILE [--naca 0012 ...]
 //   assets fish --length L --thickness T --out FILE [...]
+#include <CLI/CLI.hpp>
 #include <iostream>
 #include <memory>
 #include <string>
 
 #include "assets/actions.h"
 #include "assets/mesh_io.h"
-#include "runner/cli/commands.h"
 
 namespace finwing::cli {
 namespace {

@@ -1,6 +1,7 @@
 // finwing averaging MODEL --inputs J1,J2 --at J=V,... [--out DIR]
 // The equilibrium conditions (2.18) of a model with vibrational inputs, the
 // optimal waveforms and a run (Sec. 2.5): averaging::RunAveragingStudy.
+#include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -8,7 +9,6 @@
 #include <optional>
 
 #include "runner/averaging/averaging_study.h"
-#include "runner/cli/commands.h"
 #include "runner/output/validators.h"
 
 namespace finwing::cli {

@@ -1,10 +1,10 @@
 // finwing bench: step time with the plugins over the step time of the same
 // tree in stock MuJoCo, both replaying the plugin model's recorded motion
 // (runner/run/bench.h).
+#include <CLI/CLI.hpp>
 #include <iostream>
 #include <memory>
 
-#include "runner/cli/commands.h"
 #include "runner/run/bench.h"
 
 namespace finwing::cli {

@@ -1,12 +1,12 @@
 // finwing cart-fin [MODEL] --out DIR [--duration S] [--phase-deg PHI]
 // The fin on a cart of Sec. 3.2.3.5 (Fig. 3.11-3.12), MuJoCo against the
 // averaged dynamics: averaging::RunCartFinStudy.
+#include <CLI/CLI.hpp>
 #include <cmath>
 #include <iostream>
 #include <memory>
 
 #include "runner/averaging/cart_fin_study.h"
-#include "runner/cli/commands.h"
 #include "runner/output/validators.h"
 
 namespace finwing::cli {

@@ -1,12 +1,12 @@
 // finwing compare MODEL_OR_MORPHOLOGY [--gait ...] [--duration S] [--out DIR]
 // Runs the plugin model and the independent analytic model on the same fish
 // and gait and reports how far apart they are (docs/analytic.md).
+#include <CLI/CLI.hpp>
 #include <cmath>
 #include <iostream>
 #include <memory>
 #include <string>
 
-#include "runner/cli/commands.h"
 #include "runner/compare/compare_outputs.h"
 #include "runner/output/validators.h"
 

@@ -1,10 +1,10 @@
 // finwing merge --out DIR SHARD_DIR...: joins the shards of one sweep
 // (finwing sweep --shard K/N, e.g. from a Slurm job array) into the grid.csv
 // one process would have written, see runner/sweep/shard_merge.h.
+#include <CLI/CLI.hpp>
 #include <iostream>
 #include <memory>
 
-#include "runner/cli/commands.h"
 #include "runner/sweep/shard_merge.h"
 
 namespace finwing::cli {

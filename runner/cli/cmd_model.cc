@@ -2,6 +2,7 @@
 // fish from a morphology (preset, TOML file, key=value overrides), or of
 // the Ch. 5 ornithopter in a wind tunnel from its design parameters (Table
 // 5.1 defaults).
+#include <CLI/CLI.hpp>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -9,7 +10,6 @@
 #include "models/files/fish_model_file.h"
 #include "models/files/ornithopter_model_file.h"
 #include "models/generator/morphology.h"
-#include "runner/cli/commands.h"
 #include "runner/output/validators.h"
 
 namespace finwing::cli {

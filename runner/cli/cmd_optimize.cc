@@ -2,10 +2,10 @@
 //   [--k1 K] [--refine] [--adaptive] [--threads N]: optimal gaits on the
 // constant-speed contours of a sweep (Sec. 4.1.3-4.2.5), see
 // runner/optimize/gait_study.h.
+#include <CLI/CLI.hpp>
 #include <iostream>
 #include <memory>
 
-#include "runner/cli/commands.h"
 #include "runner/optimize/gait_study.h"
 #include "runner/output/validators.h"
 

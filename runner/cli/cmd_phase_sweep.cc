@@ -1,10 +1,10 @@
 // finwing phase-sweep MODEL --joint theta --phase-deg -180:180:13: sweeps the
 // phase of one prescribed joint and writes the net forces per period (Fig.
 // 3.10 for the Table 3.2 foil) to CSV and a plot.
+#include <CLI/CLI.hpp>
 #include <iostream>
 #include <memory>
 
-#include "runner/cli/commands.h"
 #include "runner/output/validators.h"
 #include "runner/run/phase_sweep.h"
 

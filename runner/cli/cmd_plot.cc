@@ -1,10 +1,10 @@
 // finwing plot DIR [--sweep DIR] [--out DIR]: the figures of Ch. 4 from a
 // `finwing optimize` folder (scripts/plots/plot_sweep.py, matplotlib).
+#include <CLI/CLI.hpp>
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
 
-#include "runner/cli/commands.h"
 #include "runner/output/paths.h"
 #include "runner/output/plot.h"
 #include "runner/output/validators.h"

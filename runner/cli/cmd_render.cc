@@ -2,6 +2,7 @@
 // overlays: one still (--out), a montage over one period (--montage N), a
 // strobe image (--strobe N), an MP4 video (--video) and/or PNG frames
 // (--frames); --bench times a montage and a video.
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -10,7 +11,6 @@
 
 #include "plugins/host/simulation.h"
 #include "render/request.h"
-#include "runner/cli/commands.h"
 #include "runner/output/progress.h"
 #include "runner/output/version.h"
 #include "runner/run/gait_run.h"

@@ -1,9 +1,9 @@
 // finwing run MODEL [--gait key=value ...] [--duration S] [--out DIR]
+#include <CLI/CLI.hpp>
 #include <cmath>
 #include <iostream>
 #include <memory>
 
-#include "runner/cli/commands.h"
 #include "runner/run/model_run.h"
 
 namespace finwing::cli {

@@ -2,10 +2,10 @@
 //   [--fixed-horizon]: the gait grid of an experiment (Sec. 4.1.2), resumable,
 // in parallel over threads or MPI ranks (mpirun -n N finwing sweep ...), see
 // runner/sweep/experiment_sweep.h.
+#include <CLI/CLI.hpp>
 #include <iostream>
 #include <memory>
 
-#include "runner/cli/commands.h"
 #include "runner/output/validators.h"
 #include "runner/sweep/experiment_sweep.h"
 

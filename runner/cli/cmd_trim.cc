@@ -2,11 +2,11 @@
 // frequency of steady, straight and level flight from the fitted model (5.1)
 // of a tunnel run (Sec. 5.2), or why there is none in the tested range; see
 // runner/tunnel/trim_answer.h.
+#include <CLI/CLI.hpp>
 #include <cmath>
 #include <iostream>
 #include <memory>
 
-#include "runner/cli/commands.h"
 #include "runner/output/validators.h"
 #include "runner/tunnel/trim_answer.h"
 

@@ -1,12 +1,12 @@
 // finwing tunnel MODEL --alpha-deg A --re R --freq-hz F --out DIR: the
 // wind-tunnel campaign of Sec. 5.2 (Figs. 5.6-5.11), resumable and parallel,
 // see runner/tunnel/tunnel_sweep.h.
+#include <CLI/CLI.hpp>
 #include <cmath>
 #include <iostream>
 #include <memory>
 
 #include "plugins/config/number_text.h"
-#include "runner/cli/commands.h"
 #include "runner/output/plot.h"
 #include "runner/output/validators.h"
 #include "runner/tunnel/tunnel_sweep.h"

@@ -1,11 +1,11 @@
 // finwing validate MODEL.xml...: load, list plugin instances with their
 // resolved parameters, exit 0; or one message naming file, instance and key.
+#include <CLI/CLI.hpp>
 #include <iostream>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "runner/cli/commands.h"
 #include "runner/run/model_description.h"
 
 namespace finwing::cli {

@@ -3,6 +3,7 @@
 //                           [--families ...] --out DIR
 // Shape parameters and costs of input waveforms, and the waveforms of least
 // cost for given mu conditions: runner/averaging/waveform_study.h.
+#include <CLI/CLI.hpp>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -10,7 +11,6 @@
 
 #include "assets/output_file.h"
 #include "runner/averaging/waveform_study.h"
-#include "runner/cli/commands.h"
 #include "runner/output/validators.h"
 
 namespace finwing::cli {

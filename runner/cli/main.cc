@@ -8,9 +8,29 @@
 #include "plugins/config/config.h"
 #include "plugins/host/registry.h"
 #include "plugins/host/simulation.h"
-#include "runner/cli/commands.h"
 #include "runner/output/provenance.h"
 #include "runner/output/version.h"
+
+// The subcommands, one file each (runner/cli/cmd_*.cc).
+namespace finwing::cli {
+void AddValidateCommand(CLI::App& app);
+void AddBenchCommand(CLI::App& app);
+void AddModelCommand(CLI::App& app);
+void AddRunCommand(CLI::App& app);
+void AddCompareCommand(CLI::App& app);
+void AddPhaseSweepCommand(CLI::App& app);
+void AddSweepCommand(CLI::App& app);
+void AddMergeCommand(CLI::App& app);
+void AddOptimizeCommand(CLI::App& app);
+void AddPlotCommand(CLI::App& app);
+void AddRenderCommand(CLI::App& app);
+void AddAssetsCommand(CLI::App& app);
+void AddWaveformCommand(CLI::App& app);
+void AddAveragingCommand(CLI::App& app);
+void AddCartFinCommand(CLI::App& app);
+void AddTunnelCommand(CLI::App& app);
+void AddTrimCommand(CLI::App& app);
+}  // namespace finwing::cli
 
 int main(int argc, char** argv) try {
   CLI::App app{"finwing: quasi-steady fins and wings on MuJoCo " +
