@@ -6,9 +6,11 @@ find_package(tomlplusplus REQUIRED)
 add_library(finwing_models STATIC
   generator/mjcf_common.cc
   generator/morphology.cc
+  generator/morphology_presets.cc
   generator/fish_generator.cc
   generator/planform.cc
   generator/ornithopter_generator.cc
+  generator/ornithopter_validate.cc
 )
 target_include_directories(finwing_models PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(finwing_models

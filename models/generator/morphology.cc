@@ -80,13 +80,19 @@ std::vector<std::string> Morphology::Keys() {
       kDownwashForm, kAddedMassForm};
 }
 
-Morphology Morphology::FromConfig(Config& c) {
-  Morphology m;
+namespace {
+
+// L, a whole number of peduncle/fin pairs.
+int ReadLinks(Config& c) {
   const double links = c.RequiredNumber(kLinks, Range::Closed(1, 32), "");
   if (links != std::floor(links)) {
     throw ConfigError(c.KeyMessage(kLinks, "expected an integer in [1, 32]"));
   }
-  m.links = static_cast<int>(links);
+  return static_cast<int>(links);
+}
+
+// The length l0 and its fractions; beta_b + sum(beta) = 1 (3.66).
+void ReadLengths(Config& c, Morphology& m) {
   const size_t L = m.links;
   const Range unit_open{0.0, 1.0, true, true};
   m.l0 = c.RequiredNumber(kL0, Range::Positive(), "m");
@@ -105,6 +111,11 @@ Morphology Morphology::FromConfig(Config& c) {
         kBeta,
         "beta_b + sum(beta) must be 1 (3.66), got " + FormatNumber(sum)));
   }
+}
+
+// The masses, and the inertias that replace the slender rods (Sec. 4.2.1).
+void ReadMasses(Config& c, Morphology& m) {
+  const size_t L = m.links;
   const Range pos = Range::Positive();
   m.mass_body = c.RequiredNumber(kMassBody, pos, "kg");
   m.mass_peduncle = c.NumberList(kMassPeduncle, {}, L, pos, "kg");
@@ -123,7 +134,13 @@ Morphology Morphology::FromConfig(Config& c) {
   if (c.Has(kInertiaFin)) {
     m.inertia_fin = c.NumberList(kInertiaFin, {}, L, pos, "kg m^2");
   }
-  const size_t F = L + 1;
+}
+
+// The coefficients of the L+1 foils (body, fins), with the vortex spans of
+// (3.20) (inf: 2-D, (3.21)).
+void ReadFoils(Config& c, Morphology& m) {
+  const size_t F = m.links + 1;
+  const Range pos = Range::Positive();
   const Range coef = Range::Closed(0, 100);
   const Range nonneg = Range::NonNegative();
   m.cl = c.NumberList(kCl, {}, F, coef, "");
@@ -138,11 +155,22 @@ Morphology Morphology::FromConfig(Config& c) {
   m.span = c.NumberList(kSpan, std::vector<double>(F, 1.0), F, pos, "m");
   m.vortex_span = c.NumberList(kVortexSpan, std::vector<double>(F, Range::kInf),
                                F, pos, "m", /*allow_inf=*/true);
+}
+
+// The rotational damping b_d of every link (3.49).
+void ReadDamping(Config& c, Morphology& m) {
+  const size_t L = m.links;
+  const Range nonneg = Range::NonNegative();
   m.bd_body = c.Number(kBdBody, 0.0, nonneg, "N m s/rad");
   m.bd_peduncle = c.NumberList(kBdPeduncle, std::vector<double>(L, 0.0), L,
                                nonneg, "N m s/rad");
   m.bd_fin =
       c.NumberList(kBdFin, std::vector<double>(L, 0.0), L, nonneg, "N m s/rad");
+}
+
+// The fluid: density, the planar stream and the optional viscosity.
+void ReadFluid(Config& c, Morphology& m) {
+  const Range pos = Range::Positive();
   m.density = c.RequiredNumber(kDensity, pos, "kg/m^3");
   const auto v = c.NumberList(kVelocity, {0, 0, 0}, 3, Range::Any(), "m/s");
   m.velocity = Eigen::Vector3d(v[0], v[1], v[2]);
@@ -151,11 +179,28 @@ Morphology Morphology::FromConfig(Config& c) {
         c.KeyMessage(kVelocity, "the fish is planar: z must be 0"));
   }
   m.viscosity = c.Number(kViscosity, m.viscosity, pos, "m^2/s");
+}
+
+// The AM/DW switches (App. D.1) and the forms of docs/physics.md.
+void ReadSwitches(Config& c, Morphology& m) {
   m.added_mass = c.Bool(kAddedMass, true);
   m.downwash = c.Bool(kDownwash, true);
   m.downwash_form = c.Choice(kDownwashForm, "kutta", {"kutta", "eq331"});
   m.added_mass_form =
       c.Choice(kAddedMassForm, "ellipse", {"ellipse", "flat_plate"});
+}
+
+}  // namespace
+
+Morphology Morphology::FromConfig(Config& c) {
+  Morphology m;
+  m.links = ReadLinks(c);
+  ReadLengths(c, m);
+  ReadMasses(c, m);
+  ReadFoils(c, m);
+  ReadDamping(c, m);
+  ReadFluid(c, m);
+  ReadSwitches(c, m);
   c.Finish(Keys());
   m.Check(c.where());
   return m;
@@ -199,97 +244,6 @@ std::string Morphology::ToConfigString() const {
      << kDownwashForm << "=" << downwash_form << " " << kAddedMassForm << "="
      << added_mass_form;
   return os.str();
-}
-
-Morphology Morphology::TextSet() {
-  Morphology m;
-  m.links = 1;
-  m.l0 = 1.0;
-  m.beta_b = 0.8;
-  m.beta = {0.2};
-  m.beta_f = {0.5};
-  m.mass_body = 5;
-  m.mass_peduncle = {0.75};
-  m.mass_fin = {1.0};
-  m.cl = {1, 6};
-  m.cd = {2, 2};
-  m.cd_linear = {2, 2};
-  m.c_gamma = {1, 1};
-  m.span = {1, 1};
-  m.vortex_span = {Range::kInf, Range::kInf};
-  m.bd_peduncle = {0};
-  m.bd_fin = {0};
-  m.density = 1000;
-  m.viscosity = 1.0e-6;
-  return m;
-}
-
-Morphology Morphology::AppendixSet() {
-  Morphology m = TextSet();
-  // l = 0.45, 0.15, 0.15 m; I = 844, 14, 14 kg cm^2; C_D = 3, 3;
-  // C_D,linear = 4, 1 (App. D.2).
-  m.l0 = 0.75;
-  m.beta_b = 0.6;
-  m.beta = {0.4};
-  m.beta_f = {0.5};
-  m.inertia_body = 844e-4;
-  m.inertia_peduncle = std::vector<double>{14e-4};
-  m.inertia_fin = std::vector<double>{14e-4};
-  m.cd = {3, 3};
-  m.cd_linear = {4, 1};
-  return m;
-}
-
-Morphology Morphology::Carangiform() {
-  // Two pairs over the rear 40 %: a stiff fore-body, a flexing mid-body
-  // pair with a small lifting keel, the caudal pair with the tuna's fin.
-  Morphology m = TextSet();
-  m.links = 2;
-  m.beta_b = 0.6;
-  m.beta = {0.2, 0.2};
-  m.beta_f = {0.5, 0.5};
-  m.mass_body = 4.5;
-  m.mass_peduncle = {0.75, 0.5};
-  m.mass_fin = {0.75, 0.75};
-  m.cl = {1, 2, 6};
-  m.cd = {2, 2, 2};
-  m.cd_linear = {2, 2, 2};
-  m.c_gamma = {1, 1, 1};
-  m.span = {1, 1, 1};
-  m.vortex_span = {Range::kInf, Range::kInf, Range::kInf};
-  m.bd_peduncle = {0, 0};
-  m.bd_fin = {0, 0};
-  return m;
-}
-
-Morphology Morphology::Anguilliform() {
-  // An eel: a short head and four equal pairs along 80 % of the length,
-  // mass spread nearly evenly, every segment a weak lifting surface.
-  Morphology m = TextSet();
-  m.links = 4;
-  m.beta_b = 0.2;
-  m.beta = {0.2, 0.2, 0.2, 0.2};
-  m.beta_f = {0.5, 0.5, 0.5, 0.5};
-  m.mass_body = 1.5;
-  m.mass_peduncle = {0.9, 0.8, 0.7, 0.6};
-  m.mass_fin = {0.9, 0.8, 0.7, 0.6};
-  m.cl = {1, 1, 1, 1, 2};
-  m.cd = {2, 2, 2, 2, 2};
-  m.cd_linear = {2, 2, 2, 2, 2};
-  m.c_gamma = {1, 1, 1, 1, 1};
-  m.span = {1, 1, 1, 1, 1};
-  m.vortex_span = std::vector<double>(5, Range::kInf);
-  m.bd_peduncle = {0, 0, 0, 0};
-  m.bd_fin = {0, 0, 0, 0};
-  return m;
-}
-
-std::optional<Morphology> Preset(const std::string& name) {
-  if (name == "text") return Morphology::TextSet();
-  if (name == "appendix") return Morphology::AppendixSet();
-  if (name == "carangiform") return Morphology::Carangiform();
-  if (name == "anguilliform") return Morphology::Anguilliform();
-  return std::nullopt;
 }
 
 namespace {

@@ -5,23 +5,12 @@
 #include <sstream>
 
 #include "models/generator/mjcf_common.h"
-#include "plugins/config/config.h"
 #include "plugins/config/number_text.h"
 
 namespace finwing::ornithopter {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-
-void Require(bool ok, const std::string& option, const std::string& what) {
-  if (!ok) throw ConfigError(option + ": " + what);
-}
-
-void Positive(double v, const std::string& option, const std::string& unit) {
-  Require(v > 0 && std::isfinite(v), option,
-          "expected a positive number" + (unit.empty() ? "" : " in " + unit) +
-              ", got " + FormatNumber(v));
-}
 
 // A thin plate of mass m, chord c (x) and width w (y) about its centre.
 std::string PlateInertia(double m, double c, double w) {
@@ -149,88 +138,12 @@ std::array<double, 4> FuselageQuat(double alpha) {
   return {0.0, std::sin(alpha / 2), 0.0, std::cos(alpha / 2)};
 }
 
-void Validate(const OrnithopterDesign& d) {
-  Positive(d.span, "--span", "m");
-  Positive(d.mac, "--mac", "m");
-  Positive(d.mass, "--mass", "kg");
-  Require(d.flap_up_deg >= 0 && d.flap_up_deg <= 90, "--flap-up-deg",
-          "expected [0, 90] deg, got " + FormatNumber(d.flap_up_deg));
-  Require(d.flap_down_deg >= 0 && d.flap_down_deg <= 90, "--flap-down-deg",
-          "expected [0, 90] deg, got " + FormatNumber(d.flap_down_deg));
-  const std::string problem =
-      PlanformProblem(Planform{d.span, d.chord_stations, d.chord_shape},
-                      "--chord-stations/--chord-shape");
-  Require(problem.empty(), "--chord-shape", problem);
-  Require(
-      d.elements >= 1 && d.elements <= 100, "--elements",
-      "expected a whole number in [1, 100], got " + std::to_string(d.elements));
-  Require(d.law == "dickinson" || d.law == "allen" || d.law == "flat_plate",
-          "--law",
-          "expected dickinson, allen or flat_plate, got '" + d.law + "'");
-  for (auto [v, option] :
-       {std::pair{d.cl, "--cl"}, {d.cd, "--cd"}, {d.cd0, "--cd0"}}) {
-    Require(v >= 0 && v <= 100, option,
-            "expected a coefficient in [0, 100], got " + FormatNumber(v));
-  }
-  Require(d.cd_linear >= 0 && std::isfinite(d.cd_linear), "--cd-linear",
-          "expected [0, inf) m/s, got " + FormatNumber(d.cd_linear));
-  Positive(d.wing_mass, "--wing-mass", "kg");
-  Require(d.spar_fraction > 0 && d.spar_fraction < 1, "--spar-fraction",
-          "expected (0, 1), got " + FormatNumber(d.spar_fraction));
-  Positive(d.tail_mass, "--tail-mass", "kg");
-  Require(d.mass > 2 * d.wing_mass + (d.tail ? d.tail_mass : 0), "--mass",
-          "the wings and the tail weigh more than the ornithopter (" +
-              FormatNumber(d.mass) + " kg)");
-  if (!d.rigid) {
-    Positive(d.twist_gj, "--twist-gj", "N m^2/rad");
-    Require(d.twist_beta >= 0 && std::isfinite(d.twist_beta), "--twist-beta",
-            "expected [0, inf) s, got " + FormatNumber(d.twist_beta));
-  }
-  if (d.tail) {
-    Positive(d.tail_span, "--tail-span", "m");
-    Positive(d.tail_chord, "--tail-chord", "m");
-    const double root_te = -d.planform().chords.front();
-    Require(d.tail_le_x < root_te, "--tail-le-x",
-            "the tail's leading edge must lie behind the wing root's trailing "
-            "edge (x < " +
-                FormatNumber(root_te) + " m), got " +
-                FormatNumber(d.tail_le_x));
-    Require(d.tail_elements >= 1 && d.tail_elements <= 20, "--tail-elements",
-            "expected a whole number in [1, 20], got " +
-                std::to_string(d.tail_elements));
-  }
-  Require(d.drive == "sine" || d.drive == "rocker", "--drive",
-          "expected sine or rocker, got '" + d.drive + "'");
-  if (d.drive == "rocker") {
-    const std::string why = gait::CrankRockerProblem(d.rocker);
-    Require(why.empty(), "--crank/--coupler/--rocker-arm/--ground", why);
-  }
-  Require(d.freq_hz > 0 && d.freq_hz <= 1000, "--freq-hz",
-          "expected (0, 1000] Hz, got " + FormatNumber(d.freq_hz));
-  Require(d.alpha_range_deg[0] < d.alpha_range_deg[1] &&
-              d.alpha_range_deg[0] >= -90 && d.alpha_range_deg[1] <= 90,
-          "--alpha-range-deg", "expected min,max with -90 <= min < max <= 90");
-  Require(d.alpha_deg >= d.alpha_range_deg[0] &&
-              d.alpha_deg <= d.alpha_range_deg[1],
-          "--alpha-deg",
-          "expected an angle within the sting's range [" +
-              FormatNumber(d.alpha_range_deg[0]) + ", " +
-              FormatNumber(d.alpha_range_deg[1]) + "] deg, got " +
-              FormatNumber(d.alpha_deg));
-  Positive(d.re, "--re", "");
-  Positive(d.density, "--density", "kg/m^3");
-  Positive(d.viscosity, "--viscosity", "m^2/s");
-  Positive(d.timestep, "--timestep", "s");
-}
+namespace {
 
-std::string OrnithopterMjcf(const OrnithopterDesign& d) {
-  Validate(d);
-  const Planform p = d.planform();
-  const std::vector<BladeElement> elements = BladeElements(p, d.elements);
-  const double wing_area = p.Area() / 2;
-  const double fuselage_mass =
-      d.mass - 2 * d.wing_mass - (d.tail ? d.tail_mass : 0);
-  std::ostringstream os;
+// The comment at the top (the design in brief), <mujoco> and its simulation
+// options.
+void WriteHeader(std::ostream& os, const OrnithopterDesign& d,
+                 const Planform& p) {
   os << "<!-- "
      << mjcf::CommentText(d.comment.empty() ? "finwing ornithopter" : d.comment)
      << "\n     Generated by `finwing model ornithopter`; change the options, "
@@ -256,12 +169,12 @@ std::string OrnithopterMjcf(const OrnithopterDesign& d) {
      << "  <option timestep=\"" << FormatNumber(d.timestep)
      << "\" integrator=\"RK4\" gravity=\"0 0 0\" density=\"0\" "
         "viscosity=\"0\"/>\n";
-  std::vector<mjcf::PluginInstance> plugins;
-  plugins.push_back({mjcf::kMedium,
-                     "medium",
-                     {{"density", FormatNumber(d.density)},
-                      {"velocity", FormatNumber(d.speed()) + ",0,0"},
-                      {"viscosity", FormatNumber(d.viscosity)}}});
+}
+
+// One foil per blade element, left wing then right; returns their names.
+std::string AddWingFoils(const OrnithopterDesign& d,
+                         const std::vector<BladeElement>& elements,
+                         std::vector<mjcf::PluginInstance>& plugins) {
   std::string foils;
   for (char side : {'l', 'r'}) {
     for (size_t i = 0; i < elements.size(); ++i) {
@@ -272,20 +185,40 @@ std::string OrnithopterMjcf(const OrnithopterDesign& d) {
       foils += (foils.empty() ? "" : ",") + name;
     }
   }
-  if (d.tail) {
-    std::string tail_foils;
-    const double w = d.tail_span / d.tail_elements;
-    for (int k = 0; k < d.tail_elements; ++k) {
-      const std::string name = "tail" + std::to_string(k + 1);
-      plugins.push_back(
-          {mjcf::kFoil, name, FoilData(d, name + "_qc", d.tail_chord, w)});
-      tail_foils += (tail_foils.empty() ? "" : ",") + name;
-    }
+  return foils;
+}
+
+// The tail's foils, and the downwash (3.20) that the wings' and the tail's
+// foils shed on the tail.
+void AddTail(const OrnithopterDesign& d, const std::string& wing_foils,
+             std::vector<mjcf::PluginInstance>& plugins) {
+  std::string tail_foils;
+  const double w = d.tail_span / d.tail_elements;
+  for (int k = 0; k < d.tail_elements; ++k) {
+    const std::string name = "tail" + std::to_string(k + 1);
     plugins.push_back(
-        {mjcf::kDownwash,
-         "wake",
-         {{"foils", foils + "," + tail_foils}, {"receivers", tail_foils}}});
+        {mjcf::kFoil, name, FoilData(d, name + "_qc", d.tail_chord, w)});
+    tail_foils += (tail_foils.empty() ? "" : ",") + name;
   }
+  plugins.push_back(
+      {mjcf::kDownwash,
+       "wake",
+       {{"foils", wing_foils + "," + tail_foils}, {"receivers", tail_foils}}});
+}
+
+// The instances: the tunnel's air, the foils (and the tail's downwash), the
+// gait servo and the balance at the sting (Sec. 5.1.2).
+std::vector<mjcf::PluginInstance> Plugins(
+    const OrnithopterDesign& d, const Planform& p,
+    const std::vector<BladeElement>& elements) {
+  std::vector<mjcf::PluginInstance> plugins;
+  plugins.push_back({mjcf::kMedium,
+                     "medium",
+                     {{"density", FormatNumber(d.density)},
+                      {"velocity", FormatNumber(d.speed()) + ",0,0"},
+                      {"viscosity", FormatNumber(d.viscosity)}}});
+  const std::string wing_foils = AddWingFoils(d, elements, plugins);
+  if (d.tail) AddTail(d, wing_foils, plugins);
   plugins.push_back({mjcf::kGaitServo, kServo, GaitData(d)});
   plugins.push_back(
       {mjcf::kBalance,
@@ -296,18 +229,17 @@ std::string OrnithopterMjcf(const OrnithopterDesign& d) {
         {"chord", FormatNumber(d.mac)},
         {"alpha_range_deg", FormatNumber(d.alpha_range_deg[0]) + "," +
                                 FormatNumber(d.alpha_range_deg[1])}}});
-  os << mjcf::Extension(plugins);
-  os << "  <visual>\n    <global offwidth=\"1920\" offheight=\"1080\"/>\n"
-     << "  </visual>\n";
-  os << "  <default>\n"
-     << "    <geom contype=\"0\" conaffinity=\"0\" group=\"1\"/>\n"
-     << "    <site size=\"0.002\" group=\"3\"/>\n"
-     << "  </default>\n";
+  return plugins;
+}
+
+// The sting on the balance site and the fuselage on it at the angle of
+// attack, left open for the wings and the tail.
+void OpenFuselage(std::ostream& os, const OrnithopterDesign& d) {
+  const double fuselage_mass =
+      d.mass - 2 * d.wing_mass - (d.tail ? d.tail_mass : 0);
   const auto q = FuselageQuat(d.alpha_deg * kDeg);
   const double fl = 0.26;  // fuselage length [m]
-  os << "  <worldbody>\n"
-     << "    <light pos=\"0 0 2\" dir=\"0 0 -1\" directional=\"true\"/>\n"
-     << "    <!-- The sting, welded to the strut (the world) through the "
+  os << "    <!-- The sting, welded to the strut (the world) through the "
         "balance. -->\n"
      << "    <body name=\"" << kStingBody << "\">\n"
      << "      <site name=\"" << kBalanceSite << "\"/>\n"
@@ -325,29 +257,33 @@ std::string OrnithopterMjcf(const OrnithopterDesign& d) {
      << FormatNumber(0.06 - fl)
      << " 0 -0.01\" size=\"0.004\" rgba=\"0.35 0.45 0.6 "
         "1\"/>\n";
-  Wing(os, d, 'l', elements, wing_area);
-  Wing(os, d, 'r', elements, wing_area);
-  if (d.tail) {
-    const double w = d.tail_span / d.tail_elements;
-    os << "        <body name=\"tail\" pos=\"" << FormatNumber(d.tail_le_x)
-       << " 0 0\">\n"
-       << "          <inertial pos=\"" << FormatNumber(-d.tail_chord / 2)
-       << " 0 0\" mass=\"" << FormatNumber(d.tail_mass) << "\" diaginertia=\""
-       << PlateInertia(d.tail_mass, d.tail_chord, d.tail_span) << "\"/>\n"
-       << "          <geom type=\"box\" pos=\""
-       << FormatNumber(-d.tail_chord / 2) << " 0 0\" size=\""
-       << FormatNumber(d.tail_chord / 2) << " " << FormatNumber(d.tail_span / 2)
-       << " 0.0005\" rgba=\"0.85 0.55 0.2 0.8\"/>\n";
-    for (int k = 0; k < d.tail_elements; ++k) {
-      const double y = -d.tail_span / 2 + (k + 0.5) * w;
-      os << "          <site name=\"tail" << k + 1 << "_qc\" pos=\""
-         << FormatNumber(-d.tail_chord / 4) << " " << FormatNumber(y)
-         << " 0\" zaxis=\"0 1 "
-            "0\"/>\n";
-    }
-    os << "        </body>\n";
+}
+
+// The horizontal tail: one plate, a quarter-chord site per element.
+void Tail(std::ostream& os, const OrnithopterDesign& d) {
+  const double w = d.tail_span / d.tail_elements;
+  os << "        <body name=\"tail\" pos=\"" << FormatNumber(d.tail_le_x)
+     << " 0 0\">\n"
+     << "          <inertial pos=\"" << FormatNumber(-d.tail_chord / 2)
+     << " 0 0\" mass=\"" << FormatNumber(d.tail_mass) << "\" diaginertia=\""
+     << PlateInertia(d.tail_mass, d.tail_chord, d.tail_span) << "\"/>\n"
+     << "          <geom type=\"box\" pos=\"" << FormatNumber(-d.tail_chord / 2)
+     << " 0 0\" size=\"" << FormatNumber(d.tail_chord / 2) << " "
+     << FormatNumber(d.tail_span / 2)
+     << " 0.0005\" rgba=\"0.85 0.55 0.2 0.8\"/>\n";
+  for (int k = 0; k < d.tail_elements; ++k) {
+    const double y = -d.tail_span / 2 + (k + 0.5) * w;
+    os << "          <site name=\"tail" << k + 1 << "_qc\" pos=\""
+       << FormatNumber(-d.tail_chord / 4) << " " << FormatNumber(y)
+       << " 0\" zaxis=\"0 1 "
+          "0\"/>\n";
   }
-  os << "      </body>\n    </body>\n  </worldbody>\n";
+  os << "        </body>\n";
+}
+
+// The gait servo on both flapping joints; the balance's force and torque,
+// the flapping angles and torques.
+void WriteActuatorsAndSensors(std::ostream& os) {
   os << "  <actuator>\n";
   for (char side : {'l', 'r'}) {
     os << "    "
@@ -366,6 +302,32 @@ std::string OrnithopterMjcf(const OrnithopterDesign& d) {
        << "_torque\" actuator=\"" << FlapJoint(side) << "\"/>\n";
   }
   os << "  </sensor>\n</mujoco>\n";
+}
+
+}  // namespace
+
+std::string OrnithopterMjcf(const OrnithopterDesign& d) {
+  Validate(d);
+  const Planform p = d.planform();
+  const std::vector<BladeElement> elements = BladeElements(p, d.elements);
+  const double wing_area = p.Area() / 2;
+  std::ostringstream os;
+  WriteHeader(os, d, p);
+  os << mjcf::Extension(Plugins(d, p, elements));
+  os << "  <visual>\n    <global offwidth=\"1920\" offheight=\"1080\"/>\n"
+     << "  </visual>\n";
+  os << "  <default>\n"
+     << "    <geom contype=\"0\" conaffinity=\"0\" group=\"1\"/>\n"
+     << "    <site size=\"0.002\" group=\"3\"/>\n"
+     << "  </default>\n";
+  os << "  <worldbody>\n"
+     << "    <light pos=\"0 0 2\" dir=\"0 0 -1\" directional=\"true\"/>\n";
+  OpenFuselage(os, d);
+  Wing(os, d, 'l', elements, wing_area);
+  Wing(os, d, 'r', elements, wing_area);
+  if (d.tail) Tail(os, d);
+  os << "      </body>\n    </body>\n  </worldbody>\n";
+  WriteActuatorsAndSensors(os);
   return os.str();
 }
 
