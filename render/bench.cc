@@ -1,10 +1,9 @@
 // finwing render --bench: figures for the targets, an 8-panel
 // montage (simulation included) and video frames per second (encoding
 // included), at --size.
-#include <stdlib.h>
-
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <sstream>
 #include <string>

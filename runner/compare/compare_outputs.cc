@@ -146,7 +146,7 @@ CompareResult RunComparison(const ComparisonSettings& settings,
   // Removed again if the comparison fails, so no empty folder stays.
   std::optional<assets::OutputFolder> folder;
   if (!settings.out.empty()) folder.emplace(settings.out);
-  const CompareResult r = Compare(fish, models);
+  CompareResult r = Compare(fish, models);
   PrintResult(settings, r, report);
   if (!settings.out.empty()) {
     const std::string& out = settings.out;

@@ -46,7 +46,7 @@ RunSummary RunModel(const ModelRunSettings& settings, std::ostream& report) {
   if (!settings.out.empty()) folder.emplace(settings.out);
   output::ProgressBar progress("run", run_settings.duration, "sim s",
                                !settings.quiet);
-  const RunSummary summary = run.Run(&progress);
+  RunSummary summary = run.Run(&progress);
   const std::string gait =
       run.servo() ? run.servo()->gait().ToString(run.servo()->layout())
                   : "(no gait servo)";
