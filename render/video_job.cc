@@ -99,106 +99,168 @@ void CheckJob(const VideoJob& job) {
   }
 }
 
-}  // namespace
+// The frames of a video and its MP4 segments.
+struct FramePlan {
+  long frames = 0;
+  int per_segment = 0;  // frames per MP4 segment, each from a keyframe
+  int segments = 0;
+  VideoSettings settings;
+};
 
-VideoStats RenderVideo(Simulation& sim, const VideoJob& job) {
-  CheckJob(job);
-  const long n = std::lround(job.duration * job.fps * job.slowdown);
-  if (n < 1) {
+FramePlan PlanFrames(const VideoJob& job) {
+  FramePlan plan;
+  plan.frames = std::lround(job.duration * job.fps * job.slowdown);
+  if (plan.frames < 1) {
     throw RenderError("--duration x --fps x --slowdown gives no frame");
   }
-  const int per_segment =
+  plan.per_segment =
       job.segment_frames > 0
           ? job.segment_frames
           : std::max(1, static_cast<int>(std::lround(2 * job.fps)));
-  const VideoSettings settings{job.common.size.width, job.common.size.height,
-                               job.fps, job.crf, per_segment};
-  // Outputs first: a bad path fails before the simulation runs.
+  plan.segments =
+      static_cast<int>((plan.frames + plan.per_segment - 1) / plan.per_segment);
+  plan.settings = {job.common.size.width, job.common.size.height, job.fps,
+                   job.crf, plan.per_segment};
+  return plan;
+}
+
+// The MP4's segments and/or the PNG folder, and what an interrupted run of
+// the same frames left in them.
+struct Outputs {
   std::optional<VideoParts> parts;
-  if (!job.video.empty()) {
-    CheckVideoSettings(job.video, settings);
-    parts.emplace(job.video);
-  }
   std::optional<FramesFolder> folder;
-  if (!job.frames.empty()) folder.emplace(job.frames);
-  Session s(sim, job.common, 0);
-  VideoStats stats;
-  stats.frames = n;
-  const auto t0 = std::chrono::steady_clock::now();
+  int complete = 0;     // segments in the parts folder
+  long video_from = 0;  // the first frame the MP4 still needs
+
+  // Frame k goes into the folder by this run.
+  bool Png(long k) const { return folder && !folder->Kept(k); }
+};
+
+// Outputs first: a bad path fails before the simulation runs.
+void OpenOutputs(const VideoJob& job, const FramePlan& plan, Outputs& out) {
+  if (!job.video.empty()) {
+    CheckVideoSettings(job.video, plan.settings);
+    out.parts.emplace(job.video);
+  }
+  if (!job.frames.empty()) out.folder.emplace(job.frames);
+}
+
+// The whole simulation first: the instants of every frame, then one camera
+// fit and one arrow scale for all of them.
+std::vector<Instant> RecordInstants(Session& s, const VideoJob& job,
+                                    long frames) {
   std::vector<double> times;
-  for (long k = 0; k < n; ++k) {
+  for (long k = 0; k < frames; ++k) {
     times.push_back(job.common.start + k / (job.fps * job.slowdown));
   }
-  const std::vector<Instant> instants = s.recorder.Record(times);
+  std::vector<Instant> instants = s.recorder.Record(times);
   s.Prepare(instants);
-  const auto t1 = std::chrono::steady_clock::now();
-  stats.simulate_seconds = std::chrono::duration<double>(t1 - t0).count();
+  return instants;
+}
 
-  const Digest frames_digest = FramesDigest(job, s, instants);
-  const int segments = static_cast<int>((n + per_segment - 1) / per_segment);
-  int complete = 0;     // segments in the parts folder
-  long video_from = n;  // the first frame the MP4 still needs
-  if (parts) {
+// Keeps what an interrupted run of the same frames completed (the MP4's
+// complete segments, the PNG frames written); otherwise starts afresh.
+void Resume(const Digest& frames_digest, const VideoJob& job,
+            const FramePlan& plan, Outputs& out) {
+  out.video_from = plan.frames;
+  if (out.parts) {
     Digest video_digest = frames_digest;
-    video_digest.Text("mp4").Int(job.crf).Int(per_segment);
-    complete = parts->Begin(video_digest.Hex());
-    video_from = static_cast<long>(complete) * per_segment;
+    video_digest.Text("mp4").Int(job.crf).Int(plan.per_segment);
+    out.complete = out.parts->Begin(video_digest.Hex());
+    out.video_from = static_cast<long>(out.complete) * plan.per_segment;
   }
-  if (folder) folder->Begin(frames_digest.Hex());
-  auto for_png = [&](long k) { return folder && !folder->Kept(k); };
-  long total = 0;  // frames this run renders
-  for (long k = 0; k < n; ++k) total += k >= video_from || for_png(k);
-  stats.resumed_frames = n - total;
+  if (out.folder) out.folder->Begin(frames_digest.Hex());
+}
 
+// Adds frame k to its MP4 segment: opened at the first of its frames this
+// run draws, closed (complete) after its last.
+void AddToVideo(const Image& frame, long k, const FramePlan& plan, Outputs& out,
+                std::unique_ptr<VideoWriter>& segment) {
+  if (!segment) {
+    segment = std::make_unique<VideoWriter>(
+        out.parts->Segment(static_cast<int>(k / plan.per_segment)),
+        plan.settings);
+  }
+  segment->Add(frame);
+  if ((k + 1) % plan.per_segment == 0 || k + 1 == plan.frames) {
+    segment->Close();
+    segment.reset();
+    ++out.complete;
+  }
+}
+
+std::string InterruptedMessage(const VideoJob& job, const FramePlan& plan,
+                               const Outputs& out) {
+  std::string kept;
+  if (out.parts) {
+    kept = std::to_string(out.complete) + " of " +
+           std::to_string(plan.segments) + " segments of " + job.video +
+           " are in " + out.parts->dir();
+  }
+  if (out.folder) {
+    kept += (kept.empty() ? "" : " and ") + std::string("the frames ") +
+            "written are in " + job.frames;
+  }
+  return "interrupted: " + kept + "; the same command resumes from there";
+}
+
+// Draws the `total` frames this run needs into the MP4 segments and the
+// folder; throws RenderInterrupted when stopped before the last.
+void RenderFrames(Session& s, const std::vector<Instant>& instants,
+                  const VideoJob& job, const FramePlan& plan, long total,
+                  Outputs& out) {
   const std::vector<Caption> legend = s.LegendCaption(instants);
   std::unique_ptr<VideoWriter> segment;
   long done = 0;
-  for (long k = 0; k < n; ++k) {
-    const bool png = for_png(k);
-    if (k < video_from && !png) continue;
+  for (long k = 0; k < plan.frames; ++k) {
+    const bool png = out.Png(k);
+    if (k < out.video_from && !png) continue;
     std::vector<Caption> captions = legend;
     captions.push_back(
         {mjGRID_TOPLEFT, "t", Fixed(instants[k].time, 3) + " s", false});
     const Image frame = DrawInstant(*s.renderer, s.camera, s.recorder,
                                     instants[k], s.scratch, s.style, captions);
-    if (k >= video_from) {
-      if (!segment) {
-        segment = std::make_unique<VideoWriter>(
-            parts->Segment(static_cast<int>(k / per_segment)), settings);
-      }
-      segment->Add(frame);
-      if ((k + 1) % per_segment == 0 || k + 1 == n) {
-        segment->Close();
-        segment.reset();
-        ++complete;
-      }
-    }
-    if (png) WritePng(frame, folder->Frame(k), "--frames");
+    if (k >= out.video_from) AddToVideo(frame, k, plan, out, segment);
+    if (png) WritePng(frame, out.folder->Frame(k), "--frames");
     ++done;
     if (job.on_frame) job.on_frame(done, total);
     const bool stop =
         (job.stop_after_frames >= 0 && done >= job.stop_after_frames) ||
         (job.stop_requested && job.stop_requested());
+    // The segment in progress goes with its writer; the rest stays.
     if (stop && done < total) {
-      // The segment in progress goes with its writer; the rest stays.
-      std::string kept;
-      if (parts) {
-        kept = std::to_string(complete) + " of " + std::to_string(segments) +
-               " segments of " + job.video + " are in " + parts->dir();
-      }
-      if (folder) {
-        kept += (kept.empty() ? "" : " and ") + std::string("the frames ") +
-                "written are in " + job.frames;
-      }
-      throw RenderInterrupted("interrupted: " + kept +
-                              "; the same command resumes from there");
+      throw RenderInterrupted(InterruptedMessage(job, plan, out));
     }
   }
-  if (parts) {
-    JoinVideos(parts->Segments(segments), job.video, job.fps);
-    parts->Remove();
+}
+
+}  // namespace
+
+VideoStats RenderVideo(Simulation& sim, const VideoJob& job) {
+  CheckJob(job);
+  const FramePlan plan = PlanFrames(job);
+  Outputs out;
+  OpenOutputs(job, plan, out);
+  Session s(sim, job.common, 0);
+  VideoStats stats;
+  stats.frames = plan.frames;
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<Instant> instants = RecordInstants(s, job, plan.frames);
+  const auto t1 = std::chrono::steady_clock::now();
+  stats.simulate_seconds = std::chrono::duration<double>(t1 - t0).count();
+
+  Resume(FramesDigest(job, s, instants), job, plan, out);
+  long total = 0;  // frames this run renders
+  for (long k = 0; k < plan.frames; ++k) {
+    total += k >= out.video_from || out.Png(k);
   }
-  if (folder) folder->Finish();
+  stats.resumed_frames = plan.frames - total;
+  RenderFrames(s, instants, job, plan, total, out);
+  if (out.parts) {
+    JoinVideos(out.parts->Segments(plan.segments), job.video, job.fps);
+    out.parts->Remove();
+  }
+  if (out.folder) out.folder->Finish();
   stats.render_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t1)
           .count();

@@ -56,6 +56,156 @@ std::vector<double> PerCoordinate(Config& config, const GaitLayout& layout,
   return v;
 }
 
+Gait::Shape ParseShape(Config& config) {
+  const std::string shape =
+      config.Choice(kShape, "sine", {"sine", "square", "fourier", "rocker"});
+  return shape == "square"    ? Gait::Shape::kSquare
+         : shape == "fourier" ? Gait::Shape::kFourier
+         : shape == "rocker"  ? Gait::Shape::kRocker
+                              : Gait::Shape::kSine;
+}
+
+// shape=rocker: the linkage lengths, all required, and they give the stroke
+// (no amplitude keys); the other shapes take no lengths.
+void ParseRocker(Config& config, Gait& g) {
+  if (g.shape != Gait::Shape::kRocker) {
+    for (const char* key : {kCrankM, kCouplerM, kRockerM, kGroundM}) {
+      if (config.Has(key)) {
+        throw ConfigError(
+            config.KeyMessage(key, "applies only with shape=rocker"));
+      }
+    }
+    return;
+  }
+  if (config.Has(kAmpDeg) || config.Has(kAmp)) {
+    throw ConfigError(config.KeyMessage(
+        config.Has(kAmpDeg) ? kAmpDeg : kAmp,
+        "shape=rocker takes its stroke from the linkage lengths (crank_m, "
+        "coupler_m, rocker_m, ground_m); leave the amplitude out"));
+  }
+  const Range length = Range::Positive();
+  g.rocker.crank = config.RequiredNumber(kCrankM, length, "m");
+  g.rocker.coupler = config.RequiredNumber(kCouplerM, length, "m");
+  g.rocker.rocker = config.RequiredNumber(kRockerM, length, "m");
+  g.rocker.ground = config.RequiredNumber(kGroundM, length, "m");
+  const std::string problem = CrankRockerProblem(g.rocker);
+  if (!problem.empty()) {
+    throw ConfigError(config.KeyMessage(kCrankM, problem));
+  }
+}
+
+// Omega [rad/s] from omega_hz (required) or omega_rad_s.
+double ParseOmega(Config& config) {
+  if (config.Has(kOmegaHz) && config.Has(kOmegaRad)) {
+    throw ConfigError(config.KeyMessage(
+        kOmegaRad, "give either 'omega_hz' or 'omega_rad_s', not both"));
+  }
+  const Range rate{0.0, 1000.0, true, false};
+  if (config.Has(kOmegaRad)) {
+    return config.Number(kOmegaRad, 0, Range{0, kTwoPi * 1000, true, false},
+                         "rad/s");
+  }
+  return kTwoPi * config.RequiredNumber(kOmegaHz, rate, "Hz");
+}
+
+// The stroke amplitude per coordinate: the crank-rocker's half stroke, or
+// from amp_deg / amp.
+std::vector<double> ParseAmplitude(Config& config, const GaitLayout& layout,
+                                   const Gait& g) {
+  if (g.shape == Gait::Shape::kRocker) {
+    const RockerStroke stroke = FindStroke(g.rocker);
+    return std::vector<double>(layout.angular.size(),
+                               0.5 * (stroke.max - stroke.min));
+  }
+  return PerCoordinate(config, layout, kAmpDeg, kAmp, 0.0,
+                       Range::Closed(0, 180), Range::NonNegative());
+}
+
+// Fish: psi_p,i = (i-1) wave and psi_f,i = psi_p,i + the fin's phase from
+// `fin` (one for every fin or one each; none: the fins' phase is 0).
+void SetPairPhases(size_t pairs, double wave, const std::vector<double>& fin,
+                   std::vector<double>& phase) {
+  for (size_t i = 0; i < pairs; ++i) {
+    phase[2 * i] = i * wave;
+    phase[2 * i + 1] =
+        fin.empty() ? i * wave : i * wave + fin[fin.size() == 1 ? 0 : i];
+  }
+}
+
+std::string PhaseCountProblem(const GaitLayout& layout, size_t count) {
+  const size_t n = layout.angular.size();
+  if (layout.pairs) {
+    return "expected 1, " + std::to_string(n / 2) + " (per fin) or " +
+           std::to_string(n) + " (per link) values, got " +
+           std::to_string(count);
+  }
+  return "expected 1 or " + std::to_string(n) + " values, got " +
+         std::to_string(count);
+}
+
+// The phase per coordinate [rad] from wave_deg and phase_deg (gait.h); fish
+// phases shifted so psi_p,1 = 0 (App. D.1).
+std::vector<double> ParsePhase(Config& config, const GaitLayout& layout) {
+  const size_t n = layout.angular.size();
+  std::vector<double> phase(n, 0.0);
+  const size_t pairs = layout.pairs ? n / 2 : 0;
+  const double wave = config.Number(kWaveDeg, 0.0, Range::Any(), "deg") * kDeg;
+  if (!layout.pairs && config.Has(kWaveDeg)) {
+    throw ConfigError(config.KeyMessage(
+        kWaveDeg, "applies only to fish (peduncle/fin pairs)"));
+  }
+  if (config.Has(kPhaseDeg)) {
+    auto given = config.NumberList(kPhaseDeg, {}, 0, Range::Any(), "deg");
+    for (double& p : given) p *= kDeg;
+    if (layout.pairs && (given.size() == 1 || given.size() == pairs)) {
+      SetPairPhases(pairs, wave, given, phase);
+    } else if (given.size() == n || (!layout.pairs && given.size() == 1)) {
+      if (config.Has(kWaveDeg)) {
+        throw ConfigError(config.KeyMessage(
+            kWaveDeg, "conflicts with a phase for every link in phase_deg"));
+      }
+      for (size_t k = 0; k < n; ++k)
+        phase[k] = given[given.size() == 1 ? 0 : k];
+    } else {
+      throw ConfigError(config.KeyMessage(
+          kPhaseDeg, PhaseCountProblem(layout, given.size())));
+    }
+  } else if (layout.pairs) {
+    SetPairPhases(pairs, wave, {}, phase);
+  }
+  if (layout.pairs) {
+    const double shift = phase[0];
+    for (double& p : phase) p -= shift;
+  }
+  return phase;
+}
+
+// shape=fourier: the harmonics of (2.6), not all zero; the other shapes
+// take none.
+void ParseFourier(Config& config, Gait& g) {
+  if (g.shape != Gait::Shape::kFourier) {
+    if (config.Has(kFourierCos) || config.Has(kFourierSin)) {
+      throw ConfigError(
+          config.KeyMessage(config.Has(kFourierCos) ? kFourierCos : kFourierSin,
+                            "applies only with shape=fourier"));
+    }
+    return;
+  }
+  g.fourier_cos = config.NumberList(kFourierCos, {}, 0, Range::Any(), "");
+  g.fourier_sin = config.NumberList(kFourierSin, {}, 0, Range::Any(), "");
+  if (g.fourier_cos.empty() && g.fourier_sin.empty()) {
+    throw ConfigError(config.KeyMessage(
+        kFourierCos, "shape=fourier needs fourier_cos and/or fourier_sin"));
+  }
+  double sum = 0;
+  for (double c : g.fourier_cos) sum += std::fabs(c);
+  for (double c : g.fourier_sin) sum += std::fabs(c);
+  if (sum == 0) {
+    throw ConfigError(config.KeyMessage(
+        kFourierCos, "the Fourier coefficients are all zero"));
+  }
+}
+
 }  // namespace
 
 std::vector<std::string> GaitKeys() {
@@ -68,119 +218,15 @@ double Gait::period() const { return kTwoPi / omega; }
 double Gait::omega_hz() const { return omega / kTwoPi; }
 
 Gait ParseGait(Config& config, const GaitLayout& layout) {
-  const size_t n = layout.angular.size();
   Gait g;
-  const std::string shape =
-      config.Choice(kShape, "sine", {"sine", "square", "fourier", "rocker"});
-  g.shape = shape == "square"    ? Gait::Shape::kSquare
-            : shape == "fourier" ? Gait::Shape::kFourier
-            : shape == "rocker"  ? Gait::Shape::kRocker
-                                 : Gait::Shape::kSine;
-  if (g.shape == Gait::Shape::kRocker) {
-    if (config.Has(kAmpDeg) || config.Has(kAmp)) {
-      throw ConfigError(config.KeyMessage(
-          config.Has(kAmpDeg) ? kAmpDeg : kAmp,
-          "shape=rocker takes its stroke from the linkage lengths (crank_m, "
-          "coupler_m, rocker_m, ground_m); leave the amplitude out"));
-    }
-    const Range length = Range::Positive();
-    g.rocker.crank = config.RequiredNumber(kCrankM, length, "m");
-    g.rocker.coupler = config.RequiredNumber(kCouplerM, length, "m");
-    g.rocker.rocker = config.RequiredNumber(kRockerM, length, "m");
-    g.rocker.ground = config.RequiredNumber(kGroundM, length, "m");
-    const std::string problem = CrankRockerProblem(g.rocker);
-    if (!problem.empty()) {
-      throw ConfigError(config.KeyMessage(kCrankM, problem));
-    }
-  } else {
-    for (const char* key : {kCrankM, kCouplerM, kRockerM, kGroundM}) {
-      if (config.Has(key)) {
-        throw ConfigError(
-            config.KeyMessage(key, "applies only with shape=rocker"));
-      }
-    }
-  }
-  if (config.Has(kOmegaHz) && config.Has(kOmegaRad)) {
-    throw ConfigError(config.KeyMessage(
-        kOmegaRad, "give either 'omega_hz' or 'omega_rad_s', not both"));
-  }
-  const Range rate{0.0, 1000.0, true, false};
-  if (config.Has(kOmegaRad)) {
-    g.omega = config.Number(kOmegaRad, 0, Range{0, kTwoPi * 1000, true, false},
-                            "rad/s");
-  } else {
-    g.omega = kTwoPi * config.RequiredNumber(kOmegaHz, rate, "Hz");
-  }
-  if (g.shape == Gait::Shape::kRocker) {
-    const RockerStroke stroke = FindStroke(g.rocker);
-    g.amplitude.assign(n, 0.5 * (stroke.max - stroke.min));
-  } else {
-    g.amplitude = PerCoordinate(config, layout, kAmpDeg, kAmp, 0.0,
-                                Range::Closed(0, 180), Range::NonNegative());
-  }
+  g.shape = ParseShape(config);
+  ParseRocker(config, g);
+  g.omega = ParseOmega(config);
+  g.amplitude = ParseAmplitude(config, layout, g);
   g.mean = PerCoordinate(config, layout, kMeanDeg, kMean, 0.0,
                          Range::Closed(-180, 180), Range::Any());
-  g.phase.assign(n, 0.0);
-  const size_t pairs = layout.pairs ? n / 2 : 0;
-  const double wave = config.Number(kWaveDeg, 0.0, Range::Any(), "deg") * kDeg;
-  if (!layout.pairs && config.Has(kWaveDeg)) {
-    throw ConfigError(config.KeyMessage(
-        kWaveDeg, "applies only to fish (peduncle/fin pairs)"));
-  }
-  if (config.Has(kPhaseDeg)) {
-    auto phase = config.NumberList(kPhaseDeg, {}, 0, Range::Any(), "deg");
-    for (double& p : phase) p *= kDeg;
-    if (layout.pairs && (phase.size() == 1 || phase.size() == pairs)) {
-      for (size_t i = 0; i < pairs; ++i) {
-        g.phase[2 * i] = i * wave;
-        g.phase[2 * i + 1] = i * wave + phase[phase.size() == 1 ? 0 : i];
-      }
-    } else if (phase.size() == n || (!layout.pairs && phase.size() == 1)) {
-      if (config.Has(kWaveDeg)) {
-        throw ConfigError(config.KeyMessage(
-            kWaveDeg, "conflicts with a phase for every link in phase_deg"));
-      }
-      for (size_t k = 0; k < n; ++k)
-        g.phase[k] = phase[phase.size() == 1 ? 0 : k];
-    } else {
-      throw ConfigError(config.KeyMessage(
-          kPhaseDeg, layout.pairs
-                         ? "expected 1, " + std::to_string(pairs) +
-                               " (per fin) or " + std::to_string(n) +
-                               " (per link) values, got " +
-                               std::to_string(phase.size())
-                         : "expected 1 or " + std::to_string(n) +
-                               " values, got " + std::to_string(phase.size())));
-    }
-  } else if (layout.pairs) {
-    for (size_t i = 0; i < pairs; ++i) {
-      g.phase[2 * i] = i * wave;
-      g.phase[2 * i + 1] = i * wave;
-    }
-  }
-  if (layout.pairs) {
-    const double shift = g.phase[0];
-    for (double& p : g.phase) p -= shift;
-  }
-  if (g.shape == Gait::Shape::kFourier) {
-    g.fourier_cos = config.NumberList(kFourierCos, {}, 0, Range::Any(), "");
-    g.fourier_sin = config.NumberList(kFourierSin, {}, 0, Range::Any(), "");
-    if (g.fourier_cos.empty() && g.fourier_sin.empty()) {
-      throw ConfigError(config.KeyMessage(
-          kFourierCos, "shape=fourier needs fourier_cos and/or fourier_sin"));
-    }
-    double sum = 0;
-    for (double c : g.fourier_cos) sum += std::fabs(c);
-    for (double c : g.fourier_sin) sum += std::fabs(c);
-    if (sum == 0) {
-      throw ConfigError(config.KeyMessage(
-          kFourierCos, "the Fourier coefficients are all zero"));
-    }
-  } else if (config.Has(kFourierCos) || config.Has(kFourierSin)) {
-    throw ConfigError(
-        config.KeyMessage(config.Has(kFourierCos) ? kFourierCos : kFourierSin,
-                          "applies only with shape=fourier"));
-  }
+  g.phase = ParsePhase(config, layout);
+  ParseFourier(config, g);
   return g;
 }
 

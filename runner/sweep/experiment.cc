@@ -226,97 +226,110 @@ void ReadAxes(const toml::table& root, const std::string& path, Experiment& e) {
   }
 }
 
+// [run]: the mode and the run length and averaging.
+void ReadRunTable(const toml::table& run, const std::string& path, RunPlan& r) {
+  CheckKeys(run,
+            {"mode", "duration", "average_from", "max_time", "initial_speed"},
+            path, "run.");
+  const std::string mode = String(run, "mode", "steady", path, "run.");
+  if (mode != "steady" && mode != "fixed") {
+    throw ConfigError(Where(path, *run.get("mode"), "run.mode") +
+                      ": expected steady or fixed, got '" + mode + "'");
+  }
+  r.fixed_horizon = mode == "fixed";
+  r.duration =
+      Number(run, "duration", r.duration, Range::Positive(), path, "run.");
+  r.average_from = Number(run, "average_from", r.average_from,
+                          Range::NonNegative(), path, "run.");
+  r.max_time =
+      Number(run, "max_time", r.max_time, Range::Positive(), path, "run.");
+  r.initial_speed =
+      Number(run, "initial_speed", r.initial_speed, Range::Any(), path, "run.");
+  if (!(r.average_from < r.duration)) {
+    throw ConfigError(
+        path + ": key 'run.average_from' (" + FormatNumber(r.average_from) +
+        " s) must be before run.duration (" + FormatNumber(r.duration) + " s)");
+  }
+}
+
+// [steady]: the steady-state test (steady_state.h).
+void ReadSteadyTable(const toml::table& s, const std::string& path,
+                     SteadyStateCriterion& c) {
+  CheckKeys(s,
+            {"rtol", "speed_atol", "turn_atol", "min_block_periods",
+             "min_block_time", "passes", "min_time"},
+            path, "steady.");
+  c.rtol = Number(s, "rtol", c.rtol, Range::Positive(), path, "steady.");
+  c.speed_atol = Number(s, "speed_atol", c.speed_atol, Range::NonNegative(),
+                        path, "steady.");
+  c.turn_atol = Number(s, "turn_atol", c.turn_atol, Range::NonNegative(), path,
+                       "steady.");
+  c.min_block_periods = Integer(s, "min_block_periods", c.min_block_periods, 1,
+                                1000, path, "steady.");
+  c.min_block_time = Number(s, "min_block_time", c.min_block_time,
+                            Range::NonNegative(), path, "steady.");
+  c.passes = Integer(s, "passes", c.passes, 1, 1000, path, "steady.");
+  c.min_time =
+      Number(s, "min_time", c.min_time, Range::NonNegative(), path, "steady.");
+}
+
+// solver.timestep: a fixed step, no longer than the averaging window (which
+// leaves no sample, as GaitRun would find only once the points run).
+void ReadFixedTimestep(const toml::table& s, const std::string& path,
+                       RunPlan& r) {
+  r.timestep = Number(s, "timestep", 0, Range::Positive(), path, "solver.");
+  const double from = r.fixed_horizon || r.average_from < r.max_time
+                          ? r.average_from
+                          : r.max_time / 3;
+  const double window = (r.fixed_horizon ? r.duration : r.max_time) - from;
+  if (*r.timestep > window) {
+    throw ConfigError(Where(path, *s.get("timestep"), "solver.timestep") +
+                      ": " + FormatNumber(*r.timestep) +
+                      " s is longer than the averaging window of the run (" +
+                      FormatNumber(window) + " s)");
+  }
+}
+
+// [solver]: the integrator and the time-step rule or a fixed time step.
+void ReadSolverTable(const toml::table& s, const std::string& path,
+                     RunPlan& r) {
+  CheckKeys(s,
+            {"integrator", "steps_per_period", "max_timestep",
+             "max_stroke_step", "timestep_divisor", "timestep"},
+            path, "solver.");
+  const std::string integrator =
+      String(s, "integrator", "rk4", path, "solver.");
+  if (integrator == "rk4" || integrator == "RK4") {
+    r.integrator = Integrator::kRK4;
+  } else if (integrator == "euler" || integrator == "Euler") {
+    r.integrator = Integrator::kEuler;
+  } else {
+    throw ConfigError(Where(path, *s.get("integrator"), "solver.integrator") +
+                      ": expected rk4 or euler, got '" + integrator + "'");
+  }
+  TimestepRule& rule = r.timestep_rule;
+  rule.steps_per_period = Integer(s, "steps_per_period", rule.steps_per_period,
+                                  4, 1000000, path, "solver.");
+  rule.max_timestep = Number(s, "max_timestep", rule.max_timestep,
+                             Range::Positive(), path, "solver.");
+  rule.max_stroke_step = Number(s, "max_stroke_step", rule.max_stroke_step,
+                                Range::Positive(), path, "solver.");
+  rule.divisor =
+      Integer(s, "timestep_divisor", rule.divisor, 1, 1024, path, "solver.");
+  if (s.get("timestep")) ReadFixedTimestep(s, path, r);
+}
+
+// [run], [steady] and [solver], in this order: the time-step check needs
+// the run's length.
 void ReadRun(const toml::table& root, const std::string& path, Experiment& e) {
-  RunPlan& r = e.run;
   if (const toml::table* run = Section(root, "run", path)) {
-    CheckKeys(*run,
-              {"mode", "duration", "average_from", "max_time", "initial_speed"},
-              path, "run.");
-    const std::string mode = String(*run, "mode", "steady", path, "run.");
-    if (mode != "steady" && mode != "fixed") {
-      throw ConfigError(Where(path, *run->get("mode"), "run.mode") +
-                        ": expected steady or fixed, got '" + mode + "'");
-    }
-    r.fixed_horizon = mode == "fixed";
-    r.duration =
-        Number(*run, "duration", r.duration, Range::Positive(), path, "run.");
-    r.average_from = Number(*run, "average_from", r.average_from,
-                            Range::NonNegative(), path, "run.");
-    r.max_time =
-        Number(*run, "max_time", r.max_time, Range::Positive(), path, "run.");
-    r.initial_speed = Number(*run, "initial_speed", r.initial_speed,
-                             Range::Any(), path, "run.");
-    if (!(r.average_from < r.duration)) {
-      throw ConfigError(path + ": key 'run.average_from' (" +
-                        FormatNumber(r.average_from) +
-                        " s) must be before run.duration (" +
-                        FormatNumber(r.duration) + " s)");
-    }
+    ReadRunTable(*run, path, e.run);
   }
   if (const toml::table* s = Section(root, "steady", path)) {
-    CheckKeys(*s,
-              {"rtol", "speed_atol", "turn_atol", "min_block_periods",
-               "min_block_time", "passes", "min_time"},
-              path, "steady.");
-    auto& c = r.steady;
-    c.rtol = Number(*s, "rtol", c.rtol, Range::Positive(), path, "steady.");
-    c.speed_atol = Number(*s, "speed_atol", c.speed_atol, Range::NonNegative(),
-                          path, "steady.");
-    c.turn_atol = Number(*s, "turn_atol", c.turn_atol, Range::NonNegative(),
-                         path, "steady.");
-    c.min_block_periods = Integer(*s, "min_block_periods", c.min_block_periods,
-                                  1, 1000, path, "steady.");
-    c.min_block_time = Number(*s, "min_block_time", c.min_block_time,
-                              Range::NonNegative(), path, "steady.");
-    c.passes = Integer(*s, "passes", c.passes, 1, 1000, path, "steady.");
-    c.min_time = Number(*s, "min_time", c.min_time, Range::NonNegative(), path,
-                        "steady.");
+    ReadSteadyTable(*s, path, e.run.steady);
   }
   if (const toml::table* s = Section(root, "solver", path)) {
-    CheckKeys(*s,
-              {"integrator", "steps_per_period", "max_timestep",
-               "max_stroke_step", "timestep_divisor", "timestep"},
-              path, "solver.");
-    const std::string integrator =
-        String(*s, "integrator", "rk4", path, "solver.");
-    if (integrator == "rk4" || integrator == "RK4") {
-      r.integrator = Integrator::kRK4;
-    } else if (integrator == "euler" || integrator == "Euler") {
-      r.integrator = Integrator::kEuler;
-    } else {
-      throw ConfigError(
-          Where(path, *s->get("integrator"), "solver.integrator") +
-          ": expected rk4 or euler, got '" + integrator + "'");
-    }
-    r.timestep_rule.steps_per_period =
-        Integer(*s, "steps_per_period", r.timestep_rule.steps_per_period, 4,
-                1000000, path, "solver.");
-    r.timestep_rule.max_timestep =
-        Number(*s, "max_timestep", r.timestep_rule.max_timestep,
-               Range::Positive(), path, "solver.");
-    r.timestep_rule.max_stroke_step =
-        Number(*s, "max_stroke_step", r.timestep_rule.max_stroke_step,
-               Range::Positive(), path, "solver.");
-    r.timestep_rule.divisor =
-        Integer(*s, "timestep_divisor", r.timestep_rule.divisor, 1, 1024, path,
-                "solver.");
-    if (s->get("timestep")) {
-      r.timestep =
-          Number(*s, "timestep", 0, Range::Positive(), path, "solver.");
-      // A step longer than the averaging window leaves no sample (as
-      // GaitRun would find only once the points run).
-      const double from = r.fixed_horizon || r.average_from < r.max_time
-                              ? r.average_from
-                              : r.max_time / 3;
-      const double window = (r.fixed_horizon ? r.duration : r.max_time) - from;
-      if (*r.timestep > window) {
-        throw ConfigError(
-            Where(path, *s->get("timestep"), "solver.timestep") + ": " +
-            FormatNumber(*r.timestep) +
-            " s is longer than the averaging window of the run (" +
-            FormatNumber(window) + " s)");
-      }
-    }
+    ReadSolverTable(*s, path, e.run);
   }
 }
 

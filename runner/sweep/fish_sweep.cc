@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -82,6 +83,107 @@ std::map<std::string, std::string> ConfigMap(const std::string& text) {
 
 constexpr double kDeg = 180 / std::numbers::pi;
 
+// Sorts the axes into gait keys and morphology keys (a morphology needs a
+// generated model); any other key is an error.
+void SplitAxes(const Experiment& e, std::vector<int>& gait_axes,
+               std::vector<int>& morph_axes) {
+  for (size_t a = 0; a < e.axes.size(); ++a) {
+    const std::string& key = e.axes[a].name;
+    const std::string at = e.path + ": axis '" + key + "'";
+    if (IsGaitKey(key)) {
+      gait_axes.push_back(static_cast<int>(a));
+    } else if (IsMorphologyKey(key)) {
+      if (!e.model_file.empty()) {
+        throw ConfigError(at +
+                          ": a morphology key, but the model is the MJCF "
+                          "file " +
+                          e.model_file +
+                          "; sweep morphology with [model] preset or "
+                          "morphology");
+      }
+      morph_axes.push_back(static_cast<int>(a));
+    } else {
+      std::string keys;
+      for (const auto& k : gait::GaitKeys()) keys += k + ", ";
+      for (const auto& k : fish::Morphology::Keys()) keys += k + ", ";
+      throw ConfigError(at +
+                        ": the model has no such key; a swept key is a "
+                        "gait key or a morphology key: " +
+                        keys.substr(0, keys.size() - 2));
+    }
+  }
+}
+
+// The morphology the axes vary: the preset or morphology file with the
+// [model.set] overrides; none when the model is an MJCF file.
+std::optional<fish::Morphology> BaseMorphology(const Experiment& e) {
+  if (!e.model_file.empty()) return std::nullopt;
+  auto preset = fish::Preset(e.preset.empty() ? "text" : e.preset);
+  if (!preset) {
+    throw ConfigError(e.path +
+                      ": key 'model.preset': expected text, "
+                      "appendix, carangiform or anguilliform, got '" +
+                      e.preset + "'");
+  }
+  std::optional<fish::Morphology> base =
+      e.morphology_file.empty() ? *preset
+                                : fish::LoadMorphologyFile(e.morphology_file);
+  if (!e.morphology_set.empty()) {
+    base =
+        fish::WithOverrides(*base, e.morphology_set, e.path + ": [model.set]");
+  }
+  return base;
+}
+
+// One model of the sweep: where it came from and its MJCF text.
+struct ModelText {
+  std::string label;
+  std::string xml;
+};
+
+// The fish generated for morphology combination `slot` (last axis fastest),
+// labelled with the experiment and the axis values.
+ModelText GeneratedModel(const Experiment& e, const fish::Morphology& base,
+                         const std::vector<int>& morph_axes, size_t slot) {
+  auto values = ConfigMap(base.ToConfigString());
+  size_t rest = slot;
+  std::string suffix;
+  for (int k = static_cast<int>(morph_axes.size()) - 1; k >= 0; --k) {
+    const Axis& axis = e.axes[morph_axes[k]];
+    const double v = axis.values[rest % axis.values.size()];
+    rest /= axis.values.size();
+    SetMorphologyValue(values, axis.name, v,
+                       e.path + ": axis '" + axis.name + "'");
+    suffix = " " + axis.name + "=" + FormatNumber(v) + suffix;
+  }
+  ModelText out;
+  out.label = e.path + ": model" + suffix;
+  const fish::Morphology morph =
+      fish::WithOverrides(fish::Morphology::TextSet(), values, out.label);
+  fish::FishModelOptions options;
+  options.name = e.name;
+  options.comment = "finwing sweep " + e.path + suffix;
+  out.xml = fish::FishMjcf(morph, options);
+  return out;
+}
+
+// A sweep drives the model's one gait servo and needs its morphology text
+// for J_SL and body lengths; `at` names the model in the message.
+void CheckSweepable(Simulation& sim, const std::string& at,
+                    const std::string& label) {
+  if (sim.plugins().All<GaitServoPlugin>().size() != 1) {
+    throw ConfigError(at +
+                      ": the model needs exactly one gait_servo "
+                      "plugin to sweep gaits");
+  }
+  if (!run::ModelMorphology(sim.model(), label)) {
+    throw ConfigError(at +
+                      ": the model is not a generated fish (no "
+                      "finwing:morphology text); sweeps need its "
+                      "morphology for J_SL and body lengths");
+  }
+}
+
 }  // namespace
 
 const std::vector<std::string>& FishColumns() {
@@ -99,32 +201,7 @@ FishModels::FishModels(const Experiment& experiment)
     : experiment_(experiment), grid_(experiment.axes) {
   const Experiment& e = experiment_;
   const std::string where = e.path;
-  // Which axes are gait keys and which morphology keys.
-  for (size_t a = 0; a < e.axes.size(); ++a) {
-    const std::string& key = e.axes[a].name;
-    const std::string at = where + ": axis '" + key + "'";
-    if (IsGaitKey(key)) {
-      gait_axes_.push_back(static_cast<int>(a));
-    } else if (IsMorphologyKey(key)) {
-      if (!e.model_file.empty()) {
-        throw ConfigError(at +
-                          ": a morphology key, but the model is the MJCF "
-                          "file " +
-                          e.model_file +
-                          "; sweep morphology with [model] preset or "
-                          "morphology");
-      }
-      morph_axes_.push_back(static_cast<int>(a));
-    } else {
-      std::string keys;
-      for (const auto& k : gait::GaitKeys()) keys += k + ", ";
-      for (const auto& k : fish::Morphology::Keys()) keys += k + ", ";
-      throw ConfigError(at +
-                        ": the model has no such key; a swept key is a "
-                        "gait key or a morphology key: " +
-                        keys.substr(0, keys.size() - 2));
-    }
-  }
+  SplitAxes(e, gait_axes_, morph_axes_);
   const auto& all = FishColumns();
   for (size_t c = 0; c < all.size(); ++c) {
     if (grid_.AxisIndex(all[c]) >= 0) continue;
@@ -134,68 +211,20 @@ FishModels::FishModels(const Experiment& experiment)
   // One model per combination of morphology values.
   size_t slots = 1;
   for (int a : morph_axes_) slots *= e.axes[a].values.size();
-  std::optional<fish::Morphology> base;
-  if (e.model_file.empty()) {
-    auto preset = fish::Preset(e.preset.empty() ? "text" : e.preset);
-    if (!preset) {
-      throw ConfigError(where +
-                        ": key 'model.preset': expected text, "
-                        "appendix, carangiform or anguilliform, got '" +
-                        e.preset + "'");
-    }
-    base = e.morphology_file.empty()
-               ? *preset
-               : fish::LoadMorphologyFile(e.morphology_file);
-    if (!e.morphology_set.empty()) {
-      base =
-          fish::WithOverrides(*base, e.morphology_set, where + ": [model.set]");
-    }
-  }
+  const std::optional<fish::Morphology> base = BaseMorphology(e);
   for (size_t slot = 0; slot < slots; ++slot) {
-    std::string label;
-    std::string xml;
-    if (base) {
-      auto values = ConfigMap(base->ToConfigString());
-      size_t rest = slot;
-      std::string suffix;
-      for (int k = static_cast<int>(morph_axes_.size()) - 1; k >= 0; --k) {
-        const Axis& axis = e.axes[morph_axes_[k]];
-        const double v = axis.values[rest % axis.values.size()];
-        rest /= axis.values.size();
-        SetMorphologyValue(values, axis.name, v,
-                           where + ": axis '" + axis.name + "'");
-        suffix = " " + axis.name + "=" + FormatNumber(v) + suffix;
-      }
-      label = where + ": model" + suffix;
-      const fish::Morphology morph =
-          fish::WithOverrides(fish::Morphology::TextSet(), values, label);
-      fish::FishModelOptions options;
-      options.name = e.name;
-      options.comment = "finwing sweep " + e.path + suffix;
-      xml = fish::FishMjcf(morph, options);
-    } else {
-      label = e.model_file;
-      xml = assets::ReadFile(e.model_file);
-    }
-    auto sim =
-        base ? Simulation::FromXml(xml, label) : Simulation::Load(e.model_file);
+    const ModelText text =
+        base ? GeneratedModel(e, *base, morph_axes_, slot)
+             : ModelText{e.model_file, assets::ReadFile(e.model_file)};
+    auto sim = base ? Simulation::FromXml(text.xml, text.label)
+                    : Simulation::Load(e.model_file);
     // An MJCF model is named with the experiment key that gave it.
-    const std::string at =
-        base ? label : where + ": key 'model.file': " + label;
-    if (sim->plugins().All<GaitServoPlugin>().size() != 1) {
-      throw ConfigError(at +
-                        ": the model needs exactly one gait_servo "
-                        "plugin to sweep gaits");
-    }
-    if (!run::ModelMorphology(sim->model(), label)) {
-      throw ConfigError(at +
-                        ": the model is not a generated fish (no "
-                        "finwing:morphology text); sweeps need its "
-                        "morphology for J_SL and body lengths");
-    }
-    hashes_[label] = output::Sha256Hex(xml);
+    CheckSweepable(
+        *sim, base ? text.label : where + ": key 'model.file': " + text.label,
+        text.label);
+    hashes_[text.label] = output::Sha256Hex(text.xml);
     models_.emplace_back(mj_copyModel(nullptr, sim->model()));
-    sources_.push_back(label);
+    sources_.push_back(text.label);
   }
   // Every gait of the grid must parse (names the key and its range).
   for (size_t slot = 0; slot < slots; ++slot) {
