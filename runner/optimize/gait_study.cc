@@ -54,7 +54,7 @@ nlohmann::json FitsJson(const GaitStudySettings& s, double k1,
 }  // namespace
 
 std::vector<double> ParseGammas(const std::string& text) {
-  const auto gammas = sweep::ParseAxis("gamma", text, "--gamma").values;
+  auto gammas = sweep::ParseAxis("gamma", text, "--gamma").values;
   for (double g : gammas) {
     if (g < 0)
       throw ConfigError("--gamma: weights must be >= 0, got " +
@@ -64,7 +64,7 @@ std::vector<double> ParseGammas(const std::string& text) {
 }
 
 std::vector<double> ParseContourSpeeds(const std::string& text) {
-  const auto speeds = sweep::ParseAxis("speed", text, "--speeds").values;
+  auto speeds = sweep::ParseAxis("speed", text, "--speeds").values;
   for (double v : speeds) {
     if (!(v > 0))
       throw ConfigError("--speeds: speeds must be > 0 BL/s, got " +
