@@ -5,8 +5,8 @@ add_subdirectory(gait)
 # libfinwing: finwing's MuJoCo engine plugins (one folder each, registering
 # itself when the library loads), the plugin host and the force laws. Any
 # MuJoCo program can load it (mj_loadPluginLibrary) or link it
-# (find_package(finwing); target finwing::finwing). The pure layers are
-# compiled into it, so that it stands alone.
+# (find_package(finwing); target finwing::finwing). It links the pure
+# layers' libraries (libfinwing_config, libfinwing_gait) beside it.
 add_library(finwing SHARED
   laws/foil_laws.cc
   laws/downwash.cc
@@ -44,8 +44,8 @@ target_include_directories(finwing PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:include/finwing>)
 target_link_libraries(finwing
-  PUBLIC mujoco::mujoco Eigen3::Eigen
-  PRIVATE finwing_config_objects finwing_gait_objects finwing_flags Threads::Threads
+  PUBLIC finwing_gait finwing_config mujoco::mujoco Eigen3::Eigen
+  PRIVATE finwing_flags Threads::Threads
     ${CMAKE_DL_LIBS})
 set_target_properties(finwing PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
@@ -53,8 +53,10 @@ set_target_properties(finwing PROPERTIES
 # across its symbols): nobody interposes finwing's functions, and a step
 # makes dozens of such calls per evaluation.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  foreach(t finwing finwing_config_objects finwing_gait_objects)
+  foreach(t finwing finwing_config finwing_gait)
     target_compile_options(${t} PRIVATE -fno-semantic-interposition)
   endforeach()
 endif()
-target_link_options(finwing PRIVATE -Wl,-Bsymbolic-functions)
+foreach(t finwing finwing_config finwing_gait)
+  target_link_options(${t} PRIVATE -Wl,-Bsymbolic-functions)
+endforeach()

@@ -1,14 +1,16 @@
-# finwing_config: strict key=value configuration (every key typed, with its
-# unit and range; unknown keys rejected) and the shortest number text. Pure
-# C++, no MuJoCo: the plugins, the model generators and the analytic model
-# all read their settings through it. Compiled once, into libfinwing and
-# into this static library.
-add_library(finwing_config_objects OBJECT
+# libfinwing_config: strict key=value configuration (every key typed, with
+# its unit and range; unknown keys rejected) and the shortest number text.
+# Pure C++, no MuJoCo: the plugins, the model generators and the analytic
+# model all read their settings through it. A shared library, so that every
+# program and libfinwing share one copy (one ConfigError type).
+add_library(finwing_config SHARED
   config.cc
   number_text.cc
 )
-target_include_directories(finwing_config_objects PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-target_link_libraries(finwing_config_objects PRIVATE finwing_flags)
-add_library(finwing_config STATIC)
-target_link_libraries(finwing_config PUBLIC finwing_config_objects)
+add_library(finwing::config ALIAS finwing_config)
+target_include_directories(finwing_config PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:include/finwing>)
+target_link_libraries(finwing_config PRIVATE finwing_flags)
+set_target_properties(finwing_config PROPERTIES
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})

@@ -26,7 +26,7 @@ void AddPhaseSweepCommand(CLI::App& app) {
   cmd->add_option("--phase-deg", o->phases,
                   "Phases phi of (3.22) [deg]: start:stop:count or a list")
       ->check(CLI::Validator(
-          [](std::string& text) {
+          [](const std::string& text) {
             run::ParseValueList(text, "--phase-deg");  // throws ConfigError
             return std::string();
           },
