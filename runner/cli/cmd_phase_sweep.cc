@@ -16,21 +16,19 @@ void AddPhaseSweepCommand(CLI::App& app) {
       "Net forces per period against the phase of one joint (Fig. 3.10)");
   struct Options {
     run::PhaseSweepSettings settings;
-    std::string phases = "-180:180:25";
     bool no_plot = false;
   };
   auto o = std::make_shared<Options>();
   run::PhaseSweepSettings& s = o->settings;
   cmd->add_option("model", s.model, "MJCF model with a gait servo")->required();
   cmd->add_option("--joint", s.joint, "Prescribed joint whose phase varies");
-  cmd->add_option("--phase-deg", o->phases,
-                  "Phases phi of (3.22) [deg]: start:stop:count or a list")
-      ->check(CLI::Validator(
-          [](const std::string& text) {
-            run::ParseValueList(text, "--phase-deg");  // throws ConfigError
-            return std::string();
-          },
-          ""));
+  // Parsed once, as CLI11 reads it (ParseValueList throws ConfigError).
+  cmd->add_option_function<std::string>(
+      "--phase-deg",
+      [o](const std::string& text) {
+        o->settings.phases_deg = run::ParseValueList(text, "--phase-deg");
+      },
+      "Phases phi of (3.22) [deg]: start:stop:count or a list");
   cmd->add_option("--periods", s.periods, "Full periods per phase (5)")
       ->check(output::NumberCheck([](double v) { return v >= 1; },
                                   "--periods: expected >= 1"));
@@ -39,7 +37,10 @@ void AddPhaseSweepCommand(CLI::App& app) {
   cmd->add_option("--out", s.out, "Output folder")->required();
   cmd->add_flag("--no-plot", o->no_plot, "CSV only");
   cmd->callback([o] {
-    o->settings.phases_deg = run::ParseValueList(o->phases, "--phase-deg");
+    if (o->settings.phases_deg.empty()) {
+      o->settings.phases_deg =
+          run::ParseValueList("-180:180:25", "--phase-deg");
+    }
     o->settings.plot = !o->no_plot;
     run::RunPhaseSweep(o->settings, std::cout);
   });
