@@ -11,30 +11,15 @@
 #include <sstream>
 #include <vector>
 
+#include "tests/csv_rows.h"
 #include "tests/finwing_process.h"
 #include "tests/temp_dir.h"
 
 namespace finwing {
 namespace {
 
-using Row = std::map<std::string, std::string>;
-
-std::vector<Row> ReadCsv(const std::string& path) {
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> header;
-  std::stringstream hs(line);
-  for (std::string h; std::getline(hs, h, ',');) header.push_back(h);
-  std::vector<Row> rows;
-  while (std::getline(in, line)) {
-    std::stringstream ss(line);
-    Row row;
-    for (const auto& h : header) std::getline(ss, row[h], ',');
-    rows.push_back(row);
-  }
-  return rows;
-}
+using Row = test::CsvRow;
+using test::ReadCsvRows;
 
 nlohmann::json ReadJson(const std::string& path) {
   std::ifstream in(path);
@@ -75,7 +60,7 @@ class OptimizeCli : public test::TempDirTest {
     const auto r = testing::RunFinwing("sweep " + exp + " --out " + dir_ + "/" +
                                        name + " --threads 2 --quiet");
     EXPECT_EQ(r.status, 0) << r.output;
-    return ReadCsv(dir_ + "/" + name + "/grid.csv");
+    return ReadCsvRows(dir_ + "/" + name + "/grid.csv");
   }
 };
 
@@ -89,7 +74,7 @@ TEST_F(OptimizeCli, TurningOptimumTurnsAtItsContoursRate) {
                           "0.25,0.5 --out " +
                           out);
   ASSERT_EQ(r.status, 0) << r.output;
-  const auto turns = ReadCsv(out + "/turn_optimal.csv");
+  const auto turns = ReadCsvRows(out + "/turn_optimal.csv");
   const double k1 = ReadJson(out + "/turn_optimal.json")["k1"];
   int checked = 0;
   for (const auto& t : turns) {
@@ -149,7 +134,7 @@ TEST_F(OptimizeCli, NotSteadyRunsAreKeptFlaggedAndCounted) {
   // The optima whose interpolation uses a not_steady run are flagged; they
   // are there at all only because such runs stay in the surfaces.
   size_t flagged = 0;
-  for (const auto& o : ReadCsv(out + "/optimal.csv")) {
+  for (const auto& o : ReadCsvRows(out + "/optimal.csv")) {
     flagged += o.at("not_steady") == "1";
   }
   EXPECT_GT(flagged, 0u);

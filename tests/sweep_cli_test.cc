@@ -15,6 +15,8 @@
 #include <sstream>
 #include <thread>
 
+#include "tests/csv_rows.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -145,24 +147,7 @@ TEST(SweepCli, ShardsMergeIntoTheSameGrid) {
   for (const auto& d : {a, b, m}) fs::remove_all(d);
 }
 
-std::vector<std::map<std::string, std::string>> ReadCsv(
-    const std::string& path) {
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> header;
-  std::stringstream hs(line);
-  for (std::string h; std::getline(hs, h, ',');) header.push_back(h);
-  std::vector<std::map<std::string, std::string>> rows;
-  while (std::getline(in, line)) {
-    std::stringstream ss(line);
-    std::map<std::string, std::string> row;
-    for (size_t c = 0; c < header.size(); ++c)
-      std::getline(ss, row[header[c]], ',');
-    rows.push_back(row);
-  }
-  return rows;
-}
+using finwing::test::ReadCsvRows;
 
 TEST(OptimizeCli, OptimalGaitsFollowSection422) {
   const std::string out = Tmp("opt");
@@ -171,7 +156,7 @@ TEST(OptimizeCli, OptimalGaitsFollowSection422) {
   ASSERT_EQ(r.code, 0) << r.output;
   std::map<double, std::map<double, std::pair<double, double>>>
       opt;  // g -> v -> (Hz, deg)
-  for (const auto& row : ReadCsv(out + "/optimal.csv")) {
+  for (const auto& row : ReadCsvRows(out + "/optimal.csv")) {
     if (row.at("at_boundary") != "0") continue;
     opt[std::stod(row.at("gamma"))][std::stod(row.at("speed_bl"))] = {
         std::stod(row.at("omega_hz")), std::stod(row.at("amp_deg"))};
@@ -214,7 +199,7 @@ TEST(OptimizeCli, AdaptiveSearchFindsTheGridOptimumWithFewerRuns) {
   const auto r = Sh(kBin + " optimize " + Reference() +
                     " --gamma 1,10 --speeds 10 --adaptive --out " + out);
   ASSERT_EQ(r.code, 0) << r.output;
-  const auto rows = ReadCsv(out + "/adaptive.csv");
+  const auto rows = ReadCsvRows(out + "/adaptive.csv");
   ASSERT_EQ(rows.size(), 2u);
   for (const auto& row : rows) {
     EXPECT_LT(std::stoi(row.at("simulations")),

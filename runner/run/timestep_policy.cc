@@ -27,7 +27,8 @@ struct Derivatives {
   Eigen::MatrixXd by_position, by_velocity;  // d qacc_free / d (q, qdot)_free
 };
 
-// Central differences of the forward pass's qacc over the free dofs.
+// Central differences of the forward pass's qacc over the free dofs; the
+// state is restored (and forwarded) afterwards.
 Derivatives ForwardDerivatives(Simulation& sim, const std::vector<int>& dofs) {
   const mjModel* m = sim.model();
   mjData* d = sim.data();
@@ -35,7 +36,17 @@ Derivatives ForwardDerivatives(Simulation& sim, const std::vector<int>& dofs) {
   const std::vector<mjtNum> qpos0(d->qpos, d->qpos + m->nq);
   const std::vector<mjtNum> qvel0(d->qvel, d->qvel + m->nv);
   std::vector<mjtNum> dq(m->nv, 0);
-  auto qacc_free = [&] {
+  // qacc of the free dofs with dof moved by dx in position or velocity.
+  auto qacc_free = [&](int dof, double dx, bool position) {
+    std::copy(qpos0.begin(), qpos0.end(), d->qpos);
+    std::copy(qvel0.begin(), qvel0.end(), d->qvel);
+    if (position) {
+      dq[dof] = dx;
+      mj_integratePos(m, d->qpos, dq.data(), 1);
+      dq[dof] = 0;
+    } else {
+      d->qvel[dof] += dx;
+    }
     sim.Forward(false);
     Eigen::VectorXd a(k);
     for (int i = 0; i < k; ++i) a[i] = d->qacc[dofs[i]];
@@ -45,26 +56,13 @@ Derivatives ForwardDerivatives(Simulation& sim, const std::vector<int>& dofs) {
   for (int j = 0; j < k; ++j) {
     const int dof = dofs[j];
     const double hv = 1e-6 * std::max(1.0, std::fabs(qvel0[dof]));
-    d->qvel[dof] = qvel0[dof] + hv;
-    const Eigen::VectorXd av_plus = qacc_free();
-    d->qvel[dof] = qvel0[dof] - hv;
-    out.by_velocity.col(j) = (av_plus - qacc_free()) / (2 * hv);
-    d->qvel[dof] = qvel0[dof];
     const double hq = 1e-6;
-    for (double sign : {1.0, -1.0}) {
-      std::copy(qpos0.begin(), qpos0.end(), d->qpos);
-      dq[dof] = sign * hq;
-      mj_integratePos(m, d->qpos, dq.data(), 1);
-      dq[dof] = 0;
-      const Eigen::VectorXd a = qacc_free();
-      if (sign > 0) {
-        out.by_position.col(j) = a;
-      } else {
-        out.by_position.col(j) = (out.by_position.col(j) - a) / (2 * hq);
-      }
-    }
-    std::copy(qpos0.begin(), qpos0.end(), d->qpos);
+    out.by_velocity.col(j) =
+        (qacc_free(dof, hv, false) - qacc_free(dof, -hv, false)) / (2 * hv);
+    out.by_position.col(j) =
+        (qacc_free(dof, hq, true) - qacc_free(dof, -hq, true)) / (2 * hq);
   }
+  std::copy(qpos0.begin(), qpos0.end(), d->qpos);
   std::copy(qvel0.begin(), qvel0.end(), d->qvel);
   sim.Forward(false);
   return out;
@@ -89,8 +87,10 @@ const char* TimestepRuleName(TimestepRule rule) {
 }
 
 TimestepChoice ChooseTimestep(double period, double max_path_rate,
-                              double time_constant, double max_timestep,
+                              double time_constant, double model_timestep,
                               const TimestepPolicy& policy) {
+  const double max_timestep =
+      policy.max_timestep > 0 ? policy.max_timestep : model_timestep;
   TimestepChoice c;
   c.time_constant = time_constant;
   const double by_tau = policy.time_constant_fraction * time_constant;

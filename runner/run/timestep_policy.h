@@ -35,7 +35,7 @@
 
 namespace finwing::run {
 
-// Calibrated on App. D.2 (runner/compare/test, runner/sweep/test): halving
+// Calibrated on App. D.2 (runner/sweep/test/sweep_steady_test.cc): halving
 // dt moves the mean speeds by less than 0.1 %.
 struct TimestepPolicy {
   int min_steps_per_period = 48;  // [-], [4, 1e6]
@@ -63,10 +63,11 @@ struct TimestepChoice {
   double time_constant = std::numeric_limits<double>::infinity();  // [s]
 };
 
-// The step from the rules above. period 0: no gait. Throws ConfigError when
+// The step from the rules above; the upper bound is policy.max_timestep, or
+// model_timestep when that is 0. period 0: no gait. Throws ConfigError when
 // it would take more than 1e6 steps a period or a step below 1e-7 s.
 TimestepChoice ChooseTimestep(double period, double max_path_rate,
-                              double time_constant, double max_timestep,
+                              double time_constant, double model_timestep,
                               const TimestepPolicy& policy);
 
 // The dofs of m that are not in `prescribed`, in order.

@@ -9,15 +9,10 @@
 #include "plugins/config/config.h"
 #include "runner/optimize/morphology_optimum.h"
 #include "runner/optimize/slice_spline.h"
+#include "runner/optimize/test/linspace.h"
 
 namespace finwing::optimize {
 namespace {
-
-std::vector<double> Linspace(double a, double b, int n) {
-  std::vector<double> v(n);
-  for (int i = 0; i < n; ++i) v[i] = a + (b - a) * i / (n - 1);
-  return v;
-}
 
 std::vector<double> Map(const std::vector<double>& x, double (*f)(double)) {
   std::vector<double> y;

@@ -11,15 +11,10 @@
 #include "runner/optimize/gait_study.h"
 #include "runner/optimize/linear_fit.h"
 #include "runner/optimize/surface.h"
+#include "runner/optimize/test/linspace.h"
 
 namespace finwing::optimize {
 namespace {
-
-std::vector<double> Linspace(double a, double b, int n) {
-  std::vector<double> v(n);
-  for (int i = 0; i < n; ++i) v[i] = a + (b - a) * i / (n - 1);
-  return v;
-}
 
 Surface Synthetic(int nx, int ny) {
   Surface s(Linspace(1, 10, nx), Linspace(0.5, 5, ny));

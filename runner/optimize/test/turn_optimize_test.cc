@@ -17,18 +17,13 @@
 #include "plugins/config/config.h"
 #include "runner/optimize/gait_study.h"
 #include "runner/optimize/study_tables.h"
+#include "runner/optimize/test/linspace.h"
 #include "runner/optimize/turn_optimization.h"
 
 namespace finwing::optimize {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::vector<double> Linspace(double a, double b, int n) {
-  std::vector<double> v(n);
-  for (int i = 0; i < n; ++i) v[i] = a + (b - a) * i / (n - 1);
-  return v;
-}
 
 const std::vector<std::string> kColumns = {
     "index",         "beta_f",        "omega_hz",  "amp_deg",

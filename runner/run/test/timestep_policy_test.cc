@@ -39,6 +39,12 @@ TEST(ChooseTimestep, TheTightestRuleGivesAWholeNumberOfStepsAPeriod) {
   EXPECT_EQ(c.steps_per_period, 500);
   EXPECT_EQ(c.rule, TimestepRule::kTimeConstant);
   EXPECT_LE(c.timestep, 0.5 * 1e-4 * (1 + 1e-12));
+  // The policy's own bound replaces the model's timestep.
+  TimestepPolicy bounded = p;
+  bounded.max_timestep = 2e-3;
+  c = ChooseTimestep(1.0, 0.1, inf, 1e-3, bounded);
+  EXPECT_EQ(c.steps_per_period, 500);
+  EXPECT_EQ(c.rule, TimestepRule::kUpperBound);
   // The divisor halves the step and keeps the rule.
   TimestepPolicy halved = p;
   halved.divisor = 2;
