@@ -167,8 +167,10 @@ TEST(HookedStepper, RefusesAMassMatrixStoredAsDiagonal) {
   for (int i = 0; i < 10; ++i) sim->Step();
 }
 
+// Simulation::Step without its kink location (docs/timestep.md) is mj_step.
 TEST_P(PlainStep, BareMjStepEqualsSimulationStep) {
   auto sim = StartedTuna(GetParam(), Stepper::kMuJoCo);
+  sim->set_locate_kinks(false);
   mjModel* m = mj_copyModel(nullptr, sim->model());
   mjData* d = mj_makeData(m);
   mj_copyData(d, m, sim->data());

@@ -112,6 +112,14 @@ void FoilPlugin::Compute(const mjModel* m, mjData* d, Capability /*cap*/) {
                            state_.p_qc);
 }
 
+void FoilPlugin::AppendSwitchingValues(std::vector<double>* out) const {
+  if (section_.law == laws::ForceLaw::kFlatPlate) return;  // smooth in v_rel
+  out->push_back(state_.v_rel.cross(state_.b1).dot(state_.e3));
+  if (section_.law == laws::ForceLaw::kDickinson) {
+    out->push_back(state_.v_rel.dot(state_.b1));
+  }
+}
+
 void FoilPlugin::Describe(std::ostream& os) const {
   os << "  site      = " << site_name_ << " (quarter-chord point)\n"
      << "  law       = " << LawName(section_.law) << "\n"

@@ -75,6 +75,10 @@ class FoilPlugin : public Plugin {
   void Reset() override;
   void Compute(const mjModel* m, mjData* d, Capability capability) override;
   void Describe(std::ostream& os) const override;
+  // The flow's component across the chord, (v_rel x b1).e3 (a kink of
+  // (3.16)'s |v_rel x b1|), and for the dickinson law also along it, v_rel.b1
+  // (its kinks at 90 deg).
+  void AppendSwitchingValues(std::vector<double>* out) const override;
 
   // Reads the frame of the site (positions only); valid after mj_kinematics.
   void UpdateFrame(const mjModel* m, const mjData* d);

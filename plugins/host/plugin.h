@@ -47,6 +47,10 @@ class Plugin {
   virtual void Compute(const mjModel* m, mjData* d, Capability capability) = 0;
   // The resolved parameters with their units, one per line (finwing validate).
   virtual void Describe(std::ostream& os) const = 0;
+  // Appends values, of the last evaluation, whose sign changes where the
+  // force law has a kink in time (a foil's flow crossing its chord, the |.|
+  // of (3.16)). The stepper ends a step there (docs/timestep.md).
+  virtual void AppendSwitchingValues(std::vector<double>* /*out*/) const {}
 
   // The MuJoCo plugin name ("finwing.foil"), the instance name and its index
   // in mjModel.plugin.

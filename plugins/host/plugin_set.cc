@@ -236,4 +236,9 @@ void PluginSet::Reset() {
   for (auto& p : instances_) p->Reset();
 }
 
+void PluginSet::SwitchingValues(std::vector<double>* out) const {
+  out->clear();
+  for (const auto& p : instances_) p->AppendSwitchingValues(out);
+}
+
 }  // namespace finwing

@@ -94,6 +94,9 @@ class PluginSet {
   [[gnu::noinline]] void ComputeActuator(const mjModel* m, mjData* d,
                                          int instance, Plugin& plugin);
   void Reset();
+  // Every instance's switching values of the last evaluation, in instance
+  // order (Plugin::AppendSwitchingValues); `out` is cleared first.
+  void SwitchingValues(std::vector<double>* out) const;
 
   // Incremented before each passive evaluation; plugins use it to know
   // whether a cached quantity belongs to the current evaluation.

@@ -247,10 +247,10 @@ void Simulation::Step() {
     if (observer_) observer_();
     if (integrator() == Integrator::kEuler) {
       mj_Euler(m_, d_);
-    } else if (stepper_ == Stepper::kHooked) {
-      StepHookedRK4();
+    } else if (locate_kinks_) {
+      StepLocatingKinks();
     } else {
-      mj_RungeKutta(m_, d_, 4);
+      StepRK4();
     }
   } catch (const MujocoError& e) {
     throw SimulationError(source() + ": t = " + std::to_string(d_->time) +
@@ -259,6 +259,14 @@ void Simulation::Step() {
   }
   CheckWarnings("step");
   CheckFinite("step");
+}
+
+void Simulation::StepRK4() {
+  if (stepper_ == Stepper::kHooked) {
+    StepHookedRK4();
+  } else {
+    mj_RungeKutta(m_, d_, 4);
+  }
 }
 
 void Simulation::StepHookedRK4() {

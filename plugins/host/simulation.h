@@ -99,6 +99,15 @@ class Simulation {
   // mj_resetData plus the plugins' reset (clears the warnings too).
   void Reset();
 
+  // Whether an RK4 step across a kink of a force law (a switching value of
+  // Plugin::AppendSwitchingValues changes sign) is taken again in parts that
+  // end at the kinks, so that RK4 keeps its order there (docs/timestep.md).
+  // On by default.
+  bool locate_kinks() const { return locate_kinks_; }
+  void set_locate_kinks(bool on) { locate_kinks_ = on; }
+  // The steps taken in parts since the simulation was made.
+  long split_steps() const { return split_steps_; }
+
   // Called inside Step() right after the forward pass at the step's initial
   // state: forces, accelerations and sensors then belong to d->time exactly
   // (for recording). Empty to remove.
@@ -108,7 +117,14 @@ class Simulation {
 
  private:
   void HookedForward(bool sensors);
+  // One step of m_->opt.timestep from the forward pass at the current state.
+  void StepRK4();
   void StepHookedRK4();
+  // StepRK4, then again in parts if a kink was crossed (simulation_kinks.cc).
+  void StepLocatingKinks();
+  // The state and rates at the start of a part of a step, and back.
+  void SaveStepStart();
+  void LoadStepStart();
   void CheckFinite(const char* stage) const;
   // Throws SimulationError for a warning raised since the last check.
   void CheckWarnings(const char* stage);
@@ -123,6 +139,14 @@ class Simulation {
   // mjData.warning[i].number when CheckWarnings last looked.
   int warnings_seen_[mjNWARNING] = {};
   std::function<void()> observer_;
+  bool locate_kinks_ = true;
+  long split_steps_ = 0;
+  // Kink location scratch: switching values at the start of a part, at the
+  // step's end and at a part's end, the values whose kink is behind, the
+  // start state (qpos, qvel, act) of a part and its rates (qacc, act_dot).
+  std::vector<double> switching_start_, switching_end_, switching_part_;
+  std::vector<bool> kink_handled_;
+  std::vector<mjtNum> start_state_, start_rate_;
   // RK4 scratch: stage states X (qpos, qvel, act), rates F (qacc, act_dot).
   std::vector<mjtNum> rk_x_[4];
   std::vector<mjtNum> rk_f_[4];

@@ -59,8 +59,9 @@ void PrintResult(const ComparisonSettings& settings, const CompareResult& r,
          << " l0, max heading difference " << r.max_heading_err_rad
          << " rad, mass matrix rel. error " << r.mass_matrix_max_rel_err
          << "\n  plugin model: " << r.plugin.steps << " steps of "
-         << run::DescribeTimesteps(r.plugin.timesteps) << "\n  " << r.verdict
-         << "\n";
+         << run::DescribeTimesteps(r.plugin.timesteps) << "; "
+         << r.plugin.split_steps << " in parts at force-law kinks\n  "
+         << r.verdict << "\n";
   if (r.reference) {
     report << "  reference " << r.reference->name << ": mean speed "
            << r.reference->mean_speed << " m/s ("

@@ -143,12 +143,10 @@ double MaxPathRate(const GaitServoPlugin& servo) {
 }
 
 TimestepChoice GaitRun::PolicyTimestep() {
-  const TimestepPolicy& policy = settings_.timestep_policy;
-  const double bound =
-      policy.max_timestep > 0 ? policy.max_timestep : sim_.model_timestep();
   const double period = servo_ ? servo_->gait().period() : 0.0;
   return ChooseTimestep(period, max_path_rate_,
-                        FastestTimeConstant(sim_, free_dofs_), bound, policy);
+                        FastestTimeConstant(sim_, free_dofs_),
+                        sim_.model_timestep(), settings_.timestep_policy);
 }
 
 void GaitRun::CheckTimestep() {
@@ -387,6 +385,7 @@ RunSummary GaitRun::Run(output::ProgressBar* progress) {
   period_speed_ = period_turn_ = period_power_ = period_time_ = 0;
   int stop_periods = 0;
   long steps = 0;
+  const long split_before = sim_.split_steps();
   while (d->time + 0.5 * sim_.timestep() < settings_.duration &&
          stop_periods == 0) {
     sim_.Step();
@@ -404,6 +403,7 @@ RunSummary GaitRun::Run(output::ProgressBar* progress) {
   if (progress) progress->Finish();
   RunSummary& s = summary_;
   s.steps = steps;
+  s.split_steps = sim_.split_steps() - split_before;
   s.sim_time = d->time;
   if (servo_) {
     s.omega_hz = servo_->gait().omega_hz();

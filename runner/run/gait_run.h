@@ -88,6 +88,9 @@ struct RunSummary {
   bool steady_stop = false;
   double average_start = kNaN;  // [s]
   long steps = 0;
+  // Of those, the steps taken in parts that end at the kinks of the force
+  // laws (Simulation::locate_kinks).
+  long split_steps = 0;
   // The steps used, the first from t = 0 (timestep_policy.h).
   std::vector<TimestepSegment> timesteps;
   double sim_time = 0;

@@ -37,6 +37,7 @@ nlohmann::json SummaryJson(const RunSummary& s) {
   j["period"] = Finite(s.period);
   j["max_tracking_error"] = s.max_tracking_error;
   j["steps"] = s.steps;
+  j["split_steps"] = s.split_steps;
   nlohmann::json steps = nlohmann::json::array();
   for (const TimestepSegment& seg : s.timesteps) {
     const TimestepChoice& c = seg.choice;
@@ -96,7 +97,8 @@ std::string SummaryLine(const RunSummary& s) {
     os << "force impulse x " << total.x() << " N s, y " << total.y()
        << " N s over " << s.sim_time << " s";
   }
-  os << "\n  " << s.steps << " steps of " << DescribeTimesteps(s.timesteps);
+  os << "\n  " << s.steps << " steps of " << DescribeTimesteps(s.timesteps)
+     << "; " << s.split_steps << " in parts at force-law kinks";
   return os.str();
 }
 
