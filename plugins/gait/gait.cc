@@ -217,6 +217,15 @@ std::vector<std::string> GaitKeys() {
 double Gait::period() const { return kTwoPi / omega; }
 double Gait::omega_hz() const { return omega / kTwoPi; }
 
+TimeWindow WholePeriods(double from, double to, double period) {
+  if (!(period > 0)) return {from, to};
+  // Boundaries within round-off of from or to count as inside.
+  const double first = std::ceil(from / period - 1e-9);
+  const double last = std::floor(to / period + 1e-9);
+  if (last <= first) return {from, to};
+  return {first * period, last * period};
+}
+
 Gait ParseGait(Config& config, const GaitLayout& layout) {
   Gait g;
   g.shape = ParseShape(config);

@@ -70,6 +70,16 @@ struct Gait {
   std::string ToString(const GaitLayout& layout) const;
 };
 
+// [from, to] shrunk to the whole gait periods inside it (their boundaries at
+// multiples of `period` from t = 0), or itself when no whole period fits or
+// the period is not positive: a mean over part of a period would carry part
+// of the period's oscillation.
+struct TimeWindow {
+  double from = 0;  // [s]
+  double to = 0;    // [s]
+};
+TimeWindow WholePeriods(double from, double to, double period);
+
 // Reads the gait keys of `config` (others are left for the caller's Finish).
 // For fish, phases are shifted so psi_p,1 = 0 (as App. D.1 does).
 Gait ParseGait(Config& config, const GaitLayout& layout);

@@ -12,7 +12,9 @@ namespace finwing::analytic {
 namespace odeint = boost::numeric::odeint;
 
 AnalyticFish::AnalyticFish(const FishDynamics& dynamics, const gait::Gait& gait)
-    : dynamics_(dynamics), waveforms_(gait.Waveforms()) {
+    : dynamics_(dynamics),
+      waveforms_(gait.Waveforms()),
+      period_(gait.period()) {
   const size_t shape = dynamics.dofs() - 3;
   if (waveforms_.size() != shape) {
     throw std::invalid_argument(
@@ -68,13 +70,14 @@ void AnalyticFish::Rate(const GroupState& x, double t, GroupState* dxdt,
 
 AnalyticResult AnalyticFish::Run(const AnalyticSettings& o) const {
   const auto wall0 = std::chrono::steady_clock::now();
+  AnalyticResult r;
+  r.window = gait::WholePeriods(o.average_from, o.duration, period_);
   // Observation times: the window's ends and the requested samples.
-  std::vector<double> times = {0.0, o.average_from, o.duration};
+  std::vector<double> times = {0.0, r.window.from, r.window.to, o.duration};
   for (double t : o.sample_times) times.push_back(t);
   std::sort(times.begin(), times.end());
   times.erase(std::unique(times.begin(), times.end()), times.end());
 
-  AnalyticResult r;
   long evaluations = 0;
   auto system = [&](const GroupState& x, GroupState& dxdt, double t) {
     ++evaluations;
@@ -83,8 +86,8 @@ AnalyticResult AnalyticFish::Run(const AnalyticSettings& o) const {
   GroupState at_from{}, at_end{};
   size_t next_sample = 0;
   auto observer = [&](const GroupState& x, double t) {
-    if (t == o.average_from) at_from = x;
-    if (t == o.duration) at_end = x;
+    if (t == r.window.from) at_from = x;
+    if (t == r.window.to) at_end = x;
     while (next_sample < o.sample_times.size() &&
            o.sample_times[next_sample] <= t + 1e-12) {
       AnalyticSample s;
@@ -103,7 +106,7 @@ AnalyticResult AnalyticFish::Run(const AnalyticSettings& o) const {
   r.steps = static_cast<long>(odeint::integrate_times(
       stepper, system, x0, times.begin(), times.end(), 1e-4, observer));
   r.rhs_evaluations = evaluations;
-  const double window = o.duration - o.average_from;
+  const double window = r.window.to - r.window.from;
   r.mean_speed = (at_end[7] - at_from[7]) / window;
   r.turn_rate = (at_end[2] - at_from[2]) / window;
   r.wall_seconds =

@@ -16,7 +16,9 @@ namespace finwing::analytic {
 
 struct AnalyticSettings {
   double duration = 30;        // [s] (App. D.2)
-  double average_from = 10;    // [s] mean speed over t >= this (App. D.2)
+  // [s] mean speed over t >= this (App. D.2), in whole gait periods
+  // (gait::WholePeriods).
+  double average_from = 10;
   double initial_speed = 0.3;  // forward speed at t = 0 along x [m/s]
   double rtol = 1e-9;          // relative error tolerance per step [-]
   double atol = 1e-10;         // absolute error tolerance per step [SI]
@@ -33,7 +35,9 @@ struct AnalyticSample {
 };
 
 struct AnalyticResult {
-  // Over the window [average_from, duration], from the integrals at its ends.
+  // Over the whole periods of [average_from, duration], from the integrals
+  // at the window's ends.
+  gait::TimeWindow window;
   double mean_speed = 0;  // mean nose speed [m/s]
   double turn_rate = 0;   // mean theta_b rate [rad/s]
   std::vector<AnalyticSample> samples;
@@ -66,6 +70,7 @@ class AnalyticFish {
  private:
   const FishDynamics& dynamics_;
   std::vector<std::unique_ptr<gait::Waveform>> waveforms_;
+  double period_ = 0;  // of the gait [s]
 };
 
 }  // namespace finwing::analytic

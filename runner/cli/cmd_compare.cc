@@ -34,7 +34,7 @@ void AddCompareCommand(CLI::App& app) {
       ->expected(1, -1);
   cmd->add_option("--duration", m.duration, "Simulated time [s] (30)");
   cmd->add_option("--average-from", m.average_from,
-                  "Mean speed over t >= this [s] (10)");
+                  "Mean speed over the whole gait periods in t >= this [s] (10)");
   cmd->add_option("--initial-speed", m.initial_speed,
                   "Initial forward speed [m/s] (0.3)")
       ->check(output::NumberCheck(

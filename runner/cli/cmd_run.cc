@@ -24,7 +24,7 @@ void AddRunCommand(CLI::App& app) {
       ->expected(1, -1);
   cmd->add_option("--duration", s.run.duration, "Simulated time [s] (30)");
   cmd->add_option("--average-from", s.run.average_from,
-                  "Averages over t >= this [s] (10)");
+                  "Averages over the whole gait periods in t >= this [s] (10)");
   cmd->add_option("--initial-speed", s.run.initial_speed,
                   "Initial forward speed of a fish [m/s] (0.3)");
   cmd->add_option("--timestep", o->timestep,

@@ -279,9 +279,7 @@ void GaitRun::Observe() {
     period_power_ += dt * power;
     period_time_ += dt;
   }
-  if (t + 1e-12 < settings_.average_from || t >= settings_.duration - 1e-12) {
-    return;
-  }
+  if (t < window_.from - 1e-6 * dt || t >= window_.to - 1e-6 * dt) return;
   // Rectangle rule over [t, t + dt) inside the window.
   if (summary_.fish) {
     if (!window_started_) {
@@ -338,6 +336,7 @@ void GaitRun::AverageLastPeriods(int k) {
             : Eigen::Vector2d(m->qpos0[m->jnt_qposadr[m->dof_jntid[x_dof_]]],
                               m->qpos0[m->jnt_qposadr[m->dof_jntid[y_dof_]]]);
   s.average_start = n > k ? period_means_[n - k - 1].t_end : 0.0;
+  s.average_end = last.t_end;
   s.progress_speed =
       (last.nose - start_nose).norm() / (last.t_end - s.average_start);
 }
@@ -359,6 +358,8 @@ void GaitRun::Start() {
   sim_.set_timestep(c.timestep);
   summary_.timesteps = {{0.0, c}};
   next_check_ = check_interval_;
+  window_ = gait::WholePeriods(settings_.average_from, settings_.duration,
+                               servo_ ? servo_->gait().period() : 0.0);
 }
 
 RunSummary GaitRun::Run(output::ProgressBar* progress) {
@@ -422,7 +423,8 @@ RunSummary GaitRun::Run(output::ProgressBar* progress) {
       const Eigen::Vector2d nose(d->qpos[m->jnt_qposadr[m->dof_jntid[x_dof_]]],
                                  d->qpos[m->jnt_qposadr[m->dof_jntid[y_dof_]]]);
       s.progress_speed = (nose - window_start_nose_).norm() / window_time_;
-      s.average_start = settings_.average_from;
+      s.average_start = window_.from;
+      s.average_end = window_.to;
     }
     s.mean_speed_bl = s.mean_speed / morph.l0;
     s.stroke_length = StrokeLength(*servo_, morph);

@@ -43,7 +43,7 @@ using SteadyStateHook = std::function<int(const std::vector<PeriodMean>&)>;
 
 struct RunSettings {
   double duration = 30;      // [s] (App. D.2)
-  double average_from = 10;  // [s] averages over t >= this (App. D.2)
+  double average_from = 10;  // [s] averages over whole periods in t >= this
   // Initial forward speed of a fish along its heading [m/s]; NaN: 0.3 (App.
   // D.2) for fish, 0 for other models.
   double initial_speed = kNaN;
@@ -84,9 +84,11 @@ struct RunSummary {
   // Total force impulse of all foils over each full gait period.
   std::vector<Eigen::Vector3d> period_impulses;
   // Set when the steady-state hook ended the run: the averages are over
-  // [average_start, sim_time] (else over [average_from, duration]).
+  // [average_start, sim_time] (else over the whole periods of
+  // [average_from, duration], gait::WholePeriods).
   bool steady_stop = false;
   double average_start = kNaN;  // [s]
+  double average_end = kNaN;    // [s]
   long steps = 0;
   // Of those, the steps taken in parts that end at the kinks of the force
   // laws (Simulation::locate_kinks).
@@ -144,6 +146,8 @@ class GaitRun {
   TimeSeries series_;
   RunSummary summary_;
   // Accumulators.
+  // The averaging window: the whole periods of [average_from, duration].
+  gait::TimeWindow window_;
   double window_time_ = 0, speed_integral_ = 0, turn_integral_ = 0;
   double power_integral_ = 0;
   Eigen::Vector2d window_start_nose_ = Eigen::Vector2d::Zero();

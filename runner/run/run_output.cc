@@ -36,6 +36,8 @@ nlohmann::json SummaryJson(const RunSummary& s) {
   j["omega_hz"] = Finite(s.omega_hz);
   j["period"] = Finite(s.period);
   j["max_tracking_error"] = s.max_tracking_error;
+  j["average_start"] = Finite(s.average_start);
+  j["average_end"] = Finite(s.average_end);
   j["steps"] = s.steps;
   j["split_steps"] = s.split_steps;
   nlohmann::json steps = nlohmann::json::array();
