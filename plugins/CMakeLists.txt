@@ -21,6 +21,7 @@ add_library(finwing SHARED
   host/kinematics.cc
   host/actuated_joints.cc
   host/simulation.cc
+  host/stages.cc
   host/diagnosis.cc
   medium/register.cc
   foil/foil_plugin.cc

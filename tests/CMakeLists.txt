@@ -15,9 +15,10 @@ foreach(name foil_model_test host_bad_input_test host_threads_test
     host_numerical_safety_test fuzz_findings_test stepper_test)
   finwing_gtest(${name} LABEL model LINK finwing)
 endforeach()
-# Plain mj_step on finwing's engine plugins against the hooked stepper, and
-# the models of added mass and downwash.
-foreach(name added_mass_model_test downwash_model_test plain_step_test)
+# Plain mj_step on finwing's engine plugins against the hooked stepper, the
+# models of added mass and downwash, and the pipeline stages skipped at load.
+foreach(name added_mass_model_test downwash_model_test plain_step_test
+    host_stages_test)
   finwing_gtest(${name} LABEL model LINK finwing DEFINES ${models_dir})
 endforeach()
 finwing_gtest(cli_test LABEL cli LINK finwing_output

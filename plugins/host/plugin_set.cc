@@ -5,6 +5,7 @@
 
 #include "plugins/host/accelerations.h"
 #include "plugins/host/registry.h"
+#include "plugins/host/stages.h"
 
 namespace finwing {
 namespace {
@@ -130,6 +131,11 @@ void PluginSet::ComputeInstance(const mjModel* m, mjData* d, int instance,
 
 void PluginSet::ComputeActuator(const mjModel* m, mjData* d, int instance,
                                 Plugin& plugin) {
+  // Flags changed after the load: the passive stage, which the actuators'
+  // forces need, did not run.
+  if (!RunsPassiveStage(m)) {
+    mju_error("%s", NoPassiveStageMessage(source_).c_str());
+  }
   // The first finwing actuator solves, before any servo writes its force.
   if (instance == first_actuator_instance_ && solver_->InActuationStage(m)) {
     solver_->Solve(m, d);
@@ -164,6 +170,9 @@ std::shared_ptr<PluginSet> PluginSet::Build(const mjModel* m) {
     auto instance = std::make_unique<MediumInstance>(*set->medium_);
     instance->SetNames(cls->name, InstanceName(m, i), i);
     set->instances_.push_back(std::move(instance));
+  }
+  if (set->first_instance_ >= 0 && !RunsPassiveStage(m)) {
+    throw ConfigError(NoPassiveStageMessage(set->source_));
   }
   for (int i = 0; i < m->nplugin; ++i) {
     const PluginClass* cls = FindPluginClass(m->plugin[i]);

@@ -10,6 +10,7 @@
 #include "plugins/host/accelerations.h"
 #include "plugins/host/diagnosis.h"
 #include "plugins/host/registry.h"
+#include "plugins/host/stages.h"
 
 namespace finwing {
 namespace {
@@ -128,6 +129,7 @@ Simulation::Simulation(mjModel* owned_model, const std::string& source)
                       ": <option integrator=\"implicit\"> is not supported "
                       "by finwing's plugins; use Euler or RK4");
   }
+  m_->opt.disableflags |= UnneededStages(m_);
   {
     ScopedModelSource scope(source);
     TakeLastInitError();
@@ -241,7 +243,7 @@ void Simulation::HookedForward(bool sensors) {
 
 void Simulation::Step() {
   try {
-    Forward(true);
+    Forward(step_sensors_);
     CheckWarnings("forward");
     CheckFinite("forward");
     if (observer_) observer_();

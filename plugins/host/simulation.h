@@ -2,7 +2,9 @@
 // instances MuJoCo creates), and steps them with plain mj_step semantics:
 // mj_forward, then MuJoCo's Euler or RK4. The hooked stepper (added mass
 // inside MuJoCo's mass matrix) is kept for models with active constraints,
-// where only it gives the constraint solver the added mass.
+// where only it gives the constraint solver the added mass. At load it
+// switches off the pipeline stages the model can never need
+// (plugins/host/stages.h), which changes no result.
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -71,6 +73,8 @@ class Simulation {
   Simulation& operator=(const Simulation&) = delete;
 
   const mjModel* model() const { return m_; }
+  // The stages switched off at load stay off: a change that needs one (a
+  // joint limit, damping, a contact) needs a model loaded with it.
   mjModel* mutable_model() { return m_; }
   mjData* data() { return d_; }
   const mjData* data() const { return d_; }
@@ -105,6 +109,10 @@ class Simulation {
   void set_step_observer(std::function<void()> observer) {
     observer_ = std::move(observer);
   }
+  // Whether Step() evaluates the sensors at the step's initial state, as
+  // mj_step does (the default). A caller that reads no sensordata while
+  // stepping turns them off: the motion is the same, the step cheaper.
+  void set_step_sensors(bool on) { step_sensors_ = on; }
 
  private:
   void HookedForward(bool sensors);
@@ -123,6 +131,7 @@ class Simulation {
   // mjData.warning[i].number when CheckWarnings last looked.
   int warnings_seen_[mjNWARNING] = {};
   std::function<void()> observer_;
+  bool step_sensors_ = true;
   // RK4 scratch: stage states X (qpos, qvel, act), rates F (qacc, act_dot).
   std::vector<mjtNum> rk_x_[4];
   std::vector<mjtNum> rk_f_[4];

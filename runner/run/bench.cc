@@ -8,10 +8,12 @@
 #include <filesystem>
 #include <functional>
 #include <iomanip>
+#include <map>
 #include <memory>
 
 #include "assets/output_file.h"
 #include "plugins/host/simulation.h"
+#include "plugins/host/stages.h"
 #include "runner/output/paths.h"
 #include "runner/run/bare_model.h"
 #include "runner/run/gait_run.h"
@@ -25,6 +27,9 @@ struct BenchCase {
   std::string what;
   bool strip_servo = false;  // drop the gait servo (hydrodynamics only)
   bool full_run = false;     // time `finwing run` (30 s) instead of steps
+  // --gait overrides: the motion starts as `finwing run` starts it, with the
+  // time step of its policy (else from rest, at the model's time step).
+  std::map<std::string, std::string> gait;
 };
 
 const std::vector<BenchCase>& Cases() {
@@ -35,6 +40,11 @@ const std::vector<BenchCase>& Cases() {
        "tuna chain: foils, downwash, added mass, RK4 (target <= 2.5)", true},
       {"tuna-servo", "tuna.xml",
        "tuna chain with the gait servo as well, RK4 (target <= 1.5)"},
+      {"appendix-40hz", "tuna_appendix.xml",
+       "App. D.2 fish at 40 Hz, 55 deg, the step of its finwing run",
+       false,
+       false,
+       {{"omega_hz", "40"}, {"amp_deg", "55"}}},
       {"tuna-run", "tuna.xml",
        "finwing run, default 30 s, against 30 s of bare mj_step", false, true},
   };
@@ -62,15 +72,29 @@ constexpr long kMaxRecordedSteps = 5000;
 
 using States = std::vector<std::vector<mjtNum>>;
 
+// The start of the motion: from rest with qvel[0] = 0.3, or as `finwing run`
+// starts the case's gait (its state on the path, its time step).
+void StartMotion(Simulation& sim, const BenchCase& c) {
+  if (c.gait.empty()) {
+    sim.Reset();
+    sim.data()->qvel[0] = 0.3;
+    return;
+  }
+  RunSettings settings;
+  settings.gait = c.gait;
+  settings.gait_origin = "bench case " + c.name;
+  GaitRun(sim, settings).Start();
+}
+
 // The plugin model's shared states before each of `steps` steps, from one
-// second after rest with qvel[0] = 0.3.
-States MovingStates(Simulation& sim, const mjModel* bare, long steps) {
+// second after the start of its motion.
+States MovingStates(Simulation& sim, const BenchCase& c, const mjModel* bare,
+                    long steps) {
   if (mj_stateSize(sim.model(), kSharedState) !=
       mj_stateSize(bare, kSharedState)) {
     throw ConfigError("bench: the bare model's tree differs from the model's");
   }
-  sim.Reset();
-  sim.data()->qvel[0] = 0.3;
+  StartMotion(sim, c);
   const long settle = std::lround(1.0 / sim.model()->opt.timestep);
   for (long i = 0; i < settle; ++i) sim.Step();
   const auto size =
@@ -118,10 +142,13 @@ void SetFullRunWork(BenchPair& p) {
 }
 
 // Both models step through the recorded states; setting the state costs
-// both the same (a copy of time, qpos, qvel).
-void SetReplayWork(BenchPair& p, long steps) {
+// both the same (a copy of time, qpos, qvel). The plugin model steps as
+// `finwing run` steps it: without the sensors, which it does not read.
+void SetReplayWork(BenchPair& p, const BenchCase& c, long steps) {
   p.steps = steps;
-  p.states = MovingStates(*p.sim, p.bare_m, steps);
+  p.states = MovingStates(*p.sim, c, p.bare_m, steps);
+  p.bare_m->opt.timestep = p.sim->timestep();
+  p.sim->set_step_sensors(false);
   const auto state = [&p](long i) {
     return p.states[static_cast<size_t>(i) % p.states.size()].data();
   };
@@ -142,10 +169,12 @@ void SetReplayWork(BenchPair& p, long steps) {
 }
 
 struct CaseTiming {
-  double bare;  // seconds per block (steps, or one run)
-  double plugin;
-  double ratio;  // median of the blocks' ratios
+  // Seconds per block (steps, or one run): bare mj_step, bare mj_step
+  // without the stages finwing skips, finwing.
+  double bare, bare_skipped, plugin;
+  double ratio, ratio_skipped;  // finwing over each, medians of the blocks
   long steps;
+  int skipped;  // mjtDisableBit flags finwing's step goes without
 };
 
 CaseTiming TimeCase(const BenchCase& c, int steps, int repeats) {
@@ -164,34 +193,47 @@ CaseTiming TimeCase(const BenchCase& c, int steps, int repeats) {
   if (c.full_run) {
     SetFullRunWork(p);
   } else {
-    SetReplayWork(p, steps);
+    SetReplayWork(p, c, steps);
   }
+  // The stages Simulation switched off at load, and the sensors, which
+  // neither the run nor the replay evaluates in its steps.
+  const int own = p.bare_m->opt.disableflags;
+  const int skipped =
+      (p.sim->model()->opt.disableflags & ~own) | mjDSBL_SENSOR;
+  const auto bare = [&p](int flags) {
+    p.bare_m->opt.disableflags = flags;
+    return Seconds(p.bare_work);
+  };
   Seconds(p.plugin_work);  // warm-up
-  Seconds(p.bare_work);
-  std::vector<double> bare, plugin, ratio;
+  bare(own);
+  bare(own | skipped);
+  std::vector<double> b, s, t, ratio, ratio_skipped;
   for (int r = 0; r < repeats; ++r) {
-    const double b = Seconds(p.bare_work);
-    const double t = Seconds(p.plugin_work);
-    bare.push_back(b);
-    plugin.push_back(t);
-    ratio.push_back(t / b);
+    b.push_back(bare(own));
+    s.push_back(bare(own | skipped));
+    t.push_back(Seconds(p.plugin_work));
+    ratio.push_back(t.back() / b.back());
+    ratio_skipped.push_back(t.back() / s.back());
   }
-  return {Median(bare), Median(plugin), Median(ratio), p.steps};
+  return {Median(b), Median(s),         Median(t), Median(ratio),
+          Median(ratio_skipped), p.steps, skipped};
 }
 
 void PrintRow(const BenchCase& c, const CaseTiming& r, std::ostream& report) {
-  report << std::left << std::setw(12) << c.name << std::right << std::fixed
+  report << std::left << std::setw(14) << c.name << std::right << std::fixed
          << std::setprecision(3);
-  if (c.full_run) {
-    report << std::setw(11) << r.bare << " s" << std::setw(11) << r.plugin
-           << " s" << std::setw(8) << r.ratio << "  " << c.what << "; "
-           << std::setprecision(0) << r.steps / r.plugin << " steps/s vs "
-           << r.steps / r.bare << " bare\n";
-  } else {
-    report << std::setw(10) << r.bare / r.steps * 1e6 << " us" << std::setw(10)
-           << r.plugin / r.steps * 1e6 << " us" << std::setw(8) << r.ratio
-           << "  " << c.what << "\n";
+  const double scale = c.full_run ? 1.0 : 1e6 / r.steps;
+  const char* unit = c.full_run ? " s " : " us";
+  for (double t : {r.bare, r.bare_skipped, r.plugin}) {
+    report << std::setw(9) << t * scale << unit;
   }
+  report << std::setw(8) << r.ratio << std::setw(8) << r.ratio_skipped << "  "
+         << c.what << "; skips " << StageNames(r.skipped);
+  if (c.full_run) {
+    report << "; " << std::setprecision(0) << r.steps / r.plugin
+           << " steps/s vs " << r.steps / r.bare << " bare";
+  }
+  report << "\n";
 }
 
 }  // namespace
@@ -203,9 +245,10 @@ std::vector<std::string> BenchCaseNames() {
 }
 
 void RunBench(const BenchSettings& settings, std::ostream& report) {
-  report << std::left << std::setw(12) << "case" << std::right << std::setw(13)
-         << "bare" << std::setw(13) << "finwing" << std::setw(8) << "ratio"
-         << "  what\n";
+  report << std::left << std::setw(14) << "case" << std::right << std::setw(12)
+         << "bare" << std::setw(12) << "bare-skip" << std::setw(12)
+         << "finwing" << std::setw(8) << "/bare" << std::setw(8) << "/skip"
+         << "  what; stages finwing's step skips\n";
   for (const auto& c : Cases()) {
     const auto& chosen = settings.cases;
     if (!chosen.empty() &&

@@ -4,7 +4,11 @@
 // same states: the plugin model's own motion, recorded after one second of
 // it, is set before every step of both. MuJoCo's own cost depends on the
 // state (its sines and cosines cost more at larger joint angles), and a bare
-// tree left to coast drifts to other states than the swimming one.
+// tree left to coast drifts to other states than the swimming one. A third
+// timing, the bare step without the stages finwing's step skips (those
+// Simulation switches off at load, plugins/host/stages.h, and the sensors,
+// which `finwing run` does not evaluate in its steps), tells what the
+// plugins cost from what the skipped stages save.
 #pragma once
 
 #include <ostream>
@@ -23,8 +27,10 @@ struct BenchSettings {
 };
 
 // Runs the chosen cases and prints a table to `report`: a header, then one
-// row per case as soon as it is timed (time per step of each model, or per
-// 30 s run for the full-run case, and the median ratio).
+// row per case as soon as it is timed (time per step of the bare model, of
+// the bare model without the skipped stages and of the plugin model, or per
+// 30 s run for the full-run case; the median ratios of the plugin model's
+// time to each bare one; the skipped stages).
 void RunBench(const BenchSettings& settings, std::ostream& report);
 
 }  // namespace finwing::run

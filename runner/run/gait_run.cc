@@ -112,6 +112,7 @@ GaitRun::GaitRun(Simulation& sim, const RunSettings& settings)
     servo_->SetGait(settings.gait, settings.gait_origin);
   }
   morphology_ = ModelMorphology(sim.model(), where);
+  foils_ = sim.plugins().All<FoilPlugin>();
   const mjModel* m = sim.model();
   x_dof_ = JointDof(m, "x");
   y_dof_ = JointDof(m, "y");
@@ -164,7 +165,6 @@ void GaitRun::CheckTimestep() {
 void GaitRun::Sample() {
   const mjModel* m = sim_.model();
   const mjData* d = sim_.data();
-  const auto foils = sim_.plugins().All<FoilPlugin>();
   if (series_.columns.empty()) {
     auto& c = series_.columns;
     c.push_back("t");
@@ -189,7 +189,7 @@ void GaitRun::Sample() {
         }
       }
     }
-    for (const auto* f : foils) {
+    for (const auto* f : foils_) {
       for (const char* s :
            {"_lift_x", "_lift_y", "_drag_x", "_drag_y", "_alpha"}) {
         c.push_back(f->instance_name() + s);
@@ -219,7 +219,7 @@ void GaitRun::Sample() {
       }
     }
   }
-  for (const auto* f : foils) {
+  for (const auto* f : foils_) {
     const auto& s = f->state();
     v.insert(v.end(),
              {s.lift.x(), s.lift.y(), s.drag.x(), s.drag.y(), s.alpha()});
@@ -232,10 +232,9 @@ void GaitRun::Observe() {
   const double t = d->time;
   const double h = t - last_time_;
   // Force impulses: trapezoid between successive step starts.
-  const auto foils = sim_.plugins().All<FoilPlugin>();
   Eigen::Vector3d total = Eigen::Vector3d::Zero();
-  for (size_t k = 0; k < foils.size(); ++k) {
-    const Eigen::Vector3d f = foils[k]->state().lift + foils[k]->state().drag;
+  for (size_t k = 0; k < foils_.size(); ++k) {
+    const Eigen::Vector3d f = foils_[k]->state().lift + foils_[k]->state().drag;
     if (t > 0) summary_.impulses[k].impulse += 0.5 * h * (f + last_force_[k]);
     last_force_[k] = f;
     total += f;
@@ -376,11 +375,14 @@ RunSummary GaitRun::Run(output::ProgressBar* progress) {
         Seconds(settings_.average_from) + ", " + Seconds(settings_.duration) +
         "]; give a smaller --timestep or a longer --duration");
   }
-  const auto foils = sim_.plugins().All<FoilPlugin>();
   summary_.impulses.clear();
-  for (const auto* f : foils) summary_.impulses.push_back({f->instance_name()});
-  last_force_.assign(foils.size(), Eigen::Vector3d::Zero());
+  for (const auto* f : foils_) {
+    summary_.impulses.push_back({f->instance_name()});
+  }
+  last_force_.assign(foils_.size(), Eigen::Vector3d::Zero());
   sim_.set_step_observer([this] { Observe(); });
+  // Observe() reads no sensor; the final Forward() below evaluates them.
+  sim_.set_step_sensors(false);
   const bool hooked = settings_.steady_state && summary_.fish;
   const double period = servo_ ? servo_->gait().period() : settings_.duration;
   period_means_.clear();
@@ -399,6 +401,7 @@ RunSummary GaitRun::Run(output::ProgressBar* progress) {
     if (d->time >= next_check_ - 1e-9 * dt) CheckTimestep();
   }
   sim_.set_step_observer(nullptr);
+  sim_.set_step_sensors(true);
   sim_.Forward();
   Observe();  // the final state closes the impulses and the series
   if (progress) progress->Finish();

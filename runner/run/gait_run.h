@@ -17,6 +17,10 @@
 #include "plugins/host/simulation.h"
 #include "runner/run/timestep_policy.h"
 
+namespace finwing {
+class FoilPlugin;
+}  // namespace finwing
+
 namespace finwing::output {
 class ProgressBar;
 }  // namespace finwing::output
@@ -134,6 +138,7 @@ class GaitRun {
   Simulation& sim_;
   RunSettings settings_;
   GaitServoPlugin* servo_ = nullptr;
+  std::vector<FoilPlugin*> foils_;  // the model's foils, for Observe()
   std::optional<fish::Morphology> morphology_;
   int x_dof_ = -1, y_dof_ = -1, theta_dof_ = -1;
   double sample_interval_ = 0;
