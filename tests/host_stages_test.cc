@@ -73,8 +73,8 @@ std::string Links(const std::string& joint, const std::string& geom,
       </body></body>
     <geom name="floor" type="plane" size="1 1 0.1" pos="0 0 -1" )" +
          geom + R"(/>
-  </worldbody>)" + extra +
-         "</mujoco>";
+  </worldbody>)" +
+         extra + "</mujoco>";
 }
 
 const std::string kNoContact = R"(contype="0" conaffinity="0")";
@@ -129,6 +129,12 @@ TEST(Stages, EachKindOfConstraintKeepsTheConstraintStage) {
   }
 }
 
+TEST(Stages, SleepingKeepsTheConstraintStage) {
+  EXPECT_EQ(
+      SkippedAtLoad(Links("", kNoContact, "", R"(<flag sleep="enable"/>)")),
+      kDamper);
+}
+
 TEST(Stages, ContactsSwitchedOffByTheModelNeedNoConstraintStage) {
   EXPECT_EQ(SkippedAtLoad(Links("", "", "", R"(<flag contact="disable"/>)")),
             kConstraint | kDamper);
@@ -156,8 +162,8 @@ TEST(Stages, ALimitWithDampingAndStiffnessSkipsNothing) {
 TEST(Stages, ActuatorArmatureKeepsTheDampers) {
   // MuJoCo's Euler integrates implicitly for a joint with an actuator's
   // damping or armature: the damper stage decides its round-off.
-  RawModel raw(Links("", kNoContact,
-                     R"(<actuator><motor joint="a"/></actuator>)"));
+  RawModel raw(
+      Links("", kNoContact, R"(<actuator><motor joint="a"/></actuator>)"));
   ASSERT_NE(raw.m, nullptr);
   EXPECT_EQ(UnneededStages(raw.m), kConstraint | kDamper);
   raw.m->actuator_armature[0] = 0.01;
@@ -200,9 +206,9 @@ TEST(Stages, BothOffByTheModelIsRefusedWithFinwingPlugins) {
     }
   }
   // One of them off is the model's choice, and finwing adds nothing to it.
-  const auto sim = Simulation::FromXml(
-      AppendixXml(R"(<flag spring="disable"/>)"), "spring_off.xml",
-      FINWING_MODELS_DIR);
+  const auto sim =
+      Simulation::FromXml(AppendixXml(R"(<flag spring="disable"/>)"),
+                          "spring_off.xml", FINWING_MODELS_DIR);
   EXPECT_EQ(sim->model()->opt.disableflags, kConstraint | kSpring);
   for (int i = 0; i < 10; ++i) sim->Step();
 }

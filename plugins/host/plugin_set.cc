@@ -60,6 +60,12 @@ class MediumInstance : public Plugin {
   Medium medium_;
 };
 
+// Out of the hot path: the message is built only when it is needed.
+[[gnu::cold, gnu::noinline]] void RefuseWithoutPassiveStage(
+    const std::string& source) {
+  mju_error("%s", NoPassiveStageMessage(source).c_str());
+}
+
 }  // namespace
 
 ScopedModelSource::ScopedModelSource(const std::string& source)
@@ -133,9 +139,8 @@ void PluginSet::ComputeActuator(const mjModel* m, mjData* d, int instance,
                                 Plugin& plugin) {
   // Flags changed after the load: the passive stage, which the actuators'
   // forces need, did not run.
-  if (!RunsPassiveStage(m)) {
-    mju_error("%s", NoPassiveStageMessage(source_).c_str());
-  }
+  if (!RunsPassiveStage(m)) [[unlikely]]
+    RefuseWithoutPassiveStage(source_);
   // The first finwing actuator solves, before any servo writes its force.
   if (instance == first_actuator_instance_ && solver_->InActuationStage(m)) {
     solver_->Solve(m, d);

@@ -35,9 +35,10 @@ bool CanContact(const mjModel* m) {
 
 // Whether MuJoCo can ever make a constraint row: the four kinds of
 // mjtConstraint (equality, friction loss, limit, contact). A flex brings its
-// own, so any flex counts.
+// own, so any flex counts; so does sleeping, whose islands the constraint
+// stage finds.
 bool CanConstrain(const mjModel* m) {
-  if (m->nflex > 0) return true;
+  if (m->nflex > 0 || (m->opt.enableflags & mjENBL_SLEEP)) return true;
   if (!Disabled(m, mjDSBL_EQUALITY) && (m->neq > 0 || m->nemax > 0)) {
     return true;
   }
@@ -107,10 +108,6 @@ std::string StageNames(int flags) {
     }
   }
   return names.empty() ? "none" : names;
-}
-
-bool RunsPassiveStage(const mjModel* m) {
-  return !Disabled(m, mjDSBL_SPRING) || !Disabled(m, mjDSBL_DAMPER);
 }
 
 std::string NoPassiveStageMessage(const std::string& source) {

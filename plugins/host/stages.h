@@ -28,7 +28,10 @@ std::string StageNames(int flags);
 // Whether MuJoCo runs its passive stage, where finwing's plugins compute
 // their forces and the accelerations: not with spring and damper both
 // disabled by the model's <flag>.
-bool RunsPassiveStage(const mjModel* m);
+inline bool RunsPassiveStage(const mjModel* m) {
+  constexpr int kBoth = mjDSBL_SPRING | mjDSBL_DAMPER;
+  return (m->opt.disableflags & kBoth) != kBoth;
+}
 // Why finwing's plugins cannot run on such a model, naming `source`.
 std::string NoPassiveStageMessage(const std::string& source);
 

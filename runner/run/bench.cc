@@ -29,7 +29,7 @@ struct BenchCase {
   bool full_run = false;     // time `finwing run` (30 s) instead of steps
   // --gait overrides: the motion starts as `finwing run` starts it, with the
   // time step of its policy (else from rest, at the model's time step).
-  std::map<std::string, std::string> gait;
+  std::map<std::string, std::string> gait = {};
 };
 
 const std::vector<BenchCase>& Cases() {
@@ -40,7 +40,8 @@ const std::vector<BenchCase>& Cases() {
        "tuna chain: foils, downwash, added mass, RK4 (target <= 2.5)", true},
       {"tuna-servo", "tuna.xml",
        "tuna chain with the gait servo as well, RK4 (target <= 1.5)"},
-      {"appendix-40hz", "tuna_appendix.xml",
+      {"appendix-40hz",
+       "tuna_appendix.xml",
        "App. D.2 fish at 40 Hz, 55 deg, the step of its finwing run",
        false,
        false,
@@ -198,8 +199,7 @@ CaseTiming TimeCase(const BenchCase& c, int steps, int repeats) {
   // The stages Simulation switched off at load, and the sensors, which
   // neither the run nor the replay evaluates in its steps.
   const int own = p.bare_m->opt.disableflags;
-  const int skipped =
-      (p.sim->model()->opt.disableflags & ~own) | mjDSBL_SENSOR;
+  const int skipped = (p.sim->model()->opt.disableflags & ~own) | mjDSBL_SENSOR;
   const auto bare = [&p](int flags) {
     p.bare_m->opt.disableflags = flags;
     return Seconds(p.bare_work);
@@ -215,8 +215,8 @@ CaseTiming TimeCase(const BenchCase& c, int steps, int repeats) {
     ratio.push_back(t.back() / b.back());
     ratio_skipped.push_back(t.back() / s.back());
   }
-  return {Median(b), Median(s),         Median(t), Median(ratio),
-          Median(ratio_skipped), p.steps, skipped};
+  return {Median(b), Median(s), Median(t), Median(ratio), Median(ratio_skipped),
+          p.steps,   skipped};
 }
 
 void PrintRow(const BenchCase& c, const CaseTiming& r, std::ostream& report) {
@@ -246,8 +246,8 @@ std::vector<std::string> BenchCaseNames() {
 
 void RunBench(const BenchSettings& settings, std::ostream& report) {
   report << std::left << std::setw(14) << "case" << std::right << std::setw(12)
-         << "bare" << std::setw(12) << "bare-skip" << std::setw(12)
-         << "finwing" << std::setw(8) << "/bare" << std::setw(8) << "/skip"
+         << "bare" << std::setw(12) << "bare-skip" << std::setw(12) << "finwing"
+         << std::setw(8) << "/bare" << std::setw(8) << "/skip"
          << "  what; stages finwing's step skips\n";
   for (const auto& c : Cases()) {
     const auto& chosen = settings.cases;
