@@ -22,6 +22,7 @@ add_library(finwing SHARED
   host/actuated_joints.cc
   host/simulation.cc
   host/simulation_kinks.cc
+  host/stages.cc
   host/diagnosis.cc
   medium/register.cc
   foil/foil_plugin.cc

@@ -5,6 +5,7 @@
 
 #include "plugins/host/accelerations.h"
 #include "plugins/host/registry.h"
+#include "plugins/host/stages.h"
 
 namespace finwing {
 namespace {
@@ -58,6 +59,12 @@ class MediumInstance : public Plugin {
  private:
   Medium medium_;
 };
+
+// Out of the hot path: the message is built only when it is needed.
+[[gnu::cold, gnu::noinline]] void RefuseWithoutPassiveStage(
+    const std::string& source) {
+  mju_error("%s", NoPassiveStageMessage(source).c_str());
+}
 
 }  // namespace
 
@@ -130,6 +137,10 @@ void PluginSet::ComputeInstance(const mjModel* m, mjData* d, int instance,
 
 void PluginSet::ComputeActuator(const mjModel* m, mjData* d, int instance,
                                 Plugin& plugin) {
+  // Flags changed after the load: the passive stage, which the actuators'
+  // forces need, did not run.
+  if (!RunsPassiveStage(m)) [[unlikely]]
+    RefuseWithoutPassiveStage(source_);
   // The first finwing actuator solves, before any servo writes its force.
   if (instance == first_actuator_instance_ && solver_->InActuationStage(m)) {
     solver_->Solve(m, d);
@@ -164,6 +175,9 @@ std::shared_ptr<PluginSet> PluginSet::Build(const mjModel* m) {
     auto instance = std::make_unique<MediumInstance>(*set->medium_);
     instance->SetNames(cls->name, InstanceName(m, i), i);
     set->instances_.push_back(std::move(instance));
+  }
+  if (set->first_instance_ >= 0 && !RunsPassiveStage(m)) {
+    throw ConfigError(NoPassiveStageMessage(set->source_));
   }
   for (int i = 0; i < m->nplugin; ++i) {
     const PluginClass* cls = FindPluginClass(m->plugin[i]);
