@@ -106,6 +106,7 @@ AnalyticResult AnalyticFish::Run(const AnalyticSettings& o) const {
   const double window = o.duration - o.average_from;
   r.mean_speed = (at_end[7] - at_from[7]) / window;
   r.turn_rate = (at_end[2] - at_from[2]) / window;
+  r.distance = at_end[7];
   r.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0)
           .count();

@@ -36,6 +36,7 @@ struct AnalyticResult {
   // Over the window [average_from, duration], from the integrals at its ends.
   double mean_speed = 0;  // mean nose speed [m/s]
   double turn_rate = 0;   // mean theta_b rate [rad/s]
+  double distance = 0;    // nose path length over [0, duration] [m]
   std::vector<AnalyticSample> samples;
   long rhs_evaluations = 0;
   long steps = 0;  // accepted adaptive steps

@@ -3,6 +3,7 @@
 find_package(NLopt CONFIG REQUIRED)
 add_executable(finwing_cli
   main.cc
+  cmd_accuracy.cc
   cmd_assets.cc
   cmd_averaging.cc
   cmd_bench.cc

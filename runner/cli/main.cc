@@ -18,6 +18,7 @@ void AddBenchCommand(CLI::App& app);
 void AddModelCommand(CLI::App& app);
 void AddRunCommand(CLI::App& app);
 void AddCompareCommand(CLI::App& app);
+void AddAccuracyCommand(CLI::App& app);
 void AddPhaseSweepCommand(CLI::App& app);
 void AddSweepCommand(CLI::App& app);
 void AddMergeCommand(CLI::App& app);
@@ -51,6 +52,7 @@ int main(int argc, char** argv) try {
   finwing::cli::AddModelCommand(app);
   finwing::cli::AddRunCommand(app);
   finwing::cli::AddCompareCommand(app);
+  finwing::cli::AddAccuracyCommand(app);
   finwing::cli::AddPhaseSweepCommand(app);
   finwing::cli::AddValidateCommand(app);
   finwing::cli::AddBenchCommand(app);

@@ -1,12 +1,15 @@
 # finwing_compare: the plugin model against the analytic model (and MuJoCo's
 # ellipsoid fluid model) on one fish and gait: speeds, turn rates, nose paths;
-# `finwing compare`'s report and outputs.
+# `finwing compare`'s report and outputs; `finwing accuracy`'s grid of gaits
+# on the sweep's resumable grid runner.
 add_library(finwing_compare STATIC
   compare.cc
   compare_outputs.cc
+  accuracy_grid.cc
+  accuracy_outputs.cc
 )
 target_link_libraries(finwing_compare
-  PUBLIC finwing_run finwing_analytic
+  PUBLIC finwing_run finwing_analytic finwing_sweep
   PRIVATE finwing_flags)
 
 if(FINWING_BUILD_TESTS)
@@ -16,6 +19,8 @@ if(FINWING_BUILD_TESTS)
     finwing_gtest(${name} LABEL model LINK finwing_compare)
   endforeach()
   finwing_gtest(analytic_compare_test LABEL model LINK finwing_compare)
+  # The rule at the corners and the centre of `finwing accuracy`'s grid.
+  finwing_gtest(accuracy_grid_test LABEL model LINK finwing_compare)
   if(FINWING_SANITIZE)
     target_compile_definitions(analytic_compare_test PRIVATE FINWING_SANITIZE=1)
   endif()

@@ -132,13 +132,14 @@ std::string Diagnose(FishSource& fish, const CompareSettings& o,
       Fixed(100 * dp, 3) + " % (now " + Fixed(100 * p2_vs_a, 3) +
       " % from the analytic), 100x tighter analytic tolerances by " +
       Fixed(100 * da, 3) + " %";
+  const std::string head = "disagree (" + MissedCriteria(base) + "): ";
   if (dp > 3 * da && dp > 0.1 * base.mean_speed_rel_err) {
-    return "disagree: the plugin model drifts (" + figures + ")";
+    return head + "the plugin model drifts (" + figures + ")";
   }
   if (da > 3 * dp && da > 0.1 * base.mean_speed_rel_err) {
-    return "disagree: the analytic model drifts (" + figures + ")";
+    return head + "the analytic model drifts (" + figures + ")";
   }
-  return "disagree: neither model moves when refined (" + figures +
+  return head + "neither model moves when refined (" + figures +
          "); the physics differ, mass matrix rel. error " +
          Sci(base.mass_matrix_max_rel_err);
 }
@@ -209,6 +210,62 @@ void CheckSameChoices(Simulation& sim, const fish::Morphology& m,
 
 }  // namespace
 
+double Tolerances::PositionBl(double distance_bl) {
+  return std::max(kPositionFloorBl, kPositionPerDistance * distance_bl);
+}
+
+std::string Tolerances::Describe() {
+  return "mean speed within " + Fixed(100 * kMeanSpeedRel, 1) +
+         " %, heading within " + Fixed(kHeadingRad, 2) +
+         " rad, nose within max(" + Fixed(kPositionFloorBl, 2) + " l0, " +
+         Sci(kPositionPerDistance) + " x the distance swum)";
+}
+
+Acceptance Judge(double mean_speed_rel_err, double max_position_err_bl,
+                 double max_heading_err_rad, double distance_swum_bl) {
+  Acceptance a;
+  a.distance_swum_bl = distance_swum_bl;
+  a.position_tolerance_bl = Tolerances::PositionBl(distance_swum_bl);
+  a.mean_speed = mean_speed_rel_err < Tolerances::kMeanSpeedRel;
+  a.position = max_position_err_bl < a.position_tolerance_bl;
+  a.heading = max_heading_err_rad < Tolerances::kHeadingRad;
+  return a;
+}
+
+std::string MissedCriteria(const CompareResult& r) {
+  const Acceptance& a = r.acceptance;
+  std::string missed;
+  auto add = [&missed](const std::string& text) {
+    missed += (missed.empty() ? "" : "; ") + text;
+  };
+  if (!a.mean_speed) {
+    add("mean speed " + Sci(r.mean_speed_rel_err) + " > " +
+        Sci(Tolerances::kMeanSpeedRel) + " relative");
+  }
+  if (!a.heading) {
+    add("heading " + Sci(r.max_heading_err_rad) + " > " +
+        Sci(Tolerances::kHeadingRad) + " rad");
+  }
+  if (!a.position) {
+    add("nose " + Sci(r.max_position_err_bl) + " > " +
+        Sci(a.position_tolerance_bl) + " l0");
+  }
+  return missed;
+}
+
+FishSource GeneratedFish(const fish::Morphology& morphology,
+                         const std::string& label) {
+  FishSource f;
+  f.label = label;
+  f.morphology = morphology;
+  fish::FishModelOptions options;
+  options.name = "compare";
+  f.model_xml = fish::FishMjcf(f.morphology, options);
+  f.sim = Simulation::FromXml(f.model_xml, label);
+  CheckSameChoices(*f.sim, f.morphology, label);
+  return f;
+}
+
 FishSource LoadFish(const std::string& arg) {
   FishSource f;
   f.label = arg;
@@ -238,13 +295,7 @@ FishSource LoadFish(const std::string& arg) {
         "morphology file (.toml) or a preset (text, appendix, carangiform, "
         "anguilliform)");
   }
-  f.morphology = *m;
-  fish::FishModelOptions options;
-  options.name = "compare";
-  f.model_xml = fish::FishMjcf(f.morphology, options);
-  f.sim = Simulation::FromXml(f.model_xml, arg);
-  CheckSameChoices(*f.sim, f.morphology, arg);
-  return f;
+  return GeneratedFish(*m, arg);
 }
 
 double MassMatrixRelError(Simulation& sim, const fish::Morphology& morph,
@@ -345,20 +396,18 @@ CompareResult Compare(FishSource& fish, const CompareSettings& o) {
                                       SeriesQ(series, fish.morphology, r)));
     }
   }
-  out.agree = out.mean_speed_rel_err < kMeanSpeedTolerance &&
-              out.max_position_err_bl < kPositionTolerance &&
-              out.max_heading_err_rad < kHeadingTolerance;
-  if (out.agree) {
-    out.verdict = "agree: mean speed within " +
-                  Fixed(100 * kMeanSpeedTolerance, 1) + " %, nose within " +
-                  Fixed(kPositionTolerance, 2) + " l0, heading within " +
-                  Fixed(kHeadingTolerance, 2) + " rad";
+  out.acceptance =
+      Judge(out.mean_speed_rel_err, out.max_position_err_bl,
+            out.max_heading_err_rad, out.analytic.distance / fish.morphology.l0);
+  if (out.acceptance.agree()) {
+    out.verdict = "agree: " + Tolerances::Describe() + " (" +
+                  Fixed(out.acceptance.distance_swum_bl, 1) + " l0 swum: " +
+                  Sci(out.acceptance.position_tolerance_bl) + " l0)";
   } else if (o.diagnose) {
     out.verdict = Diagnose(fish, o, out, model, as);
   } else {
-    out.verdict =
-        "disagree beyond tolerance (rerun without --no-diagnose "
-        "to tell which model drifts)";
+    out.verdict = "disagree beyond tolerance: " + MissedCriteria(out) +
+                  " (rerun without --no-diagnose to tell which model drifts)";
   }
   if (o.reference == "mujoco-ellipsoid") RunReference(fish, o, out.gait, &out);
   return out;

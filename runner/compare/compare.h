@@ -18,10 +18,33 @@
 
 namespace finwing::compare {
 
-// Acceptance tolerances of the comparison (docs/analytic.md).
-inline constexpr double kMeanSpeedTolerance = 5e-3;  // relative
-inline constexpr double kPositionTolerance = 1e-2;   // body lengths l0
-inline constexpr double kHeadingTolerance = 1e-2;    // rad
+// The acceptance rule of the comparison (docs/analytic.md): the mean speeds
+// within 0.1 %, the headings within 0.01 rad and the noses within
+// max(0.01 l0, 1e-4 of the distance swum) at every sample, the distance swum
+// being the analytic model's nose path length over the compared run.
+struct Tolerances {
+  static constexpr double kMeanSpeedRel = 1e-3;          // relative
+  static constexpr double kHeadingRad = 1e-2;            // [rad]
+  static constexpr double kPositionFloorBl = 1e-2;       // [l0]
+  static constexpr double kPositionPerDistance = 1e-4;   // [-]
+  // The nose tolerance [l0] of a run whose nose swam distance_bl [l0].
+  static double PositionBl(double distance_bl);
+  // The rule in words, for reports.
+  static std::string Describe();
+};
+
+// The rule applied to one comparison's errors.
+struct Acceptance {
+  double distance_swum_bl = 0;       // analytic nose path length [l0]
+  double position_tolerance_bl = 0;  // Tolerances::PositionBl [l0]
+  bool mean_speed = false;           // each criterion met
+  bool position = false;
+  bool heading = false;
+  bool agree() const { return mean_speed && position && heading; }
+};
+
+Acceptance Judge(double mean_speed_rel_err, double max_position_err_bl,
+                 double max_heading_err_rad, double distance_swum_bl);
 
 struct CompareSettings {
   double duration = 30;                     // [s]
@@ -63,7 +86,7 @@ struct CompareResult {
   double max_heading_err_rad = 0;
   double mass_matrix_max_rel_err = 0;
   double max_tracking_error = 0;  // plugin model's servo [rad]
-  bool agree = false;
+  Acceptance acceptance;
   std::string verdict;  // one line
   std::vector<TrajectoryRow> rows;
   std::optional<ReferenceResult> reference;
@@ -74,6 +97,10 @@ struct CompareResult {
   double cpu_seconds_analytic = 0;
 };
 
+// The criteria r misses with their figures, "; "-separated ("nose 0.023 l0
+// > 0.01 l0"); empty when the models agree.
+std::string MissedCriteria(const CompareResult& r);
+
 // The fish of MODEL_OR_MORPHOLOGY: a generated MJCF (morphology read from
 // it), a morphology TOML file or a preset name.
 struct FishSource {
@@ -83,6 +110,9 @@ struct FishSource {
   std::string model_xml;  // the MJCF text (generated or read)
 };
 FishSource LoadFish(const std::string& model_or_morphology);
+// The fish the generator makes of `morphology` (its default gait).
+FishSource GeneratedFish(const fish::Morphology& morphology,
+                         const std::string& label);
 
 // Runs both models (and the reference) and measures their differences.
 CompareResult Compare(FishSource& fish, const CompareSettings& settings);

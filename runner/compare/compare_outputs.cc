@@ -56,7 +56,9 @@ void PrintResult(const ComparisonSettings& settings, const CompareResult& r,
          << r.analytic.mean_speed << " m/s, rel. error " << r.mean_speed_rel_err
          << "\n"
          << "  max nose distance " << r.max_position_err_bl
-         << " l0, max heading difference " << r.max_heading_err_rad
+         << " l0 (tolerance " << r.acceptance.position_tolerance_bl
+         << " l0: " << r.acceptance.distance_swum_bl
+         << " l0 swum), max heading difference " << r.max_heading_err_rad
          << " rad, mass matrix rel. error " << r.mass_matrix_max_rel_err
          << "\n  plugin model: " << r.plugin.steps << " steps of "
          << run::DescribeTimesteps(r.plugin.timesteps) << "\n  " << r.verdict
@@ -89,10 +91,7 @@ nlohmann::json ModelsJson(const CompareResult& r) {
   j["turn_rate_plugin"] = r.plugin.turn_rate;
   j["turn_rate_analytic"] = r.analytic.turn_rate;
   j["max_tracking_error_plugin_rad"] = r.max_tracking_error;
-  j["tolerances"] = {{"mean_speed_rel_err", kMeanSpeedTolerance},
-                     {"max_position_err_bl", kPositionTolerance},
-                     {"max_heading_err_rad", kHeadingTolerance}};
-  j["agree"] = r.agree;
+  j.update(AcceptanceJson(r.acceptance));
   j["verdict"] = r.verdict;
   j["wall_seconds_plugin"] = r.plugin.wall_seconds;
   j["wall_seconds_analytic"] = r.analytic.wall_seconds;
@@ -140,6 +139,27 @@ std::string CompareJson(const ComparisonSettings& settings,
 
 }  // namespace
 
+nlohmann::json TolerancesJson() {
+  return {{"rule", Tolerances::Describe()},
+          {"mean_speed_rel_err", Tolerances::kMeanSpeedRel},
+          {"max_heading_err_rad", Tolerances::kHeadingRad},
+          {"max_position_err_bl_floor", Tolerances::kPositionFloorBl},
+          {"max_position_err_per_distance_swum",
+           Tolerances::kPositionPerDistance}};
+}
+
+nlohmann::json AcceptanceJson(const Acceptance& a) {
+  nlohmann::json tolerances = TolerancesJson();
+  tolerances["max_position_err_bl"] = a.position_tolerance_bl;
+  return {{"distance_swum_bl", a.distance_swum_bl},
+          {"tolerances", tolerances},
+          {"within",
+           {{"mean_speed_rel_err", a.mean_speed},
+            {"max_position_err_bl", a.position},
+            {"max_heading_err_rad", a.heading}}},
+          {"agree", a.agree()}};
+}
+
 CompareResult RunComparison(const ComparisonSettings& settings,
                             std::ostream& report) {
   FishSource fish = LoadFish(settings.fish);
@@ -160,7 +180,7 @@ CompareResult RunComparison(const ComparisonSettings& settings,
            << (plotted ? ", compare.png" : "") << "\n";
     folder->Keep();
   }
-  if (settings.strict && !r.agree) {
+  if (settings.strict && !r.acceptance.agree()) {
     throw ConfigError("compare --strict: the models disagree beyond tolerance");
   }
   return r;

@@ -3,6 +3,7 @@
 // trajectories.csv and compare.png (docs/analytic.md).
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -29,5 +30,11 @@ struct ComparisonSettings {
 // folder.
 CompareResult RunComparison(const ComparisonSettings& settings,
                             std::ostream& report);
+
+// The rule of Tolerances as JSON, and one comparison's acceptance:
+// distance_swum_bl, tolerances (the rule's and this run's nose tolerance),
+// within (each criterion met) and agree.
+nlohmann::json TolerancesJson();
+nlohmann::json AcceptanceJson(const Acceptance& acceptance);
 
 }  // namespace finwing::compare

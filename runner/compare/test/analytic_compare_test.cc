@@ -62,9 +62,11 @@ void ExpectAgreement(const Case& c) {
                            c.gait_name + " (" + r.gait + "): " + r.verdict;
   // The fish does swim: the comparison is not of two fish at rest.
   EXPECT_GT(r.analytic.mean_speed, 0.02) << what;
-  EXPECT_LT(r.mean_speed_rel_err, compare::kMeanSpeedTolerance) << what;
-  EXPECT_LT(r.max_position_err_bl, compare::kPositionTolerance) << what;
-  EXPECT_LT(r.max_heading_err_rad, compare::kHeadingTolerance) << what;
+  EXPECT_LT(r.mean_speed_rel_err, compare::Tolerances::kMeanSpeedRel) << what;
+  EXPECT_LT(r.max_position_err_bl,
+            compare::Tolerances::PositionBl(r.analytic.distance / r.plugin.body_length))
+      << what;
+  EXPECT_LT(r.max_heading_err_rad, compare::Tolerances::kHeadingRad) << what;
   std::cout << "[compare] " << what << " mean_speed_rel_err "
             << r.mean_speed_rel_err << " max_position_err_bl "
             << r.max_position_err_bl << " max_heading_err_rad "
@@ -139,7 +141,7 @@ TEST(CompareTest, AlternativeFormsAgree) {
   s.duration = 10;
   s.average_from = 2;
   const compare::CompareResult r = compare::Compare(fish, s);
-  EXPECT_TRUE(r.agree) << r.verdict;
+  EXPECT_TRUE(r.acceptance.agree()) << r.verdict;
   EXPECT_LT(r.mass_matrix_max_rel_err, 1e-9);
 }
 
