@@ -18,9 +18,9 @@ namespace finwing::compare {
 namespace {
 
 // App. D.2's grid (experiments/appendix_d2.toml), 10 x 10.
-constexpr const char* kFrequencies = "1:40:10";   // omega_hz [Hz]
-constexpr const char* kAmplitudes = "5:55:10";    // amp_deg [deg]
-constexpr double kMeanStrokes[] = {0, 5};         // mean_deg [deg]
+constexpr const char* kFrequencies = "1:40:10";  // omega_hz [Hz]
+constexpr const char* kAmplitudes = "5:55:10";   // amp_deg [deg]
+constexpr double kMeanStrokes[] = {0, 5};        // mean_deg [deg]
 constexpr const char* kGridModels[] = {"tuna", "tuna_appendix"};
 constexpr int kLinkedFish[] = {2, 4};
 constexpr double kFastHz = 40;
@@ -43,8 +43,8 @@ AccuracyCase MakeCase(const std::string& model,
   gait[gait::kAmpDeg] = FormatNumber(amp_deg);
   gait[gait::kMeanDeg] = FormatNumber(mean_deg);
   c.gait = std::move(gait);
-  c.name = model + "/omega_hz=" + Short(omega_hz) + "/amp_deg=" +
-           Short(amp_deg) + "/mean_deg=" + Short(mean_deg);
+  c.name = model + "/omega_hz=" + Short(omega_hz) +
+           "/amp_deg=" + Short(amp_deg) + "/mean_deg=" + Short(mean_deg);
   return c;
 }
 
@@ -96,7 +96,8 @@ struct LoadedModel {
 LoadedModel LoadModel(const std::string& name, const std::string& models_dir) {
   LoadedModel m;
   if (name.rfind("text_L", 0) == 0) {
-    const fish::Morphology morphology = TextSetWithLinks(std::stoi(name.substr(6)));
+    const fish::Morphology morphology =
+        TextSetWithLinks(std::stoi(name.substr(6)));
     m.source = "finwing model fish --set " + morphology.ToConfigString();
     m.fish = GeneratedFish(morphology, name);
   } else {
@@ -154,23 +155,21 @@ std::string Fingerprint(const AccuracySettings& s,
                         const std::map<std::string, AccuracyModel>& models) {
   const nlohmann::json provenance = output::Provenance();
   const CompareSettings& m = s.models;
-  std::string text = "finwing accuracy\nbuild " +
-                     provenance["finwing"].get<std::string>() + " " +
-                     provenance["git"].get<std::string>() + " " +
-                     provenance["mujoco"].get<std::string>() + "\nrule " +
-                     Tolerances::Describe() + "\nduration " +
-                     FormatNumber(m.duration) + " average_from " +
-                     FormatNumber(m.average_from) + " initial_speed " +
-                     FormatNumber(m.initial_speed) + " timestep " +
-                     (m.timestep ? FormatNumber(*m.timestep) : "policy") +
-                     " rtol " + FormatNumber(m.rtol) + " atol " +
-                     FormatNumber(m.atol) + "\n";
+  std::string text =
+      "finwing accuracy\nbuild " + provenance["finwing"].get<std::string>() +
+      " " + provenance["git"].get<std::string>() + " " +
+      provenance["mujoco"].get<std::string>() + "\nrule " +
+      Tolerances::Describe() + "\nduration " + FormatNumber(m.duration) +
+      " average_from " + FormatNumber(m.average_from) + " initial_speed " +
+      FormatNumber(m.initial_speed) + " timestep " +
+      (m.timestep ? FormatNumber(*m.timestep) : "policy") + " rtol " +
+      FormatNumber(m.rtol) + " atol " + FormatNumber(m.atol) + "\n";
   for (const auto& c : s.cases) {
     text += "case " + c.name + " on " + c.model;
     for (const auto& [key, value] : c.gait) text += " " + key + "=" + value;
     text += "\n";
   }
-  for (const auto& [name, m] : models) text += "model " + m.sha256 + "\n";
+  for (const auto& model : models) text += "model " + model.second.sha256 + "\n";
   return output::Sha256Hex(text);
 }
 
@@ -179,10 +178,10 @@ AccuracyRow RowOf(const AccuracyCase& c, const sweep::PointResult& r) {
   row.c = c;
   row.status = r.status;
   row.reason = r.reason;
-  double* fields[] = {&row.mean_speed_plugin,     &row.mean_speed_analytic,
-                      &row.mean_speed_rel_err,    &row.max_heading_err_rad,
-                      &row.max_position_err_bl,   &row.position_tolerance_bl,
-                      &row.distance_swum_bl,      &row.plugin_timestep,
+  double* fields[] = {&row.mean_speed_plugin,   &row.mean_speed_analytic,
+                      &row.mean_speed_rel_err,  &row.max_heading_err_rad,
+                      &row.max_position_err_bl, &row.position_tolerance_bl,
+                      &row.distance_swum_bl,    &row.plugin_timestep,
                       &row.plugin_steps};
   for (size_t i = 0; i < std::size(fields); ++i) *fields[i] = r.values[i];
   return row;
@@ -255,9 +254,9 @@ fish::Morphology TextSetWithLinks(int links) {
 
 const std::vector<std::string>& AccuracyColumns() {
   static const std::vector<std::string> columns = {
-      "mean_speed_plugin",   "mean_speed_analytic",   "mean_speed_rel_err",
-      "max_heading_err_rad", "max_position_err_bl",   "position_tolerance_bl",
-      "distance_swum_bl",    "plugin_timestep",       "plugin_steps"};
+      "mean_speed_plugin",   "mean_speed_analytic", "mean_speed_rel_err",
+      "max_heading_err_rad", "max_position_err_bl", "position_tolerance_bl",
+      "distance_swum_bl",    "plugin_timestep",     "plugin_steps"};
   return columns;
 }
 
@@ -301,8 +300,8 @@ AccuracyRun RunAccuracyGrid(const AccuracySettings& s) {
   o.progress = s.progress;
   o.label = "accuracy";
   out.run = sweep::RunGrid(
-      grid,
-      [&] { return std::make_unique<CaseEvaluator>(s.cases, models, m); }, o);
+      grid, [&] { return std::make_unique<CaseEvaluator>(s.cases, models, m); },
+      o);
   // Every row, the resumed ones too, from the journal.
   const sweep::Journal journal(s.out + "/journal.tsv", o.fingerprint,
                                o.result_columns);

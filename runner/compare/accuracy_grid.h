@@ -50,8 +50,8 @@ fish::Morphology TextSetWithLinks(int links);
 // Each case's results: the journal's columns, in this order.
 struct AccuracyRow {
   AccuracyCase c;
-  std::string status;  // ok (agree), disagree, diverged
-  std::string reason;  // the criteria missed, or why it diverged
+  std::string status;              // ok (agree), disagree, diverged
+  std::string reason;              // the criteria missed, or why it diverged
   double mean_speed_plugin = 0;    // [m/s]
   double mean_speed_analytic = 0;  // [m/s]
   double mean_speed_rel_err = 0;
@@ -69,10 +69,10 @@ const std::vector<std::string>& AccuracyColumns();
 CompareSettings AccuracyCompareSettings();
 
 struct AccuracySettings {
-  std::vector<AccuracyCase> cases;  // with distinct names
+  std::vector<AccuracyCase> cases;                     // with distinct names
   CompareSettings models = AccuracyCompareSettings();  // its gait unused
-  int threads = 1;                 // >= 1
-  std::string out;                 // the output folder
+  int threads = 1;                                     // >= 1
+  std::string out;                                     // the output folder
   std::string models_dir;  // tuna.xml, tuna_appendix.xml; empty: bundled
   bool progress = true;
 };

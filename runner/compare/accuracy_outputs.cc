@@ -57,8 +57,7 @@ void Add(ModelSummary& s, const AccuracyRow& r) {
   if (Failing(r)) ++s.failing;
   Consider(s.mean_speed, r.mean_speed_rel_err, Tolerances::kMeanSpeedRel,
            r.c.name);
-  Consider(s.heading, r.max_heading_err_rad, Tolerances::kHeadingRad,
-           r.c.name);
+  Consider(s.heading, r.max_heading_err_rad, Tolerances::kHeadingRad, r.c.name);
   Consider(s.position, r.max_position_err_bl, r.position_tolerance_bl,
            r.c.name);
 }
@@ -73,9 +72,8 @@ std::string AccuracyCsv(const std::vector<AccuracyRow>& rows) {
        << "," << FormatNumber(r.c.amp_deg) << "," << FormatNumber(r.c.mean_deg);
     for (double v :
          {r.mean_speed_plugin, r.mean_speed_analytic, r.mean_speed_rel_err,
-          r.max_heading_err_rad, r.max_position_err_bl,
-          r.position_tolerance_bl, r.distance_swum_bl, r.plugin_timestep,
-          r.plugin_steps}) {
+          r.max_heading_err_rad, r.max_position_err_bl, r.position_tolerance_bl,
+          r.distance_swum_bl, r.plugin_timestep, r.plugin_steps}) {
       os << "," << FormatNumber(v);
     }
     os << "," << r.status << "," << CsvText(r.reason) << "\n";
@@ -93,15 +91,14 @@ std::string AccuracyJson(const AccuracyCommand& command,
   const CompareSettings& m = command.grid.models;
   nlohmann::json j;
   j["provenance"] = output::Provenance();
-  j["settings"] = {
-      {"duration", m.duration},
-      {"average_from", m.average_from},
-      {"initial_speed", m.initial_speed},
-      {"plugin_timestep",
-       m.timestep ? nlohmann::json(*m.timestep) : nlohmann::json("policy")},
-      {"analytic_rtol", m.rtol},
-      {"analytic_atol", m.atol},
-      {"only", command.only}};
+  j["settings"] = {{"duration", m.duration},
+                   {"average_from", m.average_from},
+                   {"initial_speed", m.initial_speed},
+                   {"plugin_timestep", m.timestep ? nlohmann::json(*m.timestep)
+                                                  : nlohmann::json("policy")},
+                   {"analytic_rtol", m.rtol},
+                   {"analytic_atol", m.atol},
+                   {"only", command.only}};
   j["tolerances"] = TolerancesJson();
   for (const auto& [name, model] : run.models) {
     j["models"][name] = {{"source", model.source},
@@ -109,12 +106,13 @@ std::string AccuracyJson(const AccuracyCommand& command,
                          {"morphology", model.morphology}};
   }
   for (const auto& s : Summarize(run.rows)) {
-    j["summary"].push_back({{"model", s.model},
-                            {"cases", s.cases},
-                            {"failing", s.failing},
-                            {"worst_mean_speed_rel_err", WorstJson(s.mean_speed)},
-                            {"worst_max_heading_err_rad", WorstJson(s.heading)},
-                            {"worst_max_position_err_bl", WorstJson(s.position)}});
+    j["summary"].push_back(
+        {{"model", s.model},
+         {"cases", s.cases},
+         {"failing", s.failing},
+         {"worst_mean_speed_rel_err", WorstJson(s.mean_speed)},
+         {"worst_max_heading_err_rad", WorstJson(s.heading)},
+         {"worst_max_position_err_bl", WorstJson(s.position)}});
   }
   j["failing_cases"] = nlohmann::json::array();
   for (const auto& r : run.rows) {
@@ -263,9 +261,8 @@ AccuracyRun RunAccuracy(const AccuracyCommand& command, std::ostream& report) {
   assets::WriteFileAtomically(out + "/accuracy.md", markdown);
   const auto summary = Summarize(run.rows);
   report << "accuracy: " << summary.back().cases << " cases ("
-         << run.run.resumed << " from the journal), "
-         << summary.back().failing << " failing; " << Tolerances::Describe()
-         << "\n";
+         << run.run.resumed << " from the journal), " << summary.back().failing
+         << " failing; " << Tolerances::Describe() << "\n";
   for (const auto& s : summary) {
     report << "  " << s.model << ": " << s.failing << " of " << s.cases
            << " failing; worst mean speed " << WorstCell(s.mean_speed)
@@ -281,9 +278,9 @@ AccuracyRun RunAccuracy(const AccuracyCommand& command, std::ostream& report) {
   }
   report << "\n";
   if (command.strict && summary.back().failing > 0) {
-    throw ConfigError("accuracy --strict: " +
-                      std::to_string(summary.back().failing) + " of " +
-                      std::to_string(summary.back().cases) + " cases fail");
+    throw ConfigError(
+        "accuracy --strict: " + std::to_string(summary.back().failing) +
+        " of " + std::to_string(summary.back().cases) + " cases fail");
   }
   return run;
 }

@@ -396,13 +396,14 @@ CompareResult Compare(FishSource& fish, const CompareSettings& o) {
                                       SeriesQ(series, fish.morphology, r)));
     }
   }
-  out.acceptance =
-      Judge(out.mean_speed_rel_err, out.max_position_err_bl,
-            out.max_heading_err_rad, out.analytic.distance / fish.morphology.l0);
+  out.acceptance = Judge(out.mean_speed_rel_err, out.max_position_err_bl,
+                         out.max_heading_err_rad,
+                         out.analytic.distance / fish.morphology.l0);
   if (out.acceptance.agree()) {
     out.verdict = "agree: " + Tolerances::Describe() + " (" +
-                  Fixed(out.acceptance.distance_swum_bl, 1) + " l0 swum: " +
-                  Sci(out.acceptance.position_tolerance_bl) + " l0)";
+                  Fixed(out.acceptance.distance_swum_bl, 1) +
+                  " l0 swum: " + Sci(out.acceptance.position_tolerance_bl) +
+                  " l0)";
   } else if (o.diagnose) {
     out.verdict = Diagnose(fish, o, out, model, as);
   } else {

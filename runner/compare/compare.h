@@ -23,10 +23,10 @@ namespace finwing::compare {
 // max(0.01 l0, 1e-4 of the distance swum) at every sample, the distance swum
 // being the analytic model's nose path length over the compared run.
 struct Tolerances {
-  static constexpr double kMeanSpeedRel = 1e-3;          // relative
-  static constexpr double kHeadingRad = 1e-2;            // [rad]
-  static constexpr double kPositionFloorBl = 1e-2;       // [l0]
-  static constexpr double kPositionPerDistance = 1e-4;   // [-]
+  static constexpr double kMeanSpeedRel = 1e-3;         // relative
+  static constexpr double kHeadingRad = 1e-2;           // [rad]
+  static constexpr double kPositionFloorBl = 1e-2;      // [l0]
+  static constexpr double kPositionPerDistance = 1e-4;  // [-]
   // The nose tolerance [l0] of a run whose nose swam distance_bl [l0].
   static double PositionBl(double distance_bl);
   // The rule in words, for reports.

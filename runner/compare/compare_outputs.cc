@@ -55,8 +55,8 @@ void PrintResult(const ComparisonSettings& settings, const CompareResult& r,
          << "  mean speed: plugin " << r.plugin.mean_speed << " m/s, analytic "
          << r.analytic.mean_speed << " m/s, rel. error " << r.mean_speed_rel_err
          << "\n"
-         << "  max nose distance " << r.max_position_err_bl
-         << " l0 (tolerance " << r.acceptance.position_tolerance_bl
+         << "  max nose distance " << r.max_position_err_bl << " l0 (tolerance "
+         << r.acceptance.position_tolerance_bl
          << " l0: " << r.acceptance.distance_swum_bl
          << " l0 swum), max heading difference " << r.max_heading_err_rad
          << " rad, mass matrix rel. error " << r.mass_matrix_max_rel_err
@@ -140,12 +140,12 @@ std::string CompareJson(const ComparisonSettings& settings,
 }  // namespace
 
 nlohmann::json TolerancesJson() {
-  return {{"rule", Tolerances::Describe()},
-          {"mean_speed_rel_err", Tolerances::kMeanSpeedRel},
-          {"max_heading_err_rad", Tolerances::kHeadingRad},
-          {"max_position_err_bl_floor", Tolerances::kPositionFloorBl},
-          {"max_position_err_per_distance_swum",
-           Tolerances::kPositionPerDistance}};
+  return {
+      {"rule", Tolerances::Describe()},
+      {"mean_speed_rel_err", Tolerances::kMeanSpeedRel},
+      {"max_heading_err_rad", Tolerances::kHeadingRad},
+      {"max_position_err_bl_floor", Tolerances::kPositionFloorBl},
+      {"max_position_err_per_distance_swum", Tolerances::kPositionPerDistance}};
 }
 
 nlohmann::json AcceptanceJson(const Acceptance& a) {

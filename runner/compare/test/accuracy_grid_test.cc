@@ -56,8 +56,7 @@ TEST(AccuracyDocsTest, ReplacesOnlyTheMarkedSection) {
   const std::string text = "# A\n" + begin + "\nold\n" + end + "\ntail\n";
   EXPECT_EQ(compare::ReplaceMarkedSection(text, "new\n", "a.md"),
             "# A\n" + begin + "\nnew\n" + end + "\ntail\n");
-  EXPECT_THROW(compare::ReplaceMarkedSection("# A\n", "", "a.md"),
-               ConfigError);
+  EXPECT_THROW(compare::ReplaceMarkedSection("# A\n", "", "a.md"), ConfigError);
   EXPECT_THROW(
       compare::ReplaceMarkedSection(end + "\n" + begin + "\n", "", "a.md"),
       ConfigError);
@@ -89,8 +88,7 @@ TEST_F(AccuracyGridTest, CornersAndCentreMeetTheRule) {
                              " s)";
     EXPECT_LT(r.mean_speed_rel_err, Tolerances::kMeanSpeedRel) << what;
     EXPECT_LT(r.max_heading_err_rad, Tolerances::kHeadingRad) << what;
-    EXPECT_LT(r.max_position_err_bl,
-              Tolerances::PositionBl(r.distance_swum_bl))
+    EXPECT_LT(r.max_position_err_bl, Tolerances::PositionBl(r.distance_swum_bl))
         << what;
     std::cout << "[accuracy] " << r.c.name << " mean_speed_rel_err "
               << r.mean_speed_rel_err << " max_heading_err_rad "
@@ -105,7 +103,8 @@ TEST_F(AccuracyGridTest, CornersAndCentreMeetTheRule) {
   EXPECT_EQ(again.run.resumed, s.cases.size());
   EXPECT_EQ(again.run.evaluated, 0u);
   for (size_t k = 0; k < run.rows.size(); ++k) {
-    EXPECT_EQ(again.rows[k].max_position_err_bl, run.rows[k].max_position_err_bl)
+    EXPECT_EQ(again.rows[k].max_position_err_bl,
+              run.rows[k].max_position_err_bl)
         << run.rows[k].c.name;
     EXPECT_EQ(again.rows[k].status, run.rows[k].status) << run.rows[k].c.name;
   }

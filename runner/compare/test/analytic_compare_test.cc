@@ -64,7 +64,8 @@ void ExpectAgreement(const Case& c) {
   EXPECT_GT(r.analytic.mean_speed, 0.02) << what;
   EXPECT_LT(r.mean_speed_rel_err, compare::Tolerances::kMeanSpeedRel) << what;
   EXPECT_LT(r.max_position_err_bl,
-            compare::Tolerances::PositionBl(r.analytic.distance / r.plugin.body_length))
+            compare::Tolerances::PositionBl(r.analytic.distance /
+                                            r.plugin.body_length))
       << what;
   EXPECT_LT(r.max_heading_err_rad, compare::Tolerances::kHeadingRad) << what;
   std::cout << "[compare] " << what << " mean_speed_rel_err "
