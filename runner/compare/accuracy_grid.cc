@@ -6,9 +6,11 @@
 #include <regex>
 #include <sstream>
 
+#include "assets/output_file.h"
 #include "models/generator/fish_generator.h"
 #include "plugins/config/number_text.h"
 #include "plugins/gait/gait.h"
+#include "plugins/host/registry.h"
 #include "runner/output/paths.h"
 #include "runner/output/provenance.h"
 #include "runner/sweep/axis.h"
@@ -149,16 +151,16 @@ class CaseEvaluator : public sweep::PointEvaluator {
   const CompareSettings& settings_;
 };
 
-// Everything that changes the results: the build, the rule, the settings,
-// the selection and the models.
+// Everything that changes the results: the build (the program and the
+// plugin library themselves: a rebuilt finwing must not resume a journal of
+// the old one), the rule, the settings, the cases and the models.
 std::string Fingerprint(const AccuracySettings& s,
                         const std::map<std::string, AccuracyModel>& models) {
-  const nlohmann::json provenance = output::Provenance();
   const CompareSettings& m = s.models;
   std::string text =
-      "finwing accuracy\nbuild " + provenance["finwing"].get<std::string>() +
-      " " + provenance["git"].get<std::string>() + " " +
-      provenance["mujoco"].get<std::string>() + "\nrule " +
+      "finwing accuracy\nbuild " +
+      output::Sha256Hex(assets::ReadFile("/proc/self/exe")) + " " +
+      output::Sha256Hex(assets::ReadFile(PluginLibraryPath())) + "\nrule " +
       Tolerances::Describe() + "\nduration " + FormatNumber(m.duration) +
       " average_from " + FormatNumber(m.average_from) + " initial_speed " +
       FormatNumber(m.initial_speed) + " timestep " +

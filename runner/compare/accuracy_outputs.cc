@@ -178,6 +178,19 @@ void RatioTable(const std::vector<AccuracyRow>& rows, const std::string& model,
   }
 }
 
+void PrintSummary(const std::vector<ModelSummary>& summary, size_t resumed,
+                  std::ostream& report) {
+  report << "accuracy: " << summary.back().cases << " cases (" << resumed
+         << " from the journal), " << summary.back().failing << " failing; "
+         << Tolerances::Describe() << "\n";
+  for (const auto& s : summary) {
+    report << "  " << s.model << ": " << s.failing << " of " << s.cases
+           << " failing; worst mean speed " << WorstCell(s.mean_speed)
+           << ", heading " << WorstCell(s.heading) << ", nose "
+           << WorstCell(s.position) << "\n";
+  }
+}
+
 }  // namespace
 
 std::vector<ModelSummary> Summarize(const std::vector<AccuracyRow>& rows) {
@@ -260,15 +273,7 @@ AccuracyRun RunAccuracy(const AccuracyCommand& command, std::ostream& report) {
                               AccuracyJson(command, run));
   assets::WriteFileAtomically(out + "/accuracy.md", markdown);
   const auto summary = Summarize(run.rows);
-  report << "accuracy: " << summary.back().cases << " cases ("
-         << run.run.resumed << " from the journal), " << summary.back().failing
-         << " failing; " << Tolerances::Describe() << "\n";
-  for (const auto& s : summary) {
-    report << "  " << s.model << ": " << s.failing << " of " << s.cases
-           << " failing; worst mean speed " << WorstCell(s.mean_speed)
-           << ", heading " << WorstCell(s.heading) << ", nose "
-           << WorstCell(s.position) << "\n";
-  }
+  PrintSummary(summary, run.run.resumed, report);
   report << "  wrote " << out << "/accuracy.csv, accuracy.json, accuracy.md";
   if (!command.update_docs.empty()) {
     assets::WriteFileAtomically(
