@@ -1,8 +1,9 @@
 // The steady-state stop and the time-step rule on a 4 x 4 subsample of the
-// App. D.2 grid (1-40 Hz x 5-55 deg, AM and DW on): the early stop gives the
-// mean speeds of the dissertation's fixed horizon (30 s, averages over
-// t >= 10 s) within 0.5 %, and halving every time step moves them by less
-// than 0.1 %.
+// App. D.2 grid (1-40 Hz x 5-55 deg, AM and DW on), with the experiment's
+// settings: the early stop gives the mean speeds of a reference run the
+// dissertation's way (30 s, averages over the whole periods in t >= 10 s)
+// with every time step halved within 0.1 %, and halving the steady runs'
+// steps moves them by less than 0.1 %.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -74,10 +75,10 @@ TEST(SteadyState, MatchesTheFixedHorizonAndTheTimeStepIsConverged) {
   Experiment steady = Subsample();
   ASSERT_EQ(steady.axes[0].values.back(), 40);
   ASSERT_EQ(steady.axes[1].values.back(), 55);
-  Experiment fixed = steady;
-  fixed.run.fixed_horizon = true;
   Experiment halved = steady;
   halved.run.timestep_policy.divisor = 2;
+  Experiment fixed = halved;
+  fixed.run.fixed_horizon = true;
   const auto s = MeanSpeeds(steady, "steady");
   const auto f = MeanSpeeds(fixed, "fixed");
   const auto h = MeanSpeeds(halved, "halved");
@@ -85,11 +86,12 @@ TEST(SteadyState, MatchesTheFixedHorizonAndTheTimeStepIsConverged) {
   for (size_t i = 0; i < s.size(); ++i) {
     worst_fixed = std::max(worst_fixed, std::fabs(s[i] / f[i] - 1));
     worst_halved = std::max(worst_halved, std::fabs(s[i] / h[i] - 1));
-    EXPECT_LT(std::fabs(s[i] / f[i] - 1), 0.005) << "point " << i;
+    EXPECT_LT(std::fabs(s[i] / f[i] - 1), 0.001) << "point " << i;
     EXPECT_LT(std::fabs(s[i] / h[i] - 1), 0.001) << "point " << i;
   }
   std::printf(
-      "steady vs fixed horizon: max |dU/U| = %.3g %%; halved dt: %.3g %%\n",
+      "steady vs fixed horizon, halved dt: max |dU/U| = %.3g %%; steady, "
+      "halved dt: %.3g %%\n",
       100 * worst_fixed, 100 * worst_halved);
 }
 
