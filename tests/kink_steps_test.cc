@@ -34,9 +34,9 @@ Outcome Tumble(bool locate, double dt) {
   const long steps = std::lround(kEnd / dt);
   for (long i = 0; i < steps; ++i) sim->Step();
   const mjData* d = sim->data();
-  return {{d->qpos[0], d->qpos[1], d->qpos[2], d->qvel[0], d->qvel[1],
-           d->qvel[2]},
-          sim->split_steps()};
+  return {
+      {d->qpos[0], d->qpos[1], d->qpos[2], d->qvel[0], d->qvel[1], d->qvel[2]},
+      sim->split_steps()};
 }
 
 double Error(const Outcome& a, const Outcome& b) {

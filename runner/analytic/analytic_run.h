@@ -15,7 +15,7 @@
 namespace finwing::analytic {
 
 struct AnalyticSettings {
-  double duration = 30;        // [s] (App. D.2)
+  double duration = 30;  // [s] (App. D.2)
   // [s] mean speed over t >= this (App. D.2), in whole gait periods
   // (gait::WholePeriods).
   double average_from = 10;

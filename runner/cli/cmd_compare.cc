@@ -33,8 +33,9 @@ void AddCompareCommand(CLI::App& app) {
                   "phase_deg, wave_deg, mean_deg, shape, ...")
       ->expected(1, -1);
   cmd->add_option("--duration", m.duration, "Simulated time [s] (30)");
-  cmd->add_option("--average-from", m.average_from,
-                  "Mean speed over the whole gait periods in t >= this [s] (10)");
+  cmd->add_option(
+      "--average-from", m.average_from,
+      "Mean speed over the whole gait periods in t >= this [s] (10)");
   cmd->add_option("--initial-speed", m.initial_speed,
                   "Initial forward speed [m/s] (0.3)")
       ->check(output::NumberCheck(

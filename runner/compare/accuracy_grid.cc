@@ -171,7 +171,8 @@ std::string Fingerprint(const AccuracySettings& s,
     for (const auto& [key, value] : c.gait) text += " " + key + "=" + value;
     text += "\n";
   }
-  for (const auto& model : models) text += "model " + model.second.sha256 + "\n";
+  for (const auto& model : models)
+    text += "model " + model.second.sha256 + "\n";
   return output::Sha256Hex(text);
 }
 

@@ -47,7 +47,8 @@ const std::vector<BenchCase>& Cases() {
        false,
        {{"omega_hz", "40"}, {"amp_deg", "55"}}},
       {"tuna-run", "tuna.xml",
-       "finwing run, default 30 s, against 30 s of bare mj_step", false, true},
+       "finwing run, default 30 s, against as many bare mj_steps at its step",
+       false, true},
   };
   return cases;
 }
@@ -126,15 +127,18 @@ struct BenchPair {
   }
 };
 
-// `finwing run` with its defaults against as long a coast of the bare tree.
+// `finwing run` with its defaults against as many steps of a coast of the
+// bare tree at the run's (last) time step.
 void SetFullRunWork(BenchPair& p) {
-  p.steps = std::lround(30.0 / p.bare_m->opt.timestep);
   p.plugin_work = [&p] {
     RunSettings s;
     s.record = false;
     GaitRun run(*p.sim, s);
-    run.Run();
+    const RunSummary summary = run.Run();
+    p.steps = summary.steps;
+    p.bare_m->opt.timestep = summary.timesteps.back().choice.timestep;
   };
+  p.plugin_work();
   p.bare_work = [&p] {
     mj_resetData(p.bare_m, p.bare_d);
     p.bare_d->qvel[0] = 0.3;

@@ -19,7 +19,7 @@
 //   [run]
 //   mode = "steady"              # steady | fixed (the dissertation's)
 //   duration = 30                # fixed: run length [s]
-//   average_from = 10            # fixed: means over whole periods, t >= this [s]
+//   average_from = 10            # fixed: whole-period means after this [s]
 //   max_time = 30                # steady: the longest run [s]
 //   initial_speed = 0.3          # [m/s]
 //   [steady]                     # steady_state.h (rtol, speed_atol, ...)

@@ -23,12 +23,20 @@ using compare::Tolerances;
 
 class AccuracyGridTest : public test::TempDirTest {};
 
+// Under the sanitizers (some 20 times slower) the fast corner alone, straight:
+// the release build asserts every case.
 std::vector<compare::AccuracyCase> CornersAndCentre() {
+#ifdef FINWING_SANITIZE
+  const std::vector<std::pair<double, double>> gaits = {{40, 55}};
+  const std::vector<double> means = {0.0};
+#else
   const std::vector<std::pair<double, double>> gaits = {
       {1, 5}, {1, 55}, {40, 5}, {40, 55}, {20.5, 30}};
+  const std::vector<double> means = {0.0, 5.0};
+#endif
   std::vector<compare::AccuracyCase> cases;
   for (const char* model : {"tuna", "tuna_appendix"}) {
-    for (double mean : {0.0, 5.0}) {
+    for (double mean : means) {
       for (const auto& [hz, deg] : gaits) {
         cases.push_back(compare::AppendixD2Case(model, hz, deg, mean));
       }
