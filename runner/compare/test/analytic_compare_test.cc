@@ -1,6 +1,7 @@
 // The plugin model against the analytic model over 10 s: L = 1, 2, 3; added
 // mass and downwash off, each alone and both on; a slow, the default and a
-// fast gait; the tuna's text set and App. D.2's code set; plus a turning gait.
+// fast gait (5, 15 and 40 Hz: the sweeps' range); the tuna's text set and
+// App. D.2's code set; plus a turning gait.
 // The tolerances of docs/analytic.md, never loosened: a failure is a bug in one
 // model.
 #include <gtest/gtest.h>
@@ -24,7 +25,8 @@ std::string GaitKeys(const std::string& name, int links) {
   // apart), fins 90 deg ahead of their peduncles (Fig. 3.16).
   const std::string wave = links > 1 ? " wave_deg=45" : "";
   if (name == "slow") return "omega_hz=5 amp_deg=20 phase_deg=90" + wave;
-  if (name == "fast") return "omega_hz=18 amp_deg=30 phase_deg=90" + wave;
+  // The corner of App. D.2's grid, its fastest and largest stroke.
+  if (name == "fast") return "omega_hz=40 amp_deg=55 phase_deg=90" + wave;
   if (name == "turning") {
     return "omega_hz=15 amp_deg=30 phase_deg=90 mean_deg=10" + wave;
   }
@@ -85,11 +87,11 @@ TEST_P(CompareMatrixTest, PluginAndAnalyticModelsAgree) {
 
 // Under the sanitizers (each case some 20 times slower) the corners of the
 // matrix, which run every code path: 3 links, everything on or off, the
-// fast gait (docs/quality.md).
+// default gait (docs/quality.md).
 #ifdef FINWING_SANITIZE
 #define FINWING_LINKS 3
 #define FINWING_SWITCHES 0, 3
-#define FINWING_GAITS "fast"
+#define FINWING_GAITS "default"
 #else
 #define FINWING_LINKS 1, 2, 3
 #define FINWING_SWITCHES 0, 1, 2, 3
