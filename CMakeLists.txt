@@ -14,6 +14,15 @@ option(FINWING_BUILD_TESTS "Build the tests and benchmarks" ON)
 option(FINWING_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(FINWING_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 option(FINWING_MPI "Build the MPI sweep backend" ON)
+# The Python package's extension (python/); not in the sanitizer and fuzz
+# builds, whose libraries need a runtime the interpreter does not carry.
+if(FINWING_SANITIZE OR FINWING_FUZZ)
+  set(python_module_default OFF)
+else()
+  set(python_module_default ON)
+endif()
+option(FINWING_PYTHON_MODULE "Build the Python package's extension module"
+  ${python_module_default})
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(FinwingOptions)
@@ -34,6 +43,9 @@ add_subdirectory(models)
 add_subdirectory(assets)
 add_subdirectory(render)
 add_subdirectory(runner)
+if(FINWING_PYTHON_MODULE)
+  add_subdirectory(python)
+endif()
 
 if(FINWING_BUILD_TESTS)
   add_subdirectory(tests)

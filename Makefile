@@ -5,7 +5,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build demo test check bench bench-sweep lint clean
+.PHONY: all deps configure build python demo test check bench bench-sweep lint clean
 
 all: build
 
@@ -18,20 +18,27 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD) -j$(JOBS)
 
-demo: build
+# The Python package (pyproject.toml) into .venv/, built in the same build
+# folder: pip's build then only links the extension module and installs.
+python: build
+	@MAKEFLAGS= CMAKE_GENERATOR="Unix Makefiles" .venv/bin/pip install -q --no-deps \
+	  --no-build-isolation --disable-pip-version-check -Cbuild-dir=$(BUILD) .
+
+demo: python
 	@scripts/demo.sh $(BUILD)
 
 # The README's test command: the release build that `make demo` uses and
 # every test on it (C++ and Python). `make check` adds the quality gates:
 # the sanitizer build with every test under it, the fuzzers and the lint
 # (docs/quality.md).
-test: build
+test: python
 	@ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
 
 check: asan fuzz lint
 
-bench: build
+bench: python
 	@$(BUILD)/bin/finwing bench
+	@.venv/bin/python scripts/bench_env.py
 
 # The gait sweep's benchmark (minutes): wall time, gaits per second and the
 # speed-up at 2 threads against 1 (scripts/bench_sweep.sh).

@@ -62,5 +62,5 @@ set(FINWING_MUJOCO_LIBRARY ${library})
 set(FINWING_MUJOCO_INCLUDE_DIR ${include_dir})
 # Programs and libraries find libmujoco and libfinwing without environment
 # variables, in the build tree and once installed.
-set(CMAKE_INSTALL_RPATH "$ORIGIN/../lib;${FINWING_MUJOCO_LIBDIR}")
+set(CMAKE_INSTALL_RPATH "$ORIGIN;$ORIGIN/../lib;${FINWING_MUJOCO_LIBDIR}")
 message(STATUS "finwing: MuJoCo ${FINWING_MUJOCO_VERSION} from ${origin}")

@@ -16,7 +16,7 @@ PACKAGES=(
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev ffmpeg
   libgtest-dev libgmock-dev libbenchmark-dev
   libssl-dev
-  python3 python3-venv
+  python3 python3-venv python3-dev
   clang-14 libclang-rt-14-dev clang-tidy-14 clang-format-14 cppcheck llvm-14
   ccache
 )

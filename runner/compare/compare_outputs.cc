@@ -81,37 +81,6 @@ void PrintResult(const ComparisonSettings& settings, const CompareResult& r,
   }
 }
 
-nlohmann::json ModelsJson(const CompareResult& r) {
-  nlohmann::json j;
-  j["mean_speed_plugin"] = r.plugin.mean_speed;
-  j["mean_speed_analytic"] = r.analytic.mean_speed;
-  j["mean_speed_rel_err"] = r.mean_speed_rel_err;
-  j["max_position_err_bl"] = r.max_position_err_bl;
-  j["max_heading_err_rad"] = r.max_heading_err_rad;
-  j["mass_matrix_max_rel_err"] = r.mass_matrix_max_rel_err;
-  j["turn_rate_plugin"] = r.plugin.turn_rate;
-  j["turn_rate_analytic"] = r.analytic.turn_rate;
-  j["max_tracking_error_plugin_rad"] = r.max_tracking_error;
-  j.update(AcceptanceJson(r.acceptance));
-  j["verdict"] = r.verdict;
-  j["wall_seconds_plugin"] = r.plugin.wall_seconds;
-  j["wall_seconds_analytic"] = r.analytic.wall_seconds;
-  j["cpu_seconds_plugin"] = r.cpu_seconds_plugin;
-  j["cpu_seconds_analytic"] = r.cpu_seconds_analytic;
-  j["analytic_steps"] = r.analytic.steps;
-  j["analytic_rhs_evaluations"] = r.analytic.rhs_evaluations;
-  if (r.reference) {
-    const ReferenceResult& ref = *r.reference;
-    j["reference"] = {
-        {"name", ref.name},
-        {"mean_speed", ref.mean_speed},
-        {"mean_speed_rel_err_vs_analytic", ref.mean_speed_rel_err},
-        {"max_position_err_bl_vs_analytic", ref.max_position_err_bl},
-        {"max_heading_err_rad_vs_analytic", ref.max_heading_err_rad},
-        {"wall_seconds", ref.wall_seconds}};
-  }
-  return j;
-}
 
 // compare.json: where the numbers came from, then the results.
 std::string CompareJson(const ComparisonSettings& settings,
@@ -159,6 +128,38 @@ nlohmann::json AcceptanceJson(const Acceptance& a) {
             {"max_position_err_bl", a.position},
             {"max_heading_err_rad", a.heading}}},
           {"agree", a.agree()}};
+}
+
+nlohmann::json ModelsJson(const CompareResult& r) {
+  nlohmann::json j;
+  j["mean_speed_plugin"] = r.plugin.mean_speed;
+  j["mean_speed_analytic"] = r.analytic.mean_speed;
+  j["mean_speed_rel_err"] = r.mean_speed_rel_err;
+  j["max_position_err_bl"] = r.max_position_err_bl;
+  j["max_heading_err_rad"] = r.max_heading_err_rad;
+  j["mass_matrix_max_rel_err"] = r.mass_matrix_max_rel_err;
+  j["turn_rate_plugin"] = r.plugin.turn_rate;
+  j["turn_rate_analytic"] = r.analytic.turn_rate;
+  j["max_tracking_error_plugin_rad"] = r.max_tracking_error;
+  j.update(AcceptanceJson(r.acceptance));
+  j["verdict"] = r.verdict;
+  j["wall_seconds_plugin"] = r.plugin.wall_seconds;
+  j["wall_seconds_analytic"] = r.analytic.wall_seconds;
+  j["cpu_seconds_plugin"] = r.cpu_seconds_plugin;
+  j["cpu_seconds_analytic"] = r.cpu_seconds_analytic;
+  j["analytic_steps"] = r.analytic.steps;
+  j["analytic_rhs_evaluations"] = r.analytic.rhs_evaluations;
+  if (r.reference) {
+    const ReferenceResult& ref = *r.reference;
+    j["reference"] = {
+        {"name", ref.name},
+        {"mean_speed", ref.mean_speed},
+        {"mean_speed_rel_err_vs_analytic", ref.mean_speed_rel_err},
+        {"max_position_err_bl_vs_analytic", ref.max_position_err_bl},
+        {"max_heading_err_rad_vs_analytic", ref.max_heading_err_rad},
+        {"wall_seconds", ref.wall_seconds}};
+  }
+  return j;
 }
 
 CompareResult RunComparison(const ComparisonSettings& settings,

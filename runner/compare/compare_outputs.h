@@ -36,5 +36,7 @@ CompareResult RunComparison(const ComparisonSettings& settings,
 // within (each criterion met) and agree.
 nlohmann::json TolerancesJson();
 nlohmann::json AcceptanceJson(const Acceptance& acceptance);
+// The results of both models (and the reference) as compare.json has them.
+nlohmann::json ModelsJson(const CompareResult& r);
 
 }  // namespace finwing::compare

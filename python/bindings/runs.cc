@@ -1,0 +1,148 @@
+// finwing.run and finwing.compare: one gait run of a model (runner/run) and
+// the plugin model against the analytic one (runner/compare), returned as
+// the JSON of summary.json / compare.json and NumPy tables. The GIL is
+// released while they simulate.
+#include <nanobind/nanobind.h>
+#include <nanobind/stl/map.h>
+#include <nanobind/stl/optional.h>
+#include <nanobind/stl/string.h>
+#include <nanobind/stl/vector.h>
+
+#include <cmath>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "plugins/host/simulation.h"
+#include "python/bindings/bindings.h"
+#include "runner/compare/compare.h"
+#include "runner/compare/compare_outputs.h"
+#include "runner/output/progress.h"
+#include "runner/run/gait_run.h"
+#include "runner/run/run_output.h"
+
+namespace nb = nanobind;
+
+namespace finwing::python {
+namespace {
+
+using Pairs = std::map<std::string, std::string>;
+
+struct RunRequest {
+  std::string model;  // a file, or MJCF text when xml is true
+  bool xml = false;
+  std::string base_dir;  // the text's meshes are relative to it
+  run::RunSettings settings;
+  std::string integrator;  // empty: the model's
+  bool progress = false;
+};
+
+nb::tuple RunModel(const RunRequest& request) {
+  std::string summary, gait;
+  run::TimeSeries series;
+  {
+    nb::gil_scoped_release unlocked;
+    auto sim = request.xml ? Simulation::FromXml(request.model, "<string>",
+                                                 request.base_dir)
+                           : Simulation::Load(request.model);
+    run::RunSettings settings = request.settings;
+    if (!request.integrator.empty()) {
+      settings.integrator = ParseIntegrator(request.integrator);
+    }
+    run::GaitRun run(*sim, settings);
+    output::ProgressBar bar("run", settings.duration, "sim s",
+                            request.progress);
+    const run::RunSummary s = run.Run(&bar);
+    summary = run::SummaryJson(s).dump();
+    gait = run.servo() ? run.servo()->gait().ToString(run.servo()->layout())
+                       : "";
+    series = run.series();
+  }
+  const size_t columns = series.columns.size();
+  return nb::make_tuple(summary, gait, series.columns,
+                        TableArray(std::move(series.values), columns));
+}
+
+nb::tuple Run(const std::string& model, bool xml, const std::string& base_dir,
+              const Pairs& gait, double duration, double average_from,
+              std::optional<double> initial_speed, double sample_interval,
+              std::optional<double> timestep, const std::string& integrator,
+              bool progress) {
+  RunRequest r;
+  r.model = model;
+  r.xml = xml;
+  r.base_dir = base_dir;
+  r.settings.gait = gait;
+  r.settings.gait_origin = "gait";
+  r.settings.duration = duration;
+  r.settings.average_from = average_from;
+  r.settings.initial_speed = initial_speed.value_or(run::kNaN);
+  r.settings.sample_interval = sample_interval;
+  r.settings.timestep = timestep;
+  r.integrator = integrator;
+  r.progress = progress;
+  return RunModel(r);
+}
+
+// Trajectory columns: t, then x, y, theta_b of the plugin model, of the
+// analytic model and (NaN without one) of the reference.
+std::vector<double> TrajectoryValues(const compare::CompareResult& r) {
+  std::vector<double> values;
+  values.reserve(r.rows.size() * 10);
+  for (const compare::TrajectoryRow& row : r.rows) {
+    values.push_back(row.t);
+    for (int i = 0; i < 3; ++i) values.push_back(row.plugin[i]);
+    for (int i = 0; i < 3; ++i) values.push_back(row.analytic[i]);
+    for (int i = 0; i < 3; ++i) {
+      values.push_back(row.reference ? (*row.reference)[i] : NAN);
+    }
+  }
+  return values;
+}
+
+nb::tuple Compare(const std::string& fish, const Pairs& gait, double duration,
+                  double average_from, double initial_speed,
+                  std::optional<double> timestep, const std::string& reference,
+                  bool diagnose) {
+  std::string json;
+  std::vector<double> trajectories;
+  {
+    nb::gil_scoped_release unlocked;
+    compare::FishSource source = compare::LoadFish(fish);
+    compare::CompareSettings settings;
+    settings.gait = gait;
+    settings.duration = duration;
+    settings.average_from = average_from;
+    settings.initial_speed = initial_speed;
+    settings.timestep = timestep;
+    settings.reference = reference;
+    settings.diagnose = diagnose;
+    const compare::CompareResult r = compare::Compare(source, settings);
+    nlohmann::json j = compare::ModelsJson(r);
+    j["gait"] = r.gait;
+    j["morphology"] = source.morphology.ToConfigString();
+    json = j.dump();
+    trajectories = TrajectoryValues(r);
+  }
+  return nb::make_tuple(json, TableArray(std::move(trajectories), 10));
+}
+
+}  // namespace
+
+void BindRuns(nb::module_& m) {
+  m.def("run", &Run, nb::arg("model"), nb::arg("xml"), nb::arg("base_dir"),
+        nb::arg("gait"), nb::arg("duration"), nb::arg("average_from"),
+        nb::arg("initial_speed").none(), nb::arg("sample_interval"),
+        nb::arg("timestep").none(), nb::arg("integrator"),
+        nb::arg("progress"),
+        "Runs a model with its gait: (summary JSON, gait, columns, series).");
+  m.def("compare", &Compare, nb::arg("fish"), nb::arg("gait"),
+        nb::arg("duration"), nb::arg("average_from"), nb::arg("initial_speed"),
+        nb::arg("timestep").none(), nb::arg("reference"), nb::arg("diagnose"),
+        "The plugin model against the analytic model: (JSON, trajectories).");
+}
+
+}  // namespace finwing::python

@@ -1,0 +1,44 @@
+"""finwing: fluid forces for bodies that swim and fly, in MuJoCo.
+
+``import finwing`` loads finwing's plugin library into this process's
+``mujoco`` (the same ``libmujoco``), so that models with ``finwing.foil``,
+``finwing.added_mass``, ``finwing.gait_servo``, ... load and step with
+plain ``mujoco.mj_step``. On top of that:
+
+- models: ``fish``, ``ornithopter``, ``model_path``, ``attach``;
+- runs: ``run`` (a ``Run``), ``compare``, ``sweep``, ``tunnel``;
+- a live model's servo: ``set_gait``, ``gait``, ``start_on_path``;
+- the Gymnasium environment ``finwing/Tuna-v0`` (``finwing.envs``).
+
+Bad input raises ValueError with finwing's message (file, element, key,
+valid range); a failed simulation raises RuntimeError. See docs/python.md.
+"""
+
+from __future__ import annotations
+
+from ._library import plugin_library
+from ._live import gait, set_gait, start_on_path
+from ._models import fish, model_path, models_dir, ornithopter, ornithopter_options
+from ._runs import COMPARE_COLUMNS, Run, compare, run
+from ._sweeps import Tunnel, sweep, tunnel
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "COMPARE_COLUMNS",
+    "Run",
+    "Tunnel",
+    "compare",
+    "fish",
+    "gait",
+    "model_path",
+    "models_dir",
+    "ornithopter",
+    "ornithopter_options",
+    "plugin_library",
+    "run",
+    "set_gait",
+    "start_on_path",
+    "sweep",
+    "tunnel",
+]

@@ -1,0 +1,49 @@
+"""Loads finwing's extension module into the user's MuJoCo.
+
+``import mujoco`` comes first: it loads the wheel's ``libmujoco``, and the
+module and its plugin library (``libfinwing.so``, beside it) then bind to
+that same library. The plugins register themselves with MuJoCo as the
+library loads, so every model MuJoCo loads afterwards can use them.
+"""
+
+from __future__ import annotations
+
+import os
+import pathlib
+
+import mujoco
+
+PACKAGE_DIR = pathlib.Path(__file__).resolve().parent
+
+try:
+    from . import _finwing
+except ImportError as error:  # a libmujoco of another version
+    raise ImportError(
+        f"finwing could not load its extension module with mujoco "
+        f"{mujoco.__version__} ({error}); finwing is built for one MuJoCo "
+        f"version: install the mujoco version finwing was built with, or "
+        f"rebuild finwing against this one"
+    ) from error
+
+if _finwing.MUJOCO_VERSION != mujoco.__version__ or not (
+    _finwing.mujoco_loaded_version() == _finwing.MUJOCO_VERSION
+):
+    raise ImportError(
+        f"finwing is built for MuJoCo {_finwing.MUJOCO_VERSION}, but this "
+        f"process runs mujoco {mujoco.__version__} (libmujoco "
+        f"{_finwing.mujoco_loaded_version()}); install mujoco=="
+        f"{_finwing.MUJOCO_VERSION} or rebuild finwing"
+    )
+
+MODELS_DIR = PACKAGE_DIR / "models"
+# finwing's libraries find the bundled models here (experiments name them).
+os.environ.setdefault("FINWING_MODELS", str(MODELS_DIR))
+
+
+def plugin_library() -> str:
+    """The absolute path of the plugin library ``libfinwing.so`` in use.
+
+    ``import finwing`` has loaded it already; other programs (MuJoCo's
+    ``simulate``, C code) load this file with ``mj_loadPluginLibrary``.
+    """
+    return _finwing.plugin_library()

@@ -1,0 +1,139 @@
+"""finwing's models: the bundled MJCF files and the two generators."""
+
+from __future__ import annotations
+
+import math
+import os
+from collections.abc import Mapping
+from typing import Any
+
+from ._library import MODELS_DIR, _finwing
+
+
+def models_dir() -> str:
+    """The folder of the bundled models (``tuna.xml``, ``ornithopter.xml``, ...)."""
+    return str(MODELS_DIR)
+
+
+def model_path(name: str) -> str:
+    """The path of a bundled model, by file name with or without ``.xml``.
+
+    Raises ValueError naming the bundled models when there is no such model.
+    """
+    file = name if name.endswith(".xml") else name + ".xml"
+    path = MODELS_DIR / file
+    if not path.is_file():
+        known = ", ".join(sorted(p.stem for p in MODELS_DIR.glob("*.xml")))
+        raise ValueError(f"no bundled model '{name}'; bundled: {known}")
+    return str(path)
+
+
+def key_values(values: Mapping[str, Any], where: str) -> list[str]:
+    """``key=value`` tokens of a mapping, as the command line takes them.
+
+    Sequences become comma-separated lists. NaN and infinite numbers are
+    refused here with a message naming the key: the text form would hide
+    them.
+    """
+    tokens = []
+    for key, value in values.items():
+        items = value if isinstance(value, (list, tuple)) else [value]
+        for item in items:
+            if isinstance(item, float) and not math.isfinite(item):
+                raise ValueError(f"{where}: key '{key}' is {item}; expected a finite number")
+        text = ",".join(_text(item) for item in items)
+        tokens.append(f"{key}={text}")
+    return tokens
+
+
+def _text(value: Any) -> str:
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, float):
+        return repr(value)
+    return str(value)
+
+
+def fish(
+    preset: str = "text",
+    *,
+    gait: Mapping[str, Any] | None = None,
+    added_mass: bool = True,
+    downwash: bool = True,
+    name: str = "",
+    timestep: float = 1e-3,
+    integrator: str = "RK4",
+    **morphology: Any,
+) -> str:
+    """The MJCF text of a multi-link fish (Sec. 3.2), as ``finwing model fish``.
+
+    Args:
+        preset: ``"text"`` (Sec. 3.3), ``"appendix"`` (App. D.2),
+            ``"carangiform"`` (L = 2) or ``"anguilliform"`` (L = 4).
+        gait: the model's default gait keys (``omega_hz``, ``amp_deg``,
+            ``phase_deg``, ...; docs/plugins.md).
+        added_mass, downwash: the App. D.1 switches.
+        name: the model's name (default: the preset's).
+        timestep: the model's ``<option timestep>`` [s].
+        integrator: ``"RK4"`` or ``"Euler"``.
+        **morphology: morphology keys over the preset's (``L``, ``l0``,
+            ``beta_f``, ``m``, ``cl``, ...; docs/models.md). Lists give one
+            value per link.
+
+    The model loads with finwing's plugins before it is returned; it has
+    primitive geoms (``finwing model fish`` writes meshes beside a file).
+    Raises ValueError naming the key for a bad morphology or gait.
+    """
+    try:
+        return _finwing.fish_mjcf(
+            preset,
+            key_values(morphology, "finwing.fish"),
+            key_values(gait or {}, "finwing.fish gait"),
+            added_mass,
+            downwash,
+            name,
+            timestep,
+            integrator,
+        )
+    except ValueError as error:
+        # The generator names the command line's options.
+        text = str(error).replace("--set: ", "finwing.fish: ", 1)
+        raise ValueError(text.replace("--gait: ", "finwing.fish gait: ", 1)) from None
+
+
+def ornithopter(**options: Any) -> str:
+    """The MJCF text of the Ch. 5 ornithopter on a sting in a wind tunnel.
+
+    The keyword arguments are the options of ``finwing model ornithopter``
+    without their dashes: ``span``, ``mac``, ``mass``, ``flap_up_deg``,
+    ``law``, ``freq_hz``, ``alpha_deg``, ``re``, ... (Table 5.1 defaults;
+    ``ornithopter_options()`` lists them). Raises ValueError for an unknown
+    option or a bad value.
+    """
+    for key, value in options.items():
+        values = value if isinstance(value, (list, tuple)) else [value]
+        for v in values:
+            if isinstance(v, float) and not math.isfinite(v):
+                raise ValueError(
+                    f"finwing.ornithopter: option '{key}' is {v}; expected a finite number"
+                )
+    return _finwing.ornithopter_mjcf(dict(options))
+
+
+def ornithopter_options() -> list[str]:
+    """The keyword arguments ``ornithopter()`` takes."""
+    return list(_finwing.ornithopter_options())
+
+
+def resolve_model(model: str | os.PathLike[str]) -> tuple[str, bool]:
+    """(file path or MJCF text, whether it is text) of a model argument.
+
+    A model is MJCF text (it starts with ``<``), a file, or the name of a
+    bundled model.
+    """
+    text = os.fspath(model)
+    if text.lstrip().startswith("<"):
+        return text, True
+    if os.path.isfile(text):
+        return text, False
+    return model_path(text), False

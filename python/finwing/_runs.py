@@ -1,0 +1,163 @@
+"""finwing.run and finwing.compare: one gait run, and the comparison of the
+plugin model with the independent analytic model."""
+
+from __future__ import annotations
+
+import json
+import os
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+import numpy.typing as npt
+
+from ._library import _finwing
+from ._models import key_values, resolve_model
+
+
+def gait_pairs(gait: Mapping[str, Any] | None, where: str) -> dict[str, str]:
+    """Gait keys as the strict parser takes them (``key=value`` pairs)."""
+    pairs = {}
+    for token in key_values(gait or {}, where):
+        key, _, value = token.partition("=")
+        pairs[key] = value
+    return pairs
+
+
+@dataclass(frozen=True)
+class Run:
+    """The result of ``finwing.run``.
+
+    Attributes:
+        summary: the metrics of ``summary.json`` (``mean_speed`` [m/s],
+            ``mean_speed_bl`` [l0/s], ``turn_rate`` [rad/s], ``cost_energy``
+            J_E (4.5), ``strouhal``, ``timesteps``, ...; docs/cli.md).
+        gait: the gait run, as ``key=value`` text.
+        columns: the time series' column names (``t`` first).
+        table: the time series, one row per sample (float64, rows x columns).
+    """
+
+    summary: dict[str, Any]
+    gait: str
+    columns: tuple[str, ...]
+    table: npt.NDArray[np.float64] = field(repr=False)
+
+    def __getitem__(self, column: str) -> npt.NDArray[np.float64]:
+        """One column of the time series, e.g. ``run["t"]``."""
+        try:
+            return self.table[:, self.columns.index(column)]
+        except ValueError:
+            raise KeyError(f"no column '{column}'; columns: {', '.join(self.columns)}") from None
+
+    @property
+    def series(self) -> dict[str, npt.NDArray[np.float64]]:
+        """The time series as one NumPy array per column."""
+        return {name: self.table[:, i] for i, name in enumerate(self.columns)}
+
+
+def run(
+    model: str | os.PathLike[str],
+    gait: Mapping[str, Any] | None = None,
+    *,
+    duration: float = 30.0,
+    average_from: float = 10.0,
+    initial_speed: float | None = None,
+    sample_interval: float = 0.0,
+    timestep: float | None = None,
+    integrator: str = "",
+    base_dir: str | os.PathLike[str] = "",
+    progress: bool = False,
+) -> Run:
+    """Runs a model with its gait, as ``finwing run`` does.
+
+    Args:
+        model: an MJCF file, MJCF text or a bundled model's name (``"tuna"``).
+        gait: gait keys merged over the model's (``omega_hz``, ``amp_deg``,
+            ``phase_deg``, ``mean_deg``, ...; docs/plugins.md).
+        duration: simulated time [s].
+        average_from: the averages are over the whole gait periods in
+            [average_from, duration] [s].
+        initial_speed: a fish's initial forward speed [m/s]; None: 0.3 m/s
+            for a fish (App. D.2), 0 for other models.
+        sample_interval: time-series interval [s]; 0: min(5 ms, T/40).
+        timestep: a fixed step [s] instead of the time-step policy
+            (docs/timestep.md).
+        integrator: ``"rk4"`` or ``"euler"``; empty: the model's.
+        base_dir: the folder MJCF text's files (meshes) are relative to.
+        progress: a progress bar with ETA on stderr.
+
+    Raises ValueError for bad input (the message names the key and the
+    valid range), RuntimeError when the simulation fails.
+    """
+    source, is_xml = resolve_model(model)
+    summary, gait_text, columns, table = _finwing.run(
+        source,
+        is_xml,
+        os.fspath(base_dir),
+        gait_pairs(gait, "gait"),
+        float(duration),
+        float(average_from),
+        None if initial_speed is None else float(initial_speed),
+        float(sample_interval),
+        None if timestep is None else float(timestep),
+        integrator,
+        progress,
+    )
+    return Run(json.loads(summary), gait_text, tuple(columns), table)
+
+
+COMPARE_COLUMNS = (
+    "t",
+    "plugin_x",
+    "plugin_y",
+    "plugin_theta",
+    "analytic_x",
+    "analytic_y",
+    "analytic_theta",
+    "reference_x",
+    "reference_y",
+    "reference_theta",
+)
+
+
+def compare(
+    fish: str | os.PathLike[str] = "text",
+    gait: Mapping[str, Any] | None = None,
+    *,
+    duration: float = 30.0,
+    average_from: float = 10.0,
+    initial_speed: float = 0.3,
+    timestep: float | None = None,
+    reference: str = "",
+    diagnose: bool = True,
+) -> dict[str, Any]:
+    """The plugin model against the analytic model, as ``finwing compare``.
+
+    Args:
+        fish: a generated fish MJCF file, a morphology TOML file or a preset
+            name (``"text"``, ``"appendix"``, ``"carangiform"``,
+            ``"anguilliform"``).
+        gait: gait keys over the fish's default gait.
+        reference: ``"mujoco-ellipsoid"`` also runs MuJoCo's own fluid model.
+        diagnose: rerun each model more accurately when they disagree.
+
+    Returns the results of ``compare.json`` (``plugin``, ``analytic``,
+    ``mean_speed_rel_err``, ``max_position_err_bl``, ``max_heading_err_rad``,
+    ``acceptance``, ``verdict``, ...) and ``trajectories``, a structured
+    array with the fields of ``COMPARE_COLUMNS`` (x, y [m], theta_b [rad]).
+    """
+    text, table = _finwing.compare(
+        os.fspath(fish),
+        gait_pairs(gait, "gait"),
+        float(duration),
+        float(average_from),
+        float(initial_speed),
+        None if timestep is None else float(timestep),
+        reference,
+        diagnose,
+    )
+    result: dict[str, Any] = json.loads(text)
+    dtype = np.dtype([(name, np.float64) for name in COMPARE_COLUMNS])
+    result["trajectories"] = np.ascontiguousarray(table).view(dtype).reshape(-1)
+    return result

@@ -1,0 +1,169 @@
+"""finwing.sweep and finwing.tunnel: the resumable parallel grids of
+``finwing sweep`` and ``finwing tunnel``, read back as NumPy structured
+arrays (one field per CSV column)."""
+
+from __future__ import annotations
+
+import csv
+import json
+import os
+import pathlib
+import tempfile
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+import numpy.typing as npt
+
+from ._library import _finwing
+from ._models import resolve_model
+
+
+def read_table(path: pathlib.Path) -> npt.NDArray[np.void]:
+    """A CSV file of finwing's as a structured array: float64 fields for
+    numeric columns, str fields for the others (``status``)."""
+    with open(path, newline="", encoding="utf-8") as file:
+        rows = list(csv.reader(file))
+    header, body = rows[0], rows[1:]
+    columns = list(zip(*body)) if body else [() for _ in header]
+    fields: list[tuple[str, Any]] = []
+    values: list[Any] = []
+    for name, column in zip(header, columns):
+        kind, array = _column(column)
+        fields.append((name, kind))
+        values.append(array)
+    table = np.empty(len(body), dtype=fields)
+    for (name, _), column_values in zip(fields, values):
+        table[name] = column_values
+    return table
+
+
+def _column(column: tuple[str, ...]) -> tuple[Any, npt.NDArray[Any]]:
+    """int64 for whole numbers, float64 (NaN for empty cells) for numbers,
+    str otherwise."""
+    present = [v for v in column if v != ""]
+    if present and all(v.lstrip("-").isdigit() for v in column):
+        return np.int64, np.array([int(v) for v in column], dtype=np.int64)
+    try:
+        if present:
+            return np.float64, np.array([float(v) if v else np.nan for v in column])
+    except ValueError:
+        pass
+    width = max((len(v) for v in column), default=1) or 1
+    return f"U{width}", np.array(column, dtype=f"U{width}")
+
+
+def _frame(table: npt.NDArray[np.void]) -> Any:
+    try:
+        import pandas
+    except ImportError as error:
+        raise ImportError("as_frame=True needs pandas (pip install pandas)") from error
+    return pandas.DataFrame.from_records(table)
+
+
+def sweep(
+    experiment: str | os.PathLike[str],
+    *,
+    out: str | os.PathLike[str] | None = None,
+    threads: int = 0,
+    fixed_horizon: bool = False,
+    progress: bool = False,
+    as_frame: bool = False,
+) -> Any:
+    """Runs an experiment's gait sweep (docs/sweeps.md), as ``finwing sweep``.
+
+    Args:
+        experiment: the experiment TOML file.
+        out: the output folder (journal.tsv, grid.csv, sweep.json); a run
+            into a folder that holds part of the same sweep resumes it.
+            None: a temporary folder, removed afterwards.
+        threads: worker threads (0: every core).
+        fixed_horizon: the dissertation's fixed horizon instead of the
+            experiment's steady-state stop.
+        as_frame: a pandas DataFrame instead of the structured array.
+
+    Returns grid.csv: one row per grid point, the swept keys, then the
+    result columns (``mean_speed``, ``turn_rate``, ``cost_energy``, ...,
+    ``status``). Raises ValueError for a bad experiment.
+    """
+    with _folder(out) as folder:
+        _finwing.sweep(os.fspath(experiment), str(folder), threads, fixed_horizon, progress)
+        table = read_table(folder / "grid.csv")
+    return _frame(table) if as_frame else table
+
+
+@dataclass(frozen=True)
+class Tunnel:
+    """The result of ``finwing.tunnel``.
+
+    Attributes:
+        points: tunnel.csv, one row per point (alpha_deg, re, u, freq_hz,
+            k, CL, CD, ...).
+        fits: fits.json, the linear model (5.1) per angle and Reynolds
+            number with its intervals.
+        report: the run's counts and times.
+    """
+
+    points: npt.NDArray[np.void] = field(repr=False)
+    fits: dict[str, Any]
+    report: dict[str, Any]
+
+
+def tunnel(
+    model: str | os.PathLike[str] = "ornithopter",
+    *,
+    alpha_deg: str = "0:50:11",
+    re: str = "6600,13000,21000",
+    freq_hz: str = "0,7,12,15",
+    out: str | os.PathLike[str] | None = None,
+    threads: int = 0,
+    settle_periods: int = 2,
+    periods: int = 3,
+    min_steps: int = 200,
+    progress: bool = False,
+) -> Tunnel:
+    """The ornithopter's wind-tunnel campaign (Sec. 5.2), as ``finwing tunnel``.
+
+    ``alpha_deg``, ``re`` and ``freq_hz`` are lists (``"0,7,12"``) or ranges
+    (``"start:stop:count"``), as on the command line. ``out`` as in
+    ``sweep``. Raises ValueError for bad input.
+    """
+    source, is_xml = resolve_model(model)
+    with _folder(out) as folder, tempfile.TemporaryDirectory(prefix="finwing-") as scratch:
+        if is_xml:
+            source_file = pathlib.Path(scratch) / "model.xml"
+            source_file.write_text(source, encoding="utf-8")
+            source = str(source_file)
+        report = _finwing.tunnel(
+            source,
+            alpha_deg,
+            re,
+            freq_hz,
+            str(folder),
+            threads,
+            settle_periods,
+            periods,
+            min_steps,
+            progress,
+        )
+        points = read_table(folder / "tunnel.csv")
+        fits = json.loads((folder / "fits.json").read_text(encoding="utf-8"))
+    return Tunnel(points, fits, json.loads(report))
+
+
+class _folder:
+    """The given output folder, or a temporary one removed on exit."""
+
+    def __init__(self, out: str | os.PathLike[str] | None) -> None:
+        self._out = out
+        self._temporary: tempfile.TemporaryDirectory[str] | None = None
+
+    def __enter__(self) -> pathlib.Path:
+        if self._out is not None:
+            return pathlib.Path(self._out)
+        self._temporary = tempfile.TemporaryDirectory(prefix="finwing-")
+        return pathlib.Path(self._temporary.name)
+
+    def __exit__(self, *exc: object) -> None:
+        if self._temporary is not None:
+            self._temporary.cleanup()
