@@ -34,17 +34,20 @@ add_test(NAME BundledModelsAreGenerated
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bundled_models_test.sh
           $<TARGET_FILE:finwing_cli> ${PROJECT_SOURCE_DIR})
 
-# finwing's plugins in the wheel's own Python bindings, and strict XML of
-# every shipped and generated model (pytest, in the pinned .venv). Not in the
-# sanitizer build: its libfinwing needs the sanitizer runtime, which the
-# Python interpreter does not carry; the C++ tests run the same plugin code
-# under the sanitizers.
+# The Python tests (pytest, in the pinned .venv), one process per file: the
+# wheel's own bindings with the plugin library loaded by path, strict XML of
+# every model, and the package finwing (make python installs it), which
+# loads its own copy of the library. Not in the sanitizer build: its
+# libfinwing needs the sanitizer runtime, which the Python interpreter does
+# not carry; the C++ tests run the same plugin code under the sanitizers.
 if(NOT FINWING_SANITIZE)
-  add_test(NAME python.pytest
-    COMMAND ${FINWING_PYTHON} -m pytest -q -p no:cacheprovider
-      ${CMAKE_CURRENT_SOURCE_DIR}/python)
-  set_tests_properties(python.pytest PROPERTIES
-    ENVIRONMENT "FINWING=$<TARGET_FILE:finwing_cli>" COST 200 LABELS slow)
+  foreach(name mujoco_bindings mjcf_well_formed package tuna_env)
+    add_test(NAME python.${name}
+      COMMAND ${FINWING_PYTHON} -m pytest -q -p no:cacheprovider
+        ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${name}.py)
+    set_tests_properties(python.${name} PROPERTIES
+      ENVIRONMENT "FINWING=$<TARGET_FILE:finwing_cli>" COST 200 LABELS slow)
+  endforeach()
 endif()
 
 add_test(NAME compare_cli_writes_outputs

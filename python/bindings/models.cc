@@ -11,6 +11,7 @@
 
 #include "models/files/fish_model_file.h"
 #include "models/files/ornithopter_model_file.h"
+#include "models/generator/morphology.h"
 #include "plugins/config/config.h"
 #include "python/bindings/bindings.h"
 
@@ -24,6 +25,10 @@ std::string FishMjcf(const std::string& preset,
                      const std::vector<std::string>& gait, bool added_mass,
                      bool downwash, const std::string& name, double timestep,
                      const std::string& integrator) {
+  if (!fish::Preset(preset)) {
+    throw ConfigError("finwing.fish: preset '" + preset +
+                      "': expected text, appendix, carangiform or anguilliform");
+  }
   fish::FishModelRequest request;
   request.preset = preset;
   request.set = morphology;

@@ -8,7 +8,8 @@ plain ``mujoco.mj_step``. On top of that:
 - models: ``fish``, ``ornithopter``, ``model_path``, ``attach``;
 - runs: ``run`` (a ``Run``), ``compare``, ``sweep``, ``tunnel``;
 - a live model's servo: ``set_gait``, ``gait``, ``start_on_path``;
-- the Gymnasium environment ``finwing/Tuna-v0`` (``finwing.envs``).
+- the Gymnasium environment ``finwing/Tuna-v0`` (``finwing.envs``), registered
+  by ``import finwing`` when Gymnasium is installed.
 
 Bad input raises ValueError with finwing's message (file, element, key,
 valid range); a failed simulation raises RuntimeError. See docs/python.md.
@@ -23,6 +24,12 @@ from ._runs import COMPARE_COLUMNS, Run, compare, run
 from ._sweeps import Tunnel, sweep, tunnel
 
 __version__ = "0.1.0"
+
+try:  # registers finwing/Tuna-v0 when Gymnasium is installed
+    from . import envs as envs
+except ImportError as _error:
+    if _error.name != "gymnasium":
+        raise
 
 __all__ = [
     "COMPARE_COLUMNS",

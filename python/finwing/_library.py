@@ -8,12 +8,36 @@ library loads, so every model MuJoCo loads afterwards can use them.
 
 from __future__ import annotations
 
+import ctypes
 import os
 import pathlib
 
 import mujoco
 
 PACKAGE_DIR = pathlib.Path(__file__).resolve().parent
+
+
+def _registered_elsewhere() -> bool:
+    """Whether MuJoCo already knows finwing's plugins from another copy of
+    the plugin library (loaded with mj_loadPluginLibrary before this
+    import). A second copy would register the same names again, which
+    MuJoCo refuses with a fatal error."""
+    library = pathlib.Path(mujoco.__file__).parent / f"libmujoco.so.{mujoco.__version__}"
+    if not library.is_file():
+        return False
+    get_plugin = ctypes.CDLL(str(library)).mjp_getPlugin
+    get_plugin.restype = ctypes.c_void_p
+    get_plugin.argtypes = [ctypes.c_char_p, ctypes.c_void_p]
+    return get_plugin(b"finwing.foil", None) is not None
+
+
+if _registered_elsewhere():
+    raise ImportError(
+        "finwing's plugins are already registered in this process by another "
+        "copy of libfinwing.so (loaded with mujoco.mj_loadPluginLibrary); "
+        "import finwing first, and load finwing.plugin_library() if a "
+        "program needs the path"
+    )
 
 try:
     from . import _finwing

@@ -76,8 +76,8 @@ def fish(
         name: the model's name (default: the preset's).
         timestep: the model's ``<option timestep>`` [s].
         integrator: ``"RK4"`` or ``"Euler"``.
-        **morphology: morphology keys over the preset's (``L``, ``l0``,
-            ``beta_f``, ``m``, ``cl``, ...; docs/models.md). Lists give one
+        **morphology: morphology keys over the preset's (``links``, ``l0``,
+            ``beta``, ``beta_f``, ``mass_fin``, ``cl``, ...; docs/models.md). Lists give one
             value per link.
 
     The model loads with finwing's plugins before it is returned; it has

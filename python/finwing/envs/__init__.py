@@ -3,8 +3,8 @@
 ``finwing/Tuna-v0``: the bundled tuna (``tuna.xml``, Sec. 3.3) swimming in
 still water under plain ``mujoco.mj_step``, driven either by its gait
 (``action="gait"``, the default: tail-beat rate, amplitude and fin phase) or
-by its joint torques (``action="torque"``). Gymnasium finds it through the
-package's entry point; ``import finwing.envs`` registers it too.
+by its joint torques (``action="torque"``). ``import finwing`` registers
+it; ``gymnasium.make("finwing:finwing/Tuna-v0")`` imports finwing itself.
 """
 
 from __future__ import annotations

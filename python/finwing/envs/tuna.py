@@ -51,7 +51,7 @@ import numpy.typing as npt
 from gymnasium import spaces
 
 from .._library import _finwing
-from .._live import set_gait, start_on_path
+from .._live import gait, set_gait, start_on_path
 from .._models import model_path
 
 GAIT_LOW = np.array([0.5, 0.0, -180.0])
@@ -136,6 +136,9 @@ class TunaEnv(gymnasium.Env[Observation, npt.NDArray[np.float64]]):
         )
         self._sensors = self._foil_sensors()
         self._gait: tuple[float, ...] | None = None
+        self._model_gait: dict[str, str] = {}
+        if action == "gait":
+            self._model_gait = dict(p.split("=", 1) for p in gait(self.model, self.data).split())
         if action == "gait":
             self.action_space = spaces.Box(GAIT_LOW, GAIT_HIGH, dtype=np.float64)
         else:
@@ -172,6 +175,7 @@ class TunaEnv(gymnasium.Env[Observation, npt.NDArray[np.float64]]):
         mujoco.mj_resetData(m, d)
         self._gait = None
         if self.action_kind == "gait":
+            set_gait(m, d, self._model_gait)  # whatever the last episode set
             start_on_path(m, d)
         noise = self.reset_noise_scale
         heading = self.np_random.uniform(-noise, noise)
@@ -186,47 +190,44 @@ class TunaEnv(gymnasium.Env[Observation, npt.NDArray[np.float64]]):
         self, action: npt.NDArray[np.float64]
     ) -> tuple[Observation, float, bool, bool, dict[str, Any]]:
         m, d = self.model, self.data
-        act = np.asarray(action, dtype=np.float64)
-        if act.shape != self.action_space.shape or not np.all(np.isfinite(act)):
-            raise ValueError(
-                f"action: expected {self.action_space.shape[0]} finite values, got {action!r}"
-            )
+        values = self._action_values(action)
         if self.action_kind == "gait":
-            self._apply_gait(np.clip(act, GAIT_LOW, GAIT_HIGH))
+            self._apply_gait(values)
         else:
-            d.ctrl[:] = act
-        x0 = self._nose_x()
+            d.ctrl[0], d.ctrl[1] = values  # MuJoCo clamps to ctrlrange
+        x0 = d.qpos[self._qx]
         dt = m.opt.timestep
         energy = speed = 0.0
         ped, fin, vx, vy = self._ped, self._fin, self._x, self._y
+        qacc, qvel = d.qacc, d.qvel
         for _ in range(self.frame_skip):
             mujoco.mj_step(m, d)
-            a_p = d.qacc[ped]
-            a_f = a_p + d.qacc[fin]
+            a_p = qacc[ped]
+            a_f = a_p + qacc[fin]
             energy += dt * (a_p * a_p + a_f * a_f)
-            speed += math.hypot(d.qvel[vx], d.qvel[vy])
-        if not (np.all(np.isfinite(d.qpos)) and np.all(np.isfinite(d.qvel))):
-            raise RuntimeError(f"finwing/Tuna-v0: the state is not finite at t = {d.time:.6g} s")
+            speed += math.hypot(qvel[vx], qvel[vy])
+        # MuJoCo resets a state whose accelerations stop being finite.
+        if d.warning[mujoco.mjtWarning.mjWARN_BADQACC].number > 0 or not math.isfinite(energy):
+            raise RuntimeError(f"finwing/Tuna-v0: the simulation diverged at t = {d.time:.6g} s")
         cost = self.energy_weight * energy
-        reward = (self._nose_x() - x0) / self.body_length - cost
+        reward = (d.qpos[self._qx] - x0) / self.body_length - cost
         truncated = d.time >= self.duration - 0.5 * dt
-        return self._observation(), reward, False, truncated, self._info(
-            speed / self.frame_skip, cost
-        )
+        info = self._info(speed / self.frame_skip, cost)
+        return self._observation(), float(reward), False, bool(truncated), info
 
-    def _apply_gait(self, gait: npt.NDArray[np.float64]) -> None:
-        key = tuple(float(v) for v in gait)
-        if key == self._gait:
+    def _action_values(self, action: npt.NDArray[np.float64]) -> tuple[float, ...]:
+        size = self.action_space.shape[0]
+        values = tuple(float(v) for v in np.ravel(action))
+        if len(values) != size or not all(math.isfinite(v) for v in values):
+            raise ValueError(f"finwing/Tuna-v0: action: expected {size} finite values, got {action!r}")
+        return values
+
+    def _apply_gait(self, values: tuple[float, ...]) -> None:
+        if values == self._gait:
             return
-        set_gait(
-            self.model,
-            self.data,
-            {"omega_hz": key[0], "amp_deg": key[1], "phase_deg": key[2]},
-        )
-        self._gait = key
-
-    def _nose_x(self) -> float:
-        return float(self.data.qpos[self._qx])
+        omega, amp, phase = (min(max(v, lo), hi) for v, lo, hi in zip(values, GAIT_LOW, GAIT_HIGH))
+        set_gait(self.model, self.data, {"omega_hz": omega, "amp_deg": amp, "phase_deg": phase})
+        self._gait = values
 
     def _observation(self) -> Observation:
         d = self.data

@@ -1,0 +1,117 @@
+"""finwing/Tuna-v0: Gymnasium's own checks, rollouts, determinism, and the
+fixed gait against finwing.run (the same physics under plain mj_step)."""
+
+from __future__ import annotations
+
+import math
+import warnings
+
+import gymnasium
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env
+
+import finwing
+from finwing.envs.tuna import TunaEnv
+
+DEFAULT_GAIT = np.array([15.0, 30.0, 90.0])  # omega_hz, amp_deg, phase_deg
+
+
+@pytest.mark.parametrize("action", ["gait", "torque"])
+def test_passes_gymnasiums_env_checker(action: str) -> None:
+    env = gymnasium.make("finwing/Tuna-v0", action=action)
+    with warnings.catch_warnings():
+        # Gymnasium recommends normalized Box spaces; these are in SI units.
+        warnings.simplefilter("ignore", UserWarning)
+        check_env(env.unwrapped)
+
+
+@pytest.mark.parametrize("action", ["gait", "torque"])
+def test_random_policy_rollout_is_finite_and_truncated_by_time(action: str) -> None:
+    env = TunaEnv(action, duration=0.5)
+    env.action_space.seed(7)
+    obs, info = env.reset(seed=7)
+    steps = 0
+    while True:
+        obs, reward, terminated, truncated, info = env.step(env.action_space.sample())
+        steps += 1
+        assert np.all(np.isfinite(obs)) and math.isfinite(reward) and not terminated
+        if truncated:
+            break
+    assert steps == 50  # 0.5 s of 10 ms steps
+    assert info["time"] == pytest.approx(0.5)
+
+
+def rollout(env: TunaEnv, seed: int, steps: int) -> np.ndarray:
+    env.reset(seed=seed)
+    env.action_space.seed(seed)
+    return np.array([env.step(env.action_space.sample())[0] for _ in range(steps)])
+
+
+def test_seeded_episodes_repeat_exactly() -> None:
+    a = rollout(TunaEnv(), 3, 40)
+    b = rollout(TunaEnv(), 3, 40)
+    c = rollout(TunaEnv(), 4, 40)
+    np.testing.assert_array_equal(a, b)
+    assert np.max(np.abs(a - c)) > 1e-3
+
+
+def test_fixed_gait_swims_as_finwing_run() -> None:
+    env = TunaEnv(duration=30.0)
+    env.reset(seed=0)
+    speeds, rewards, costs = [], [], []
+    truncated = False
+    while not truncated:
+        _, reward, _, truncated, info = env.step(DEFAULT_GAIT)
+        if info["time"] > 10.0 + 1e-9:  # the whole periods of [10, 30] s
+            speeds.append(info["speed"])
+            rewards.append(reward)
+            costs.append(info["energy_cost"])
+    run = finwing.run("tuna", {"omega_hz": 15, "amp_deg": 30, "phase_deg": 90})
+    assert np.mean(speeds) == pytest.approx(run.summary["mean_speed"], rel=5e-3)
+    # The cost over the window is energy_weight * window * J_E^2 (4.5), J_E of
+    # the gait's paths as finwing run computes it.
+    j_e = run.summary["cost_energy"]
+    assert sum(costs) == pytest.approx(env.energy_weight * 20.0 * j_e**2, rel=1e-2)
+    # Progress: the nose's net forward displacement in body lengths.
+    progress = sum(rewards) + sum(costs)
+    assert progress == pytest.approx(run.summary["progress_speed"] * 20.0, rel=5e-3)
+
+
+def test_gait_actions_change_the_speed() -> None:
+    def mean_speed(gait: np.ndarray) -> float:
+        env = TunaEnv(duration=6.0)
+        env.reset(seed=0)
+        speeds = []
+        truncated = False
+        while not truncated:
+            _, _, _, truncated, info = env.step(gait)
+            if info["time"] > 3.0:
+                speeds.append(info["speed"])
+        return float(np.mean(speeds))
+
+    # Faster tail beats swim faster (Fig. 4.3's contours).
+    assert mean_speed(np.array([20.0, 30.0, 90.0])) > 1.2 * mean_speed(DEFAULT_GAIT)
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "message"),
+    [
+        ({"action": "fins"}, "'gait' or 'torque'"),
+        ({"duration": -1.0}, "duration"),
+        ({"frame_skip": 0}, "frame_skip"),
+        ({"energy_weight": math.nan}, "energy_weight"),
+    ],
+)
+def test_bad_settings_raise_value_error(kwargs: dict[str, object], message: str) -> None:
+    with pytest.raises(ValueError, match=message):
+        TunaEnv(**kwargs)  # type: ignore[arg-type]
+
+
+def test_bad_actions_raise_value_error() -> None:
+    env = TunaEnv()
+    env.reset(seed=0)
+    with pytest.raises(ValueError, match="3 finite values"):
+        env.step(np.array([15.0, math.nan, 90.0]))
+    with pytest.raises(ValueError, match="3 finite values"):
+        env.step(np.array([15.0, 30.0]))
