@@ -6,7 +6,7 @@ set(models_dir FINWING_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 
 # Force laws and the plugin host.
 foreach(name laws_foil_test laws_downwash_test laws_added_mass_test
-    laws_prescribed_motion_test body_wrenches_test)
+    laws_prescribed_motion_test laws_buoyancy_test body_wrenches_test)
   finwing_gtest(${name} LABEL unit LINK finwing)
 endforeach()
 finwing_gtest(crank_rocker_test LABEL unit LINK finwing_gait)
