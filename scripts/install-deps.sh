@@ -12,7 +12,7 @@ PACKAGES=(
   libeigen3-dev libcli11-dev nlohmann-json3-dev libtomlplusplus-dev
   libboost-dev libnlopt-cxx-dev libtbb-dev
   libopenmpi-dev openmpi-bin
-  libosmesa6-dev libassimp-dev liblodepng-dev
+  libosmesa6-dev libassimp-dev liblodepng-dev libtinyxml2-dev
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev ffmpeg
   libgtest-dev libgmock-dev libbenchmark-dev
   libssl-dev

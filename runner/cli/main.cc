@@ -26,6 +26,7 @@ void AddOptimizeCommand(CLI::App& app);
 void AddPlotCommand(CLI::App& app);
 void AddRenderCommand(CLI::App& app);
 void AddAssetsCommand(CLI::App& app);
+void AddAttachCommand(CLI::App& app);
 void AddWaveformCommand(CLI::App& app);
 void AddAveragingCommand(CLI::App& app);
 void AddCartFinCommand(CLI::App& app);
@@ -62,6 +63,7 @@ int main(int argc, char** argv) try {
   finwing::cli::AddPlotCommand(app);
   finwing::cli::AddRenderCommand(app);
   finwing::cli::AddAssetsCommand(app);
+  finwing::cli::AddAttachCommand(app);
   finwing::cli::AddWaveformCommand(app);
   finwing::cli::AddAveragingCommand(app);
   finwing::cli::AddCartFinCommand(app);

@@ -1,0 +1,168 @@
+#include "runner/attach/spec_edit.h"
+
+#include <tinyxml2.h>
+
+#include <filesystem>
+
+#include "plugins/config/config.h"
+#include "plugins/config/number_text.h"
+
+namespace finwing::attach {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string PhaseList(const GaitSpec& gait) {
+  std::string text;
+  for (size_t i = 0; i < gait.joints.size(); ++i) {
+    text += (i ? "," : "") + FormatNumber(-static_cast<double>(i) *
+                                          *gait.wave_deg);
+  }
+  return text;
+}
+
+// Removes the actuators that drive `joint` directly; returns their names.
+std::vector<std::string> RemoveActuators(mjSpec* s, const std::string& joint,
+                                         bool replace,
+                                         const std::string& model_path) {
+  std::vector<mjsElement*> doomed;
+  std::vector<std::string> names;
+  for (mjsElement* e = mjs_firstElement(s, mjOBJ_ACTUATOR); e;
+       e = mjs_nextElement(s, e)) {
+    const mjsActuator* a = mjs_asActuator(e);
+    if (a->trntype != mjTRN_JOINT || mjs_getString(a->target) != joint) {
+      continue;
+    }
+    const std::string name = mjs_getString(mjs_getName(e));
+    if (!replace) {
+      throw ConfigError(model_path + ": joint '" + joint +
+                        "' has an actuator '" + name +
+                        "'; the gait servo drives it alone ([gait] actuators "
+                        "= \"replace\" removes it)");
+    }
+    doomed.push_back(e);
+    names.push_back(name.empty() ? "(unnamed, on " + joint + ")" : name);
+  }
+  for (mjsElement* e : doomed) mjs_delete(s, e);
+  return names;
+}
+
+
+// <extension> after <compiler> and <option>, where finwing's models have it.
+tinyxml2::XMLElement* NewExtension(tinyxml2::XMLDocument& doc) {
+  tinyxml2::XMLElement* root = doc.RootElement();
+  tinyxml2::XMLElement* ext = doc.NewElement("extension");
+  tinyxml2::XMLElement* after = nullptr;
+  for (const char* name : {"compiler", "option", "size"}) {
+    if (auto* e = root->FirstChildElement(name)) after = e;
+  }
+  if (after) return root->InsertAfterChild(after, ext)->ToElement();
+  return root->InsertFirstChild(ext)->ToElement();
+}
+
+void AddServoActuators(tinyxml2::XMLDocument& doc,
+                       const std::vector<std::string>& joints) {
+  tinyxml2::XMLElement* root = doc.RootElement();
+  tinyxml2::XMLElement* actuators = root->FirstChildElement("actuator");
+  if (!actuators && !joints.empty()) {
+    actuators = root->InsertNewChildElement("actuator");
+  }
+  for (const std::string& joint : joints) {
+    tinyxml2::XMLElement* a = actuators->InsertNewChildElement("plugin");
+    a->SetAttribute("name", ("gait_" + joint).c_str());
+    a->SetAttribute("joint", joint.c_str());
+    a->SetAttribute("plugin", "finwing.gait_servo");
+    a->SetAttribute("instance", "gait");
+    // The model's default actuator class may scale or limit: undo that.
+    a->SetAttribute("gear", "1");
+    a->SetAttribute("ctrllimited", "false");
+    a->SetAttribute("forcelimited", "false");
+  }
+}
+
+}  // namespace
+
+std::string AddPlugins(const std::string& xml,
+                       const std::vector<PluginInstance>& instances,
+                       const std::vector<std::string>& servo_joints,
+                       const std::string& where) {
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS) {
+    throw ConfigError(where + ": MuJoCo wrote MJCF that does not parse: " +
+                      doc.ErrorStr());
+  }
+  tinyxml2::XMLElement* ext = NewExtension(doc);
+  std::map<std::string, tinyxml2::XMLElement*> plugins;
+  for (const PluginInstance& instance : instances) {
+    tinyxml2::XMLElement*& plugin = plugins[instance.plugin];
+    if (!plugin) {
+      plugin = ext->InsertNewChildElement("plugin");
+      plugin->SetAttribute("plugin", instance.plugin.c_str());
+    }
+    tinyxml2::XMLElement* i = plugin->InsertNewChildElement("instance");
+    i->SetAttribute("name", instance.name.c_str());
+    for (const auto& [key, value] : instance.config) {
+      tinyxml2::XMLElement* c = i->InsertNewChildElement("config");
+      c->SetAttribute("key", key.c_str());
+      c->SetAttribute("value", value.c_str());
+    }
+  }
+  tinyxml2::XMLComment* note =
+      doc.NewComment(" finwing's plugins: load the library that `finwing "
+                     "--plugin-library` prints (mj_loadPluginLibrary) "
+                     "before this model. ");
+  if (tinyxml2::XMLNode* before = ext->PreviousSibling()) {
+    doc.RootElement()->InsertAfterChild(before, note);
+  } else {
+    doc.RootElement()->InsertFirstChild(note);
+  }
+  AddServoActuators(doc, servo_joints);
+  tinyxml2::XMLPrinter printer;
+  doc.Print(&printer);
+  return printer.CStr();
+}
+
+void AddFoilSites(mjSpec* s, std::vector<AttachedFoil>& foils) {
+  for (AttachedFoil& f : foils) {
+    f.site = f.body + "_foil_qc";
+    f.instance = f.body + "_foil";
+    mjsSite* site = mjs_addSite(mjs_findBody(s, f.body.c_str()), nullptr);
+    mjs_setName(site->element, f.site.c_str());
+    Eigen::Map<Eigen::Vector3d>(site->pos) = f.frame.p_BQ;
+    const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor> R_BF = f.frame.R_BF;
+    mju_mat2Quat(site->quat, R_BF.data());
+    site->group = 5;  // out of the way of the model's own visual groups
+  }
+}
+
+std::vector<std::string> PrepareGaitServo(
+    mjSpec* s, const GaitSpec& gait, const std::string& model_path,
+    std::vector<PluginInstance>* instances) {
+  PluginInstance servo{"finwing.gait_servo", "gait", gait.keys};
+  servo.config["mapping"] = "joint";
+  if (gait.wave_deg) servo.config["phase_deg"] = PhaseList(gait);
+  instances->push_back(servo);
+  std::vector<std::string> removed;
+  for (const std::string& joint : gait.joints) {
+    if (!mjs_findElement(s, mjOBJ_JOINT, joint.c_str())) {
+      throw ConfigError(model_path + ": key 'gait.joints': no <joint name=\"" +
+                        joint + "\">");
+    }
+    for (const std::string& name :
+         RemoveActuators(s, joint, gait.replace_actuators, model_path)) {
+      removed.push_back(name);
+    }
+  }
+  return removed;
+}
+
+void AbsoluteAssetDirs(mjSpec* s, const std::string& model_path) {
+  const fs::path base = fs::absolute(model_path).parent_path();
+  for (mjString* dir : {s->compiler.meshdir, s->compiler.texturedir}) {
+    const fs::path given = mjs_getString(dir);
+    const fs::path full = given.is_absolute() ? given : base / given;
+    mjs_setString(dir, full.lexically_normal().string().c_str());
+  }
+}
+
+}  // namespace finwing::attach
