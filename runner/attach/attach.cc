@@ -76,32 +76,33 @@ void AddFoils(mjSpec* s, const AttachSpec& spec,
     config["chord"] = FormatNumber(f.frame.chord);
     config["span"] = FormatNumber(f.frame.span);
     instances->push_back({"finwing.foil", f.instance, std::move(config)});
-      names.push_back(f.instance);
+    names.push_back(f.instance);
   }
   if (spec.downwash && !names.empty()) {
     Config config(spec.downwash_keys.begin(), spec.downwash_keys.end());
     config["foils"] = Join(names);
     instances->push_back({"finwing.downwash", "downwash", std::move(config)});
-    }
+  }
   if (spec.added_mass && !names.empty()) {
     Config config = {{"foils", Join(names)}};
     if (!spec.added_mass_form.empty()) config["form"] = spec.added_mass_form;
-    instances->push_back({"finwing.added_mass", "added_mass", std::move(config)});
-    }
+    instances->push_back(
+        {"finwing.added_mass", "added_mass", std::move(config)});
+  }
 }
 
 void AddBuoyancy(std::vector<AttachedBuoyancy>& buoyancy,
                  std::vector<PluginInstance>* instances) {
   for (AttachedBuoyancy& b : buoyancy) {
     b.instance = b.body + "_buoyancy";
-    instances->push_back({"finwing.buoyancy",
-                          b.instance,
-                          {{"body", b.body},
-                           {"volume", FormatNumber(b.volume)},
-                           {"cob", FormatNumber(b.cob_B.x()) + "," +
-                                       FormatNumber(b.cob_B.y()) + "," +
-                                       FormatNumber(b.cob_B.z())}}});
-    }
+    instances->push_back(
+        {"finwing.buoyancy",
+         b.instance,
+         {{"body", b.body},
+          {"volume", FormatNumber(b.volume)},
+          {"cob", FormatNumber(b.cob_B.x()) + "," + FormatNumber(b.cob_B.y()) +
+                      "," + FormatNumber(b.cob_B.z())}}});
+  }
 }
 
 std::string SaveXml(mjSpec* s, const std::string& where) {
@@ -143,10 +144,9 @@ AttachResult Attach(const std::string& model_path, const AttachSpec& spec) {
   AbsoluteAssetDirs(s.get(), model_path);
   const std::string where = model_path + " with " + spec.label;
   Compile(s.get(), where);
-  result.xml = AddPlugins(SaveXml(s.get(), where), instances,
-                          spec.gait ? spec.gait->joints
-                                    : std::vector<std::string>{},
-                          where);
+  result.xml = AddPlugins(
+      SaveXml(s.get(), where), instances,
+      spec.gait ? spec.gait->joints : std::vector<std::string>{}, where);
   // finwing's own checks of every instance (ranges, gait keys, links).
   Simulation::FromXml(result.xml, where);
   return result;

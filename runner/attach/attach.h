@@ -19,12 +19,12 @@ struct AttachedFoil {
 
 struct AttachedBuoyancy {
   std::string body, instance;
-  double volume = 0;                              // V [m^3]
+  double volume = 0;                                // V [m^3]
   Eigen::Vector3d cob_B = Eigen::Vector3d::Zero();  // [m]
 };
 
 struct AttachResult {
-  std::string xml;  // the new MJCF, flat (includes resolved)
+  std::string xml;                  // the new MJCF, flat (includes resolved)
   std::vector<AttachedFoil> foils;  // upstream first
   std::vector<AttachedBuoyancy> buoyancy;
   std::vector<std::string> removed_actuators;

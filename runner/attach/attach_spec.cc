@@ -100,9 +100,8 @@ class TableReader {
                                         bool nonzero) const {
     if (!Has(key)) return std::nullopt;
     const std::vector<double> v = Numbers(key, Range::Any(), "m");
-    const Eigen::Vector3d x = v.size() == 3
-                                  ? Eigen::Vector3d(v[0], v[1], v[2])
-                                  : Eigen::Vector3d::Zero();
+    const Eigen::Vector3d x = v.size() == 3 ? Eigen::Vector3d(v[0], v[1], v[2])
+                                            : Eigen::Vector3d::Zero();
     if (v.size() != 3 || (nonzero && x.norm() == 0)) {
       throw ConfigError(Where(key) + ": expected [x, y, z]" +
                         (nonzero ? ", not all zero" : ""));
@@ -178,7 +177,8 @@ void ReadMedium(const TableReader& root, AttachSpec& spec) {
   const TableReader r = root.Sub(*t, "medium");
   r.CheckKeys({"preset", "density", "velocity", "viscosity", "mujoco_fluid"},
               false);
-  if (r.Has("preset")) SetMedium(spec, r.Choice("preset", "", {"water", "air"}));
+  if (r.Has("preset"))
+    SetMedium(spec, r.Choice("preset", "", {"water", "air"}));
   if (auto v = r.Number("density", Range::Positive(), "kg/m^3")) {
     spec.density = *v;
   }
@@ -243,7 +243,8 @@ void ReadGait(const TableReader& root, AttachSpec& spec) {
       r.Choice("actuators", "replace", {"replace", "refuse"}) == "replace";
   if (r.Has("shape")) gait.keys["shape"] = *r.String("shape");
   const auto omega = r.Number("omega_hz", Range{0, 1000, true, false}, "Hz");
-  if (!omega) throw ConfigError(r.Where("omega_hz") + ": missing; (0, 1000] Hz");
+  if (!omega)
+    throw ConfigError(r.Where("omega_hz") + ": missing; (0, 1000] Hz");
   gait.keys["omega_hz"] = FormatNumber(*omega);
   const std::pair<const char*, Range> lists[] = {
       {"amp_deg", Range::Closed(0, 180)},
@@ -344,8 +345,8 @@ void SetMedium(AttachSpec& spec, const std::string& name) {
 void SetFoilBodies(AttachSpec& spec, const std::string& bodies) {
   spec.all_foils = bodies == "all";
   spec.foils.clear();
-  for (const std::string& body : spec.all_foils ? std::vector<std::string>{}
-                                                : SplitList(bodies)) {
+  for (const std::string& body :
+       spec.all_foils ? std::vector<std::string>{} : SplitList(bodies)) {
     const auto own = spec.foil_overrides.find(body);
     spec.foils.push_back(own != spec.foil_overrides.end() ? own->second
                                                           : spec.foil_defaults);
@@ -353,8 +354,7 @@ void SetFoilBodies(AttachSpec& spec, const std::string& bodies) {
   }
 }
 
-AttachSpec ParseAttachSpec(const toml::table& table,
-                           const std::string& label) {
+AttachSpec ParseAttachSpec(const toml::table& table, const std::string& label) {
   const TableReader root(table, label, "");
   root.CheckKeys({"forward", "medium", "foils", "gait", "downwash",
                   "added_mass", "buoyancy"},

@@ -16,9 +16,9 @@ namespace finwing::attach {
 // One foil: what is given; the rest is measured from the body's geom.
 struct FoilSpec {
   std::string body;
-  std::string geom;               // the geom measured; empty: largest volume
-  std::optional<double> chord;    // l [m]
-  std::optional<double> span;     // b [m]
+  std::string geom;             // the geom measured; empty: largest volume
+  std::optional<double> chord;  // l [m]
+  std::optional<double> span;   // b [m]
   std::optional<Eigen::Vector3d> chord_axis_B;  // b1, TE -> LE, body frame
   std::optional<Eigen::Vector3d> span_axis_B;   // e3, body frame
   // finwing.foil keys other than site, chord and span, as text (law, cl,
@@ -28,9 +28,9 @@ struct FoilSpec {
 
 struct BuoyancySpec {
   std::string body;
-  std::vector<std::string> geoms;            // empty: all of the body's
-  std::optional<double> volume;              // V [m^3]
-  std::optional<Eigen::Vector3d> cob_B;      // centre of buoyancy [m]
+  std::vector<std::string> geoms;        // empty: all of the body's
+  std::optional<double> volume;          // V [m^3]
+  std::optional<Eigen::Vector3d> cob_B;  // centre of buoyancy [m]
 };
 
 struct GaitSpec {
@@ -42,14 +42,14 @@ struct GaitSpec {
 };
 
 struct AttachSpec {
-  std::string label;  // the spec's file or name, in messages
-  double density = 1000;                       // rho [kg/m^3]
+  std::string label;      // the spec's file or name, in messages
+  double density = 1000;  // rho [kg/m^3]
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  // v_inf [m/s]
-  std::optional<double> viscosity = 1e-6;      // nu [m^2/s]
-  bool keep_mujoco_fluid = false;  // keep <option density/viscosity>
+  std::optional<double> viscosity = 1e-6;              // nu [m^2/s]
+  bool keep_mujoco_fluid = false;            // keep <option density/viscosity>
   std::optional<Eigen::Vector3d> forward_W;  // decides leading edges
-  bool all_foils = false;         // every moving body with a geom
-  FoilSpec foil_defaults;         // for all_foils, and below any FoilSpec
+  bool all_foils = false;                    // every moving body with a geom
+  FoilSpec foil_defaults;  // for all_foils, and below any FoilSpec
   std::map<std::string, FoilSpec> foil_overrides;  // by body, for all_foils
   std::vector<FoilSpec> foils;
   bool downwash = false;

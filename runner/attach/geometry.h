@@ -11,7 +11,15 @@
 
 namespace finwing::attach {
 
-enum class Shape { kSphere, kCapsule, kCylinder, kBox, kEllipsoid, kMesh, kOther };
+enum class Shape {
+  kSphere,
+  kCapsule,
+  kCylinder,
+  kBox,
+  kEllipsoid,
+  kMesh,
+  kOther
+};
 
 // A compiled geom: MuJoCo's geom_size, its pose in the body frame and, for
 // a mesh, its vertices and faces in the geom frame.
@@ -43,10 +51,10 @@ std::optional<Eigen::Vector3d> LongAxis_B(const Geom& g);
 
 // A foil site: x = b1 (trailing edge -> leading edge), y = b2, z = e3.
 struct FoilFrame {
-  Eigen::Vector3d p_BQ = Eigen::Vector3d::Zero();  // quarter-chord point
+  Eigen::Vector3d p_BQ = Eigen::Vector3d::Zero();      // quarter-chord point
   Eigen::Matrix3d R_BF = Eigen::Matrix3d::Identity();  // columns b1, b2, e3
-  double chord = 0;  // l [m]
-  double span = 0;   // b [m]
+  double chord = 0;                                    // l [m]
+  double span = 0;                                     // b [m]
 };
 
 // The foil of geom `g` with chord axis b1_B and span axis e3_B (unit,

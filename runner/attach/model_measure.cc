@@ -109,9 +109,8 @@ Eigen::Vector3d ChordAxis(const mjData* d, int b, const Geom& g,
   return along > 0 ? *axis : Eigen::Vector3d(-*axis);
 }
 
-AttachedFoil MeasureOne(const mjModel* m, const mjData* d,
-                        const FoilSpec& foil, const AttachSpec& spec,
-                        const std::string& model_path) {
+AttachedFoil MeasureOne(const mjModel* m, const mjData* d, const FoilSpec& foil,
+                        const AttachSpec& spec, const std::string& model_path) {
   const std::string where = model_path + ": body '" + foil.body + "'";
   const int b = FindMovingBody(m, foil.body, model_path);
   const Geom g = PickGeom(m, b, foil.geom, where);
@@ -126,8 +125,8 @@ AttachedFoil MeasureOne(const mjModel* m, const mjData* d,
   AttachedFoil out;
   out.body = foil.body;
   out.geom = g.name;
-  out.frame = MeasureFoilFrame(g, b1.normalized(), e3, foil.chord, foil.span,
-                               where);
+  out.frame =
+      MeasureFoilFrame(g, b1.normalized(), e3, foil.chord, foil.span, where);
   return out;
 }
 
@@ -184,9 +183,9 @@ std::vector<AttachedFoil> MeasureFoils(const mjModel* m, const mjData* d,
         spec.forward_W ? (p_WB + R_WB * f.frame.p_BQ).dot(*spec.forward_W) : 0;
     foils.emplace_back(ahead, std::move(f));
   }
-  std::stable_sort(foils.begin(), foils.end(), [](const auto& a, const auto& b) {
-    return a.first > b.first;
-  });
+  std::stable_sort(
+      foils.begin(), foils.end(),
+      [](const auto& a, const auto& b) { return a.first > b.first; });
   std::vector<AttachedFoil> out;
   for (auto& [ahead, f] : foils) out.push_back(std::move(f));
   return out;
@@ -198,8 +197,9 @@ std::vector<AttachedBuoyancy> MeasureBuoyancy(const mjModel* m,
   std::vector<BuoyancySpec> bodies = spec.buoyancy;
   for (int b = 1; spec.all_buoyancy && b < m->nbody; ++b) {
     const std::string name = Name(m, mjOBJ_BODY, b);
-    const bool listed = std::any_of(bodies.begin(), bodies.end(),
-                                    [&](const auto& x) { return x.body == name; });
+    const bool listed =
+        std::any_of(bodies.begin(), bodies.end(),
+                    [&](const auto& x) { return x.body == name; });
     if (!listed && m->body_weldid[b] != 0 && m->body_geomnum[b] > 0) {
       bodies.push_back(BuoyancySpec{name, {}, {}, {}});
     }
@@ -232,8 +232,9 @@ std::vector<AttachedBuoyancy> MeasureBuoyancy(const mjModel* m,
     AttachedBuoyancy a;
     a.body = spec_b.body;
     a.volume = spec_b.volume.value_or(volume);
-    a.cob_B = spec_b.cob_B.value_or(volume > 0 ? Eigen::Vector3d(moment / volume)
-                                                : Eigen::Vector3d::Zero());
+    a.cob_B =
+        spec_b.cob_B.value_or(volume > 0 ? Eigen::Vector3d(moment / volume)
+                                         : Eigen::Vector3d::Zero());
     out.push_back(a);
   }
   return out;

@@ -15,8 +15,8 @@ namespace fs = std::filesystem;
 std::string PhaseList(const GaitSpec& gait) {
   std::string text;
   for (size_t i = 0; i < gait.joints.size(); ++i) {
-    text += (i ? "," : "") + FormatNumber(-static_cast<double>(i) *
-                                          *gait.wave_deg);
+    text +=
+        (i ? "," : "") + FormatNumber(-static_cast<double>(i) * *gait.wave_deg);
   }
   return text;
 }
@@ -46,7 +46,6 @@ std::vector<std::string> RemoveActuators(mjSpec* s, const std::string& joint,
   for (mjsElement* e : doomed) mjs_delete(s, e);
   return names;
 }
-
 
 // <extension> after <compiler> and <option>, where finwing's models have it.
 tinyxml2::XMLElement* NewExtension(tinyxml2::XMLDocument& doc) {
@@ -88,8 +87,8 @@ std::string AddPlugins(const std::string& xml,
                        const std::string& where) {
   tinyxml2::XMLDocument doc;
   if (doc.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS) {
-    throw ConfigError(where + ": MuJoCo wrote MJCF that does not parse: " +
-                      doc.ErrorStr());
+    throw ConfigError(
+        where + ": MuJoCo wrote MJCF that does not parse: " + doc.ErrorStr());
   }
   tinyxml2::XMLElement* ext = NewExtension(doc);
   std::map<std::string, tinyxml2::XMLElement*> plugins;
@@ -107,10 +106,11 @@ std::string AddPlugins(const std::string& xml,
       c->SetAttribute("value", value.c_str());
     }
   }
-  tinyxml2::XMLComment* note =
-      doc.NewComment(" finwing's plugins: load the library that `finwing "
-                     "--plugin-library` prints (mj_loadPluginLibrary) "
-                     "before this model. ");
+  tinyxml2::XMLComment* note = doc.NewComment(
+      " This model uses finwing's engine plugins (finwing.*), which live "
+      "in finwing's plugin library libfinwing.so: load it first (C: "
+      "mj_loadPluginLibrary, Python: mujoco.mj_loadPluginLibrary). The "
+      "finwing option plugin-library prints its absolute path. ");
   if (tinyxml2::XMLNode* before = ext->PreviousSibling()) {
     doc.RootElement()->InsertAfterChild(before, note);
   } else {

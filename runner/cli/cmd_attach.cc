@@ -22,7 +22,8 @@ void AddAttachCommand(CLI::App& app) {
   cmd->add_option("model", a->model, "MJCF file")
       ->required()
       ->check(CLI::ExistingFile);
-  cmd->add_option("--spec", a->spec, "TOML file of what to add (docs/attach.md)")
+  cmd->add_option("--spec", a->spec,
+                  "TOML file of what to add (docs/attach.md)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--out", a->out, "the new MJCF file")->required();
   cmd->add_option("--foils", a->foils,
