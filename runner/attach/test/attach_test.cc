@@ -1,2 +1,145 @@
+// finwing_attach: chords measured from capsules and boxes, the buoyancy
+// volume and centre, and the refusals of bad bodies and keys.
 #include <gtest/gtest.h>
-TEST(Attach, Placeholder) {}
+
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+
+#include "plugins/config/config.h"
+#include "runner/attach/attach.h"
+#include "runner/attach/geometry.h"
+
+namespace finwing::attach {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+TEST(AttachGeometry, CapsuleChordIsItsLengthTipToTip) {
+  Geom g{"seg", Shape::kCapsule, {0.1, 0.5, 0}};
+  g.p_BG = {-0.5, 0, 0};
+  // The capsule's axis along -x of the body, as fromto="0 0 0 -1 0 0".
+  g.R_BG << 0, 0, -1, 0, 1, 0, 1, 0, 0;
+  const FoilFrame f = MeasureFoilFrame(g, {1, 0, 0}, {0, 0, 1}, {}, {}, "b");
+  EXPECT_NEAR(f.chord, 1.2, 1e-12);
+  EXPECT_NEAR(f.span, 0.2, 1e-12);
+  // Leading edge at x = 0.1, quarter chord 0.3 behind it.
+  EXPECT_TRUE(f.p_BQ.isApprox(Eigen::Vector3d(-0.2, 0, 0)));
+  EXPECT_TRUE(f.R_BF.col(1).isApprox(Eigen::Vector3d(0, 1, 0)));
+  EXPECT_TRUE(LongAxis_B(g)->cwiseAbs().isApprox(Eigen::Vector3d(1, 0, 0)));
+  EXPECT_NEAR(Volume(g), kPi * 0.01 * (1.0 + 0.4 / 3), 1e-12);
+}
+
+TEST(AttachGeometry, BoxChordAlongItsLongestSide) {
+  const Geom g{"plate", Shape::kBox, {0.001, 0.05, 0.01}};
+  const Eigen::Vector3d b1 = -*LongAxis_B(g);
+  EXPECT_TRUE(b1.cwiseAbs().isApprox(Eigen::Vector3d(0, 1, 0)));
+  const FoilFrame f = MeasureFoilFrame(g, {0, -1, 0}, {0, 0, 1}, {}, {}, "b");
+  EXPECT_NEAR(f.chord, 0.1, 1e-12);
+  EXPECT_NEAR(f.span, 0.02, 1e-12);
+  EXPECT_NEAR(f.p_BQ.y(), -0.025, 1e-12);
+  EXPECT_NEAR(Volume(g), 8 * 0.001 * 0.05 * 0.01, 1e-15);
+  // A given chord keeps the leading edge where it is.
+  EXPECT_NEAR(MeasureFoilFrame(g, {0, -1, 0}, {0, 0, 1}, 0.2, {}, "b").p_BQ.y(),
+              -0.05 + 0.05, 1e-12);
+}
+
+TEST(AttachGeometry, RefusesADegenerateChord) {
+  const Geom g{"sheet", Shape::kBox, {0, 0.05, 0.01}};
+  EXPECT_THROW(MeasureFoilFrame(g, {1, 0, 0}, {0, 0, 1}, {}, {}, "b"),
+               ConfigError);
+}
+
+class AttachModel : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("attach_test_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir_);
+    model_ = (dir_ / "m.xml").string();
+    std::ofstream(model_) << R"(<mujoco><option density="1000"/><worldbody>
+  <body name="a"><joint name="x" type="slide" axis="1 0 0"/>
+    <joint name="r" type="hinge" axis="0 0 1"/>
+    <geom type="capsule" fromto="0 0 0 -1 0 0" size="0.1"/>
+    <geom type="sphere" pos="0.5 0 0" size="0.1"/>
+    <body name="b" pos="-1 0 0"><joint name="h" axis="0 0 1"/>
+      <geom type="box" size="0.4 0.02 0.1" pos="-0.4 0 0"/></body>
+    <body name="empty" pos="1 0 0"/>
+  </body></worldbody>
+  <actuator><motor joint="h" gear="9"/></actuator></mujoco>)";
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  AttachSpec Spec(const std::string& text) {
+    return ParseAttachSpec(toml::parse(text), "spec.toml");
+  }
+  std::filesystem::path dir_;
+  std::string model_;
+};
+
+TEST_F(AttachModel, MeasuresEveryFoilAndReplacesTheActuator) {
+  const AttachResult r = Attach(model_, Spec(R"(forward = [1, 0, 0]
+[foils]
+bodies = "all"
+cl = 1
+cd = 2
+[gait]
+joints = ["h"]
+omega_hz = 1
+amp_deg = 20
+[buoyancy]
+bodies = ["b"]
+)"));
+  ASSERT_EQ(r.foils.size(), 2u);
+  EXPECT_EQ(r.foils[0].body, "a");  // upstream first
+  EXPECT_NEAR(r.foils[0].frame.chord, 1.2, 1e-12);
+  EXPECT_NEAR(r.foils[1].frame.chord, 0.8, 1e-12);
+  EXPECT_NEAR(r.foils[1].frame.span, 0.2, 1e-12);
+  EXPECT_EQ(r.removed_actuators.size(), 1u);
+  EXPECT_EQ(r.mujoco_density, 1000);
+  ASSERT_EQ(r.buoyancy.size(), 1u);
+  EXPECT_NEAR(r.buoyancy[0].volume, 0.8 * 0.04 * 0.2, 1e-12);
+  EXPECT_TRUE(r.buoyancy[0].cob_B.isApprox(Eigen::Vector3d(-0.4, 0, 0)));
+  EXPECT_NE(r.xml.find("finwing.gait_servo"), std::string::npos);
+  EXPECT_EQ(r.xml.find("density=\"1000\""), std::string::npos);
+}
+
+void ExpectRefusal(const std::function<void()>& f,
+                   const std::vector<std::string>& texts) {
+  try {
+    f();
+    ADD_FAILURE() << "no error";
+  } catch (const ConfigError& e) {
+    for (const auto& t : texts)
+      EXPECT_NE(std::string(e.what()).find(t), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(AttachModel, RefusesBadBodiesJointsAndValues) {
+  ExpectRefusal([&] { Attach(model_, Spec("[foils]\nbodies = [\"tail\"]")); },
+                {"m.xml", "tail"});
+  ExpectRefusal([&] { Attach(model_, Spec("[foils]\nbodies = [\"empty\"]")); },
+                {"m.xml", "body 'empty'", "no geom"});
+  ExpectRefusal(
+      [&] { Attach(model_, Spec("[gait]\njoints = [\"q\"]\nomega_hz = 1")); },
+      {"m.xml", "joint name=\"q\""});
+  ExpectRefusal(
+      [&] {
+        Attach(model_, Spec("[gait]\njoints = [\"h\"]\nomega_hz = 1\n"
+                            "actuators = \"refuse\""));
+      },
+      {"joint 'h' has an actuator"});
+  ExpectRefusal([&] { Spec("[foils]\nbodies = \"all\"\ncl = -1"); },
+                {"spec.toml", "foils.cl", "[0, 100]"});
+  ExpectRefusal([&] { Spec("[foils]\nbodies = \"all\"\nchord = nan"); },
+                {"foils.chord", "(0, inf) m"});
+  ExpectRefusal(
+      [&] {
+        Spec(
+            "[buoyancy]\nbodies = [\"b\"]\n[buoyancy.b]\n"
+            "volume = -1");
+      },
+      {"buoyancy.b.volume"});
+}
+
+}  // namespace
+}  // namespace finwing::attach
