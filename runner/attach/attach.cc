@@ -28,6 +28,14 @@ SpecPtr Parse(const std::string& path) {
   char error[1024] = "";
   SpecPtr s(mj_parseXML(path.c_str(), nullptr, error, sizeof(error)));
   if (!s) throw ConfigError(path + ": " + error);
+  for (mjsElement* e = mjs_firstElement(s.get(), mjOBJ_PLUGIN); e;
+       e = mjs_nextElement(s.get(), e)) {
+    const std::string plugin = mjs_getString(mjs_asPlugin(e)->plugin_name);
+    if (plugin.rfind("finwing.", 0) == 0) {
+      throw ConfigError(path + ": the model has finwing's plugins already (" +
+                        plugin + "); attach adds them to a model without");
+    }
+  }
   return s;
 }
 
