@@ -37,6 +37,7 @@ ALLOWED = {
                          "plugins/", "models/", "assets/"],
     "runner/tunnel/": ["runner/optimize/", "runner/sweep/", "runner/run/",
                        "runner/output/", "plugins/", "models/", "assets/"],
+    "runner/attach/": ["plugins/", "assets/"],
     "runner/cli/": ["runner/", "render/", "plugins/", "models/", "assets/"],
 }
 PROJECT_ROOTS = ("plugins/", "models/", "assets/", "render/", "runner/",
