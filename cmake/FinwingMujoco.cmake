@@ -8,7 +8,14 @@ file(STRINGS ${PROJECT_SOURCE_DIR}/scripts/requirements.txt pin
   REGEX "^mujoco==")
 string(REGEX REPLACE "^mujoco==" "" FINWING_MUJOCO_VERSION "${pin}")
 
-set(FINWING_PYTHON ${PROJECT_SOURCE_DIR}/.venv/bin/python CACHE FILEPATH
+# pip install . without .venv/ (scikit-build-core, SKBUILD): the Python of
+# the build, whose environment holds the build requirements, mujoco among
+# them.
+set(python ${PROJECT_SOURCE_DIR}/.venv/bin/python)
+if(SKBUILD AND NOT EXISTS ${python})
+  set(python ${Python_EXECUTABLE})
+endif()
+set(FINWING_PYTHON ${python} CACHE FILEPATH
   "The Python of finwing's scripts and tests, with the mujoco wheel")
 set(MUJOCO_ROOT "" CACHE PATH
   "A MuJoCo ${FINWING_MUJOCO_VERSION} release (include/, lib/); empty: the wheel in .venv/")

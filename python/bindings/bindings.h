@@ -14,6 +14,7 @@ void BindModels(nanobind::module_& m);  // fish, ornithopter
 void BindRuns(nanobind::module_& m);    // run, compare
 void BindSweeps(nanobind::module_& m);  // sweep, tunnel
 void BindLive(nanobind::module_& m);    // on the user's mujoco.MjData
+void BindAttach(nanobind::module_& m);  // attach
 
 // A row-major table as a 2-D float64 NumPy array that owns its data.
 nanobind::object TableArray(std::vector<double> values, size_t columns);

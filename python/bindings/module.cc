@@ -72,4 +72,5 @@ NB_MODULE(_finwing, m) {
   python::BindRuns(m);
   python::BindSweeps(m);
   python::BindLive(m);
+  python::BindAttach(m);
 }

@@ -17,6 +17,7 @@ valid range); a failed simulation raises RuntimeError. See docs/python.md.
 
 from __future__ import annotations
 
+from ._attach import attach
 from ._library import plugin_library
 from ._live import gait, set_gait, start_on_path
 from ._models import fish, model_path, models_dir, ornithopter, ornithopter_options
@@ -35,6 +36,7 @@ __all__ = [
     "COMPARE_COLUMNS",
     "Run",
     "Tunnel",
+    "attach",
     "compare",
     "fish",
     "gait",

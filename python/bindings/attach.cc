@@ -1,0 +1,77 @@
+// finwing.attach: `finwing attach` on a model file, with the spec given as
+// a TOML file or as a Python dict, converted here into the same TOML table
+// the file would give (runner/attach/attach_spec.h).
+#include <nanobind/nanobind.h>
+#include <nanobind/stl/string.h>
+
+#include <cstdint>
+#include <string>
+#include <toml++/toml.h>
+#include <variant>
+
+#include "plugins/config/config.h"
+#include "python/bindings/bindings.h"
+#include "runner/attach/attach.h"
+
+namespace nb = nanobind;
+
+namespace finwing::python {
+namespace {
+
+// The TOML node a Python value maps to: dict -> table, list/tuple -> array,
+// bool, int, float, str.
+using Node =
+    std::variant<bool, int64_t, double, std::string, toml::table, toml::array>;
+
+// `where` is the key path, for messages.
+Node ToNode(nb::handle value, const std::string& where) {
+  if (nb::isinstance<nb::bool_>(value)) return nb::cast<bool>(value);
+  if (nb::isinstance<nb::int_>(value)) return nb::cast<int64_t>(value);
+  if (nb::isinstance<nb::float_>(value)) return nb::cast<double>(value);
+  if (nb::isinstance<nb::str>(value)) return nb::cast<std::string>(value);
+  if (nb::isinstance<nb::dict>(value)) {
+    toml::table table;
+    for (auto [k, v] : nb::borrow<nb::dict>(value)) {
+      const std::string key = nb::cast<std::string>(nb::str(k));
+      std::visit([&](auto&& node) { table.insert(key, std::move(node)); },
+                 ToNode(v, where + "." + key));
+    }
+    return table;
+  }
+  if (nb::isinstance<nb::list>(value) || nb::isinstance<nb::tuple>(value)) {
+    toml::array array;
+    for (nb::handle item : value) {
+      std::visit([&](auto&& node) { array.push_back(std::move(node)); },
+                 ToNode(item, where + "[]"));
+    }
+    return array;
+  }
+  throw ConfigError("finwing.attach: spec key '" + where +
+                    "' has a value of type " +
+                    nb::cast<std::string>(nb::str(value.type())) +
+                    "; expected a dict, list, bool, int, float or str");
+}
+
+std::string AttachWithDict(const std::string& model, const nb::dict& spec) {
+  const toml::table table = std::get<toml::table>(ToNode(spec, "spec"));
+  const attach::AttachSpec parsed =
+      attach::ParseAttachSpec(table, "finwing.attach spec");
+  nb::gil_scoped_release unlocked;
+  return attach::Attach(model, parsed).xml;
+}
+
+std::string AttachWithFile(const std::string& model, const std::string& spec) {
+  nb::gil_scoped_release unlocked;
+  return attach::Attach(model, attach::ReadAttachSpec(spec)).xml;
+}
+
+}  // namespace
+
+void BindAttach(nb::module_& m) {
+  m.def("attach_dict", &AttachWithDict, nb::arg("model"), nb::arg("spec"),
+        "finwing attach on a model file with a spec dict: the new MJCF.");
+  m.def("attach_file", &AttachWithFile, nb::arg("model"), nb::arg("spec"),
+        "finwing attach on a model file with a TOML spec file: the new MJCF.");
+}
+
+}  // namespace finwing::python
