@@ -12,6 +12,7 @@ add_library(finwing SHARED
   laws/downwash.cc
   laws/added_mass.cc
   laws/prescribed_motion.cc
+  laws/fluid_power.cc
   host/medium.cc
   host/registry.cc
   host/plugin_set.cc
@@ -34,6 +35,8 @@ add_library(finwing SHARED
   added_mass/register.cc
   damper/damper_plugin.cc
   damper/register.cc
+  foil_sensor/foil_sensor_plugin.cc
+  foil_sensor/register.cc
   balance/balance_plugin.cc
   balance/register.cc
   gait_servo/gait_servo_plugin.cc

@@ -28,6 +28,7 @@ void AddedMassPlugin::Link(PluginSet& plugins) {
     normal_rows_.emplace_back(nv_, 0.0);
     spin_rows_.emplace_back(nv_, 0.0);
   }
+  bias_wrenches_.resize(foils_.size());
 }
 
 void AddedMassPlugin::Compute(const mjModel* m, mjData* d, Capability) {
@@ -120,8 +121,24 @@ void AddedMassPlugin::ApplyBiasForces(const mjModel* m, mjData* d) {
     const laws::Wrench w = laws::AddedMassBiasWrench(
         added_[k], s.b2, s.e3, u, s.omega, a_bias_normal, bias.spin);
     plugins_->wrenches().Add(m, d, foil->body(), w.force, w.moment, s.p_mid);
+    bias_wrenches_[k] = w;
   }
   rows_evaluation_ = evaluation;
+}
+
+laws::Wrench AddedMassPlugin::FoilReaction(const mjData* d, size_t k) const {
+  if (k >= chains_.size()) return {};  // before the first evaluation
+  double a_normal = 0, alpha_spin = 0;
+  for (int i : chains_[k]) {
+    a_normal += normal_rows_[k][i] * d->qacc[i];
+    alpha_spin += spin_rows_[k][i] * d->qacc[i];
+  }
+  const FoilPlugin::State& s = foils_[k]->state();
+  laws::Wrench w = laws::AddedMassAccelerationWrench(added_[k], s.b2, s.e3,
+                                                     a_normal, alpha_spin);
+  w.force += bias_wrenches_[k].force;
+  w.moment += bias_wrenches_[k].moment;
+  return w;
 }
 
 void AddedMassPlugin::Describe(std::ostream& os) const {

@@ -40,6 +40,11 @@ class AddedMassPlugin : public Plugin, public AccelerationForce {
   const std::vector<FoilPlugin*>& foils() const { return foils_; }
   const std::vector<laws::AddedMass>& coefficients() const { return added_; }
   laws::AddedMassForm form() const { return form_; }
+  // The fluid's whole reaction on foil k of the last passive evaluation, at
+  // its midpoint (the moment about it): the velocity part put into
+  // qfrc_passive plus the acceleration part -A J_f qacc at d->qacc, (3.10).
+  // Valid after the acceleration stage of the same evaluation.
+  laws::Wrench FoilReaction(const mjData* d, size_t k) const;
 
  private:
   struct Projections {
@@ -64,6 +69,7 @@ class AddedMassPlugin : public Plugin, public AccelerationForce {
   std::vector<std::vector<int>> chains_;  // the dofs that move each foil
   size_t nv_ = 0;
   std::vector<std::vector<mjtNum>> normal_rows_, spin_rows_;  // per foil
+  std::vector<laws::Wrench> bias_wrenches_;  // per foil, at the midpoint
   uint64_t rows_evaluation_ = 0;  // the evaluation the rows belong to
 };
 

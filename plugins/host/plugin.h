@@ -22,6 +22,7 @@ class PluginSet;
 enum Capability : unsigned {
   kPassive = 1u << 0,   // adds to qfrc_passive (mj_passive)
   kActuator = 1u << 1,  // writes actuator_force of its plugin actuators
+  kSensor = 1u << 2,    // writes sensordata of its plugin sensors (mjSTAGE_ACC)
 };
 
 class Plugin {

@@ -132,6 +132,8 @@ void PluginSet::ComputeInstance(const mjModel* m, mjData* d, int instance,
     if (instance == set.last_instance_) set.ComputePassive(m, d);
   } else if (capability & mjPLUGIN_ACTUATOR && handle->plugin) {
     set.ComputeActuator(m, d, instance, *handle->plugin);
+  } else if (capability & mjPLUGIN_SENSOR && handle->plugin) {
+    handle->plugin->Compute(m, d, kSensor);
   }
 }
 

@@ -42,6 +42,10 @@ void Compute(const mjModel* m, mjData* d, int instance, int capability) {
   PluginSet::ComputeInstance(m, d, instance, capability);
 }
 int NoState(const mjModel* /*m*/, int /*instance*/) { return 0; }
+int SensorDim(const mjModel* m, int instance, int /*sensor_id*/) {
+  const PluginClass* cls = FindPluginClass(m->plugin[instance]);
+  return cls ? cls->sensor_dim : 0;
+}
 
 }  // namespace
 
@@ -62,6 +66,12 @@ void RegisterPluginClass(PluginClass plugin_class) {
   // instance of a model evaluates them all (PluginSet::ComputePassive).
   p.capabilityflags = mjPLUGIN_PASSIVE;
   if (entry->capabilities & kActuator) p.capabilityflags |= mjPLUGIN_ACTUATOR;
+  if (entry->capabilities & kSensor) {
+    // After the acceleration stage: the added-mass force needs qacc.
+    p.capabilityflags |= mjPLUGIN_SENSOR;
+    p.needstage = mjSTAGE_ACC;
+    p.nsensordata = &SensorDim;
+  }
   p.nstate = &NoState;
   p.init = &Init;
   p.destroy = &Destroy;

@@ -20,7 +20,8 @@ struct PluginClass {
   std::vector<std::string> keys;  // every configuration key it accepts
   unsigned capabilities = 0;      // Capability bits
   PluginFactory factory;
-  int slot = -1;  // MuJoCo's registry slot
+  int sensor_dim = 0;  // kSensor: the values of each of its plugin sensors
+  int slot = -1;       // MuJoCo's registry slot
 };
 
 // Registers a class with MuJoCo and with finwing. Throws std::logic_error
@@ -28,9 +29,10 @@ struct PluginClass {
 void RegisterPluginClass(PluginClass plugin_class);
 
 template <class T>
-void RegisterPluginClass(const std::string& name) {
+void RegisterPluginClass(const std::string& name, int sensor_dim = 0) {
   RegisterPluginClass(PluginClass{name, T::Keys(), T::kCapabilities,
-                                  [] { return std::make_unique<T>(); }});
+                                  [] { return std::make_unique<T>(); },
+                                  sensor_dim});
 }
 
 // The finwing class registered at MuJoCo's slot `slot`; nullptr for other

@@ -40,4 +40,13 @@ Wrench AddedMassBiasWrench(const AddedMass& am, const Vec3& b2, const Vec3& e3,
   return out;
 }
 
+Wrench AddedMassAccelerationWrench(const AddedMass& am, const Vec3& b2,
+                                   const Vec3& e3, double a_normal,
+                                   double alpha_spin) {
+  Wrench out;
+  out.force = -am.m2 * a_normal * b2;
+  out.moment = -am.m3 * alpha_spin * e3;
+  return out;
+}
+
 }  // namespace finwing::laws

@@ -48,4 +48,13 @@ Wrench AddedMassBiasWrench(const AddedMass& am, const Vec3& b2, const Vec3& e3,
                            const Vec3& u, const Vec3& omega,
                            double a_bias_normal, double alpha_bias_spin);
 
+// The acceleration-dependent part of the same reaction, -A (a - a_bias):
+// force -m2 a_normal b2 at the midpoint and moment -m3 alpha_spin e3, with
+// a_normal = b2.J_p(p_mid) qacc and alpha_spin = e3.J_r qacc (the parts of
+// the midpoint's and the foil's accelerations without their bias). With
+// AddedMassBiasWrench it is the whole reaction -dP/dt, -dH/dt - u x P.
+Wrench AddedMassAccelerationWrench(const AddedMass& am, const Vec3& b2,
+                                   const Vec3& e3, double a_normal,
+                                   double alpha_spin);
+
 }  // namespace finwing::laws
