@@ -75,6 +75,23 @@
         <config key="form" value="ellipse"/>
       </instance>
     </plugin>
+    <plugin plugin="finwing.foil_sensor">
+      <instance name="body_forces">
+        <config key="foil" value="body"/>
+      </instance>
+      <instance name="fin1_forces">
+        <config key="foil" value="fin1"/>
+      </instance>
+      <instance name="fin2_forces">
+        <config key="foil" value="fin2"/>
+      </instance>
+      <instance name="fin3_forces">
+        <config key="foil" value="fin3"/>
+      </instance>
+      <instance name="fin4_forces">
+        <config key="foil" value="fin4"/>
+      </instance>
+    </plugin>
     <plugin plugin="finwing.gait_servo">
       <instance name="gait">
         <config key="mapping" value="body_relative"/>
@@ -178,5 +195,10 @@
     <actuatorfrc name="ped4_torque" actuator="ped4"/>
     <actuatorfrc name="fin4_torque" actuator="fin4"/>
     <framepos name="nose_pos" objtype="site" objname="nose"/>
+    <plugin name="body_forces" plugin="finwing.foil_sensor" instance="body_forces"/>
+    <plugin name="fin1_forces" plugin="finwing.foil_sensor" instance="fin1_forces"/>
+    <plugin name="fin2_forces" plugin="finwing.foil_sensor" instance="fin2_forces"/>
+    <plugin name="fin3_forces" plugin="finwing.foil_sensor" instance="fin3_forces"/>
+    <plugin name="fin4_forces" plugin="finwing.foil_sensor" instance="fin4_forces"/>
   </sensor>
 </mujoco>

@@ -59,6 +59,17 @@
         <config key="form" value="ellipse"/>
       </instance>
     </plugin>
+    <plugin plugin="finwing.foil_sensor">
+      <instance name="body_forces">
+        <config key="foil" value="body"/>
+      </instance>
+      <instance name="fin1_forces">
+        <config key="foil" value="fin1"/>
+      </instance>
+      <instance name="fin2_forces">
+        <config key="foil" value="fin2"/>
+      </instance>
+    </plugin>
     <plugin plugin="finwing.gait_servo">
       <instance name="gait">
         <config key="mapping" value="body_relative"/>
@@ -132,5 +143,8 @@
     <actuatorfrc name="ped2_torque" actuator="ped2"/>
     <actuatorfrc name="fin2_torque" actuator="fin2"/>
     <framepos name="nose_pos" objtype="site" objname="nose"/>
+    <plugin name="body_forces" plugin="finwing.foil_sensor" instance="body_forces"/>
+    <plugin name="fin1_forces" plugin="finwing.foil_sensor" instance="fin1_forces"/>
+    <plugin name="fin2_forces" plugin="finwing.foil_sensor" instance="fin2_forces"/>
   </sensor>
 </mujoco>

@@ -136,6 +136,62 @@
         <config key="receivers" value="tail1,tail2"/>
       </instance>
     </plugin>
+    <plugin plugin="finwing.foil_sensor">
+      <instance name="wl1_forces">
+        <config key="foil" value="wl1"/>
+      </instance>
+      <instance name="wl2_forces">
+        <config key="foil" value="wl2"/>
+      </instance>
+      <instance name="wl3_forces">
+        <config key="foil" value="wl3"/>
+      </instance>
+      <instance name="wl4_forces">
+        <config key="foil" value="wl4"/>
+      </instance>
+      <instance name="wl5_forces">
+        <config key="foil" value="wl5"/>
+      </instance>
+      <instance name="wl6_forces">
+        <config key="foil" value="wl6"/>
+      </instance>
+      <instance name="wl7_forces">
+        <config key="foil" value="wl7"/>
+      </instance>
+      <instance name="wl8_forces">
+        <config key="foil" value="wl8"/>
+      </instance>
+      <instance name="wr1_forces">
+        <config key="foil" value="wr1"/>
+      </instance>
+      <instance name="wr2_forces">
+        <config key="foil" value="wr2"/>
+      </instance>
+      <instance name="wr3_forces">
+        <config key="foil" value="wr3"/>
+      </instance>
+      <instance name="wr4_forces">
+        <config key="foil" value="wr4"/>
+      </instance>
+      <instance name="wr5_forces">
+        <config key="foil" value="wr5"/>
+      </instance>
+      <instance name="wr6_forces">
+        <config key="foil" value="wr6"/>
+      </instance>
+      <instance name="wr7_forces">
+        <config key="foil" value="wr7"/>
+      </instance>
+      <instance name="wr8_forces">
+        <config key="foil" value="wr8"/>
+      </instance>
+      <instance name="tail1_forces">
+        <config key="foil" value="tail1"/>
+      </instance>
+      <instance name="tail2_forces">
+        <config key="foil" value="tail2"/>
+      </instance>
+    </plugin>
     <plugin plugin="finwing.balance">
       <instance name="balance">
         <config key="site" value="balance"/>
@@ -298,5 +354,23 @@
     <actuatorfrc name="flap_l_torque" actuator="flap_l"/>
     <jointpos name="flap_r_angle" joint="flap_r"/>
     <actuatorfrc name="flap_r_torque" actuator="flap_r"/>
+    <plugin name="wl1_forces" plugin="finwing.foil_sensor" instance="wl1_forces"/>
+    <plugin name="wl2_forces" plugin="finwing.foil_sensor" instance="wl2_forces"/>
+    <plugin name="wl3_forces" plugin="finwing.foil_sensor" instance="wl3_forces"/>
+    <plugin name="wl4_forces" plugin="finwing.foil_sensor" instance="wl4_forces"/>
+    <plugin name="wl5_forces" plugin="finwing.foil_sensor" instance="wl5_forces"/>
+    <plugin name="wl6_forces" plugin="finwing.foil_sensor" instance="wl6_forces"/>
+    <plugin name="wl7_forces" plugin="finwing.foil_sensor" instance="wl7_forces"/>
+    <plugin name="wl8_forces" plugin="finwing.foil_sensor" instance="wl8_forces"/>
+    <plugin name="wr1_forces" plugin="finwing.foil_sensor" instance="wr1_forces"/>
+    <plugin name="wr2_forces" plugin="finwing.foil_sensor" instance="wr2_forces"/>
+    <plugin name="wr3_forces" plugin="finwing.foil_sensor" instance="wr3_forces"/>
+    <plugin name="wr4_forces" plugin="finwing.foil_sensor" instance="wr4_forces"/>
+    <plugin name="wr5_forces" plugin="finwing.foil_sensor" instance="wr5_forces"/>
+    <plugin name="wr6_forces" plugin="finwing.foil_sensor" instance="wr6_forces"/>
+    <plugin name="wr7_forces" plugin="finwing.foil_sensor" instance="wr7_forces"/>
+    <plugin name="wr8_forces" plugin="finwing.foil_sensor" instance="wr8_forces"/>
+    <plugin name="tail1_forces" plugin="finwing.foil_sensor" instance="tail1_forces"/>
+    <plugin name="tail2_forces" plugin="finwing.foil_sensor" instance="tail2_forces"/>
   </sensor>
 </mujoco>

@@ -51,6 +51,14 @@
         <config key="form" value="ellipse"/>
       </instance>
     </plugin>
+    <plugin plugin="finwing.foil_sensor">
+      <instance name="body_forces">
+        <config key="foil" value="body"/>
+      </instance>
+      <instance name="fin1_forces">
+        <config key="foil" value="fin1"/>
+      </instance>
+    </plugin>
     <plugin plugin="finwing.gait_servo">
       <instance name="gait">
         <config key="mapping" value="body_relative"/>
@@ -109,5 +117,7 @@
     <actuatorfrc name="ped1_torque" actuator="ped1"/>
     <actuatorfrc name="fin1_torque" actuator="fin1"/>
     <framepos name="nose_pos" objtype="site" objname="nose"/>
+    <plugin name="body_forces" plugin="finwing.foil_sensor" instance="body_forces"/>
+    <plugin name="fin1_forces" plugin="finwing.foil_sensor" instance="fin1_forces"/>
   </sensor>
 </mujoco>

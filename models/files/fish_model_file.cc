@@ -83,6 +83,7 @@ FishModelOptions RequestedOptions(const FishModelRequest& r) {
   FishModelOptions options;
   options.name = r.name.empty() ? r.preset : r.name;
   options.timestep = r.timestep;
+  options.foil_sensors = r.foil_sensors;
   options.integrator =
       r.integrator == "euler" || r.integrator == "Euler" ? "Euler" : "RK4";
   if (!r.gait.empty()) {
@@ -97,6 +98,7 @@ FishModelOptions RequestedOptions(const FishModelRequest& r) {
   for (const auto& s : r.set) options.comment += " --set " + s;
   if (!r.added_mass) options.comment += " --no-added-mass";
   if (!r.downwash) options.comment += " --no-downwash";
+  if (!r.foil_sensors) options.comment += " --no-foil-sensors";
   return options;
 }
 

@@ -19,6 +19,7 @@ struct FishModelRequest {
   std::vector<std::string> gait;
   bool added_mass = true;          // false: the AM switch off (App. D.1)
   bool downwash = true;            // false: the DW switch off (App. D.1)
+  bool foil_sensors = true;        // false: no finwing.foil_sensor
   std::string name;                // model name; empty: the preset
   double timestep = 1e-3;          // [s]
   std::string integrator = "RK4";  // "Euler" or "euler"; else RK4

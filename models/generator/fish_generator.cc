@@ -78,8 +78,16 @@ mjcf::PluginInstance GaitServo(const FishModelOptions& o) {
   return {mjcf::kGaitServo, kGait, gait};
 }
 
+// The foil instances: the body, then the fins.
+std::vector<std::string> FoilNames(const Morphology& m) {
+  std::vector<std::string> foils = {"body"};
+  for (int i = 0; i < m.links; ++i) foils.push_back(FinName(i));
+  return foils;
+}
+
 // The instances: the medium, the foils (body, fins), the peduncle dampers,
-// the downwash, the added mass and the gait servo on every peduncle and fin.
+// the downwash, the added mass, the foil sensors and the gait servo on every
+// peduncle and fin.
 std::vector<mjcf::PluginInstance> Plugins(const Morphology& m,
                                           const FishModelOptions& o) {
   std::vector<mjcf::PluginInstance> plugins;
@@ -110,6 +118,11 @@ std::vector<mjcf::PluginInstance> Plugins(const Morphology& m,
     plugins.push_back({mjcf::kAddedMass,
                        "added_mass",
                        {{"foils", foils}, {"form", m.added_mass_form}}});
+  }
+  if (o.foil_sensors) {
+    for (auto& s : mjcf::FoilSensors(FoilNames(m))) {
+      plugins.push_back(std::move(s));
+    }
   }
   plugins.push_back(GaitServo(o));
   return plugins;
@@ -227,9 +240,10 @@ void WriteLinks(std::ostream& os, const Morphology& m,
   }
 }
 
-// The gait servo's actuator on every peduncle and fin joint, their torques
-// and the nose's position.
-void WriteActuatorsAndSensors(std::ostream& os, const Morphology& m) {
+// The gait servo's actuator on every peduncle and fin joint, their torques,
+// the nose's position and the foil sensors.
+void WriteActuatorsAndSensors(std::ostream& os, const Morphology& m,
+                              const FishModelOptions& o) {
   os << "  <actuator>\n";
   for (int i = 0; i < m.links; ++i) {
     for (const auto& j : {PeduncleName(i), FinName(i)}) {
@@ -244,8 +258,9 @@ void WriteActuatorsAndSensors(std::ostream& os, const Morphology& m) {
          << "\"/>\n";
     }
   }
-  os << "    <framepos name=\"nose_pos\" objtype=\"site\" objname=\"nose\"/>\n"
-     << "  </sensor>\n</mujoco>\n";
+  os << "    <framepos name=\"nose_pos\" objtype=\"site\" objname=\"nose\"/>\n";
+  if (o.foil_sensors) os << mjcf::FoilSensorLines(FoilNames(m), "    ");
+  os << "  </sensor>\n</mujoco>\n";
 }
 
 }  // namespace
@@ -263,7 +278,7 @@ std::string FishMjcf(const Morphology& m, const FishModelOptions& o) {
   OpenBody(os, m, o);
   WriteLinks(os, m, o);
   os << "    </body>\n  </worldbody>\n";
-  WriteActuatorsAndSensors(os, m);
+  WriteActuatorsAndSensors(os, m, o);
   return os.str();
 }
 

@@ -23,6 +23,9 @@ struct FishModelOptions {
   // file; empty: primitive geoms.
   std::string body_mesh;
   std::string fin_mesh;
+  // One finwing.foil_sensor per foil, "FOIL_forces" (docs/plugins.md);
+  // false leaves them out.
+  bool foil_sensors = true;
   // A comment placed at the top of the file (e.g. the command that made it);
   // written with mjcf::CommentText, so "--" is allowed.
   std::string comment;

@@ -10,8 +10,9 @@
 namespace finwing::mjcf {
 namespace {
 
-constexpr const char* kOrder[] = {kMedium, kFoil,    kDownwash,  kAddedMass,
-                                  kDamper, kBalance, kGaitServo, kVibration};
+constexpr const char* kOrder[] = {kMedium,    kFoil,       kDownwash,
+                                  kAddedMass, kFoilSensor, kDamper,
+                                  kBalance,   kGaitServo,  kVibration};
 
 size_t Rank(const std::string& plugin) {
   const auto* end = std::end(kOrder);
@@ -70,6 +71,25 @@ std::string Extension(const std::vector<PluginInstance>& instances,
   }
   os << indent << "</extension>\n";
   return os.str();
+}
+
+std::vector<PluginInstance> FoilSensors(const std::vector<std::string>& foils) {
+  std::vector<PluginInstance> out;
+  for (const auto& foil : foils) {
+    out.push_back({kFoilSensor, foil + "_forces", {{"foil", foil}}});
+  }
+  return out;
+}
+
+std::string FoilSensorLines(const std::vector<std::string>& foils,
+                            const std::string& indent) {
+  std::string out;
+  for (const auto& foil : foils) {
+    const std::string name = AttributeText(foil + "_forces");
+    out += indent + "<plugin name=\"" + name + "\" plugin=\"" + kFoilSensor +
+           "\" instance=\"" + name + "\"/>\n";
+  }
+  return out;
 }
 
 std::string PluginActuator(const std::string& name, const std::string& joint,

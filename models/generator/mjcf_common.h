@@ -16,6 +16,7 @@ inline constexpr const char* kMedium = "finwing.medium";
 inline constexpr const char* kFoil = "finwing.foil";
 inline constexpr const char* kDownwash = "finwing.downwash";
 inline constexpr const char* kAddedMass = "finwing.added_mass";
+inline constexpr const char* kFoilSensor = "finwing.foil_sensor";
 inline constexpr const char* kDamper = "finwing.damper";
 inline constexpr const char* kBalance = "finwing.balance";
 inline constexpr const char* kGaitServo = "finwing.gait_servo";
@@ -40,6 +41,13 @@ std::string PluginLibraryComment(const std::string& indent = "  ");
 // order. Empty when there are no instances.
 std::string Extension(const std::vector<PluginInstance>& instances,
                       const std::string& indent = "  ");
+
+// One finwing.foil_sensor instance per foil, "FOIL_forces" naming "FOIL".
+std::vector<PluginInstance> FoilSensors(const std::vector<std::string>& foils);
+// Their sensors, one line each: <plugin name="FOIL_forces"
+// plugin="finwing.foil_sensor" instance="FOIL_forces"/>.
+std::string FoilSensorLines(const std::vector<std::string>& foils,
+                            const std::string& indent);
 
 // A plugin actuator on a joint:
 //   <plugin name="NAME" joint="JOINT" plugin="PLUGIN" instance="INSTANCE"/>

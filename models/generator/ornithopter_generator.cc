@@ -206,8 +206,24 @@ void AddTail(const OrnithopterDesign& d, const std::string& wing_foils,
        {{"foils", wing_foils + "," + tail_foils}, {"receivers", tail_foils}}});
 }
 
-// The instances: the tunnel's air, the foils (and the tail's downwash), the
-// gait servo and the balance at the sting (Sec. 5.1.2).
+// The foil instances: the wings' blade elements, left then right, and the
+// tail's.
+std::vector<std::string> FoilNames(const OrnithopterDesign& d,
+                                   size_t elements) {
+  std::vector<std::string> names;
+  for (char side : {'l', 'r'}) {
+    for (size_t i = 0; i < elements; ++i) {
+      names.push_back(ElementName(side, static_cast<int>(i) + 1));
+    }
+  }
+  for (int k = 0; d.tail && k < d.tail_elements; ++k) {
+    names.push_back("tail" + std::to_string(k + 1));
+  }
+  return names;
+}
+
+// The instances: the tunnel's air, the foils (and the tail's downwash), their
+// sensors, the gait servo and the balance at the sting (Sec. 5.1.2).
 std::vector<mjcf::PluginInstance> Plugins(
     const OrnithopterDesign& d, const Planform& p,
     const std::vector<BladeElement>& elements) {
@@ -219,6 +235,11 @@ std::vector<mjcf::PluginInstance> Plugins(
                       {"viscosity", FormatNumber(d.viscosity)}}});
   const std::string wing_foils = AddWingFoils(d, elements, plugins);
   if (d.tail) AddTail(d, wing_foils, plugins);
+  if (d.foil_sensors) {
+    for (auto& s : mjcf::FoilSensors(FoilNames(d, elements.size()))) {
+      plugins.push_back(std::move(s));
+    }
+  }
   plugins.push_back({mjcf::kGaitServo, kServo, GaitData(d)});
   plugins.push_back(
       {mjcf::kBalance,
@@ -282,8 +303,9 @@ void Tail(std::ostream& os, const OrnithopterDesign& d) {
 }
 
 // The gait servo on both flapping joints; the balance's force and torque,
-// the flapping angles and torques.
-void WriteActuatorsAndSensors(std::ostream& os) {
+// the flapping angles and torques, the foil sensors.
+void WriteActuatorsAndSensors(std::ostream& os, const OrnithopterDesign& d,
+                              size_t elements) {
   os << "  <actuator>\n";
   for (char side : {'l', 'r'}) {
     os << "    "
@@ -300,6 +322,9 @@ void WriteActuatorsAndSensors(std::ostream& os) {
        << FlapJoint(side) << "\"/>\n"
        << "    <actuatorfrc name=\"" << FlapJoint(side)
        << "_torque\" actuator=\"" << FlapJoint(side) << "\"/>\n";
+  }
+  if (d.foil_sensors) {
+    os << mjcf::FoilSensorLines(FoilNames(d, elements), "    ");
   }
   os << "  </sensor>\n</mujoco>\n";
 }
@@ -327,7 +352,7 @@ std::string OrnithopterMjcf(const OrnithopterDesign& d) {
   Wing(os, d, 'r', elements, wing_area);
   if (d.tail) Tail(os, d);
   os << "      </body>\n    </body>\n  </worldbody>\n";
-  WriteActuatorsAndSensors(os);
+  WriteActuatorsAndSensors(os, d, elements.size());
   return os.str();
 }
 

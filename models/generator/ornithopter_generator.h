@@ -76,6 +76,8 @@ struct OrnithopterDesign {
   double timestep = 5e-4;                             // the largest step [s]
   std::string name = "ornithopter";
   std::string comment;  // e.g. the command that made the file
+  // One finwing.foil_sensor per foil, "FOIL_forces" (docs/plugins.md).
+  bool foil_sensors = true;
 
   Planform planform() const;
   double speed() const { return re * viscosity / mac; }  // U [m/s]

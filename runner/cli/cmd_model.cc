@@ -49,6 +49,9 @@ void AddFish(CLI::App& model) {
   fish->add_flag_callback(
       "--no-downwash", [r] { r->downwash = false; },
       "DW switch off (App. D.1)");
+  fish->add_flag_callback(
+      "--no-foil-sensors", [r] { r->foil_sensors = false; },
+      "No finwing.foil_sensor per foil (docs/plugins.md)");
   fish->add_option("--name", r->name, "Model name");
   fish->add_option("--timestep", r->timestep, "Time step [s]")
       ->check(CLI::PositiveNumber);
@@ -141,6 +144,9 @@ void AddTailDriveTunnelOptions(CLI::App& cmd,
                  "Kinematic viscosity [m^2/s] (1.5e-5)");
   cmd.add_option("--timestep", d.timestep, "Largest time step [s] (5e-4)");
   cmd.add_option("--name", d.name, "Model name");
+  cmd.add_flag_callback(
+      "--no-foil-sensors", [&d] { d.foil_sensors = false; },
+      "No finwing.foil_sensor per foil (docs/plugins.md)");
   cmd.add_option("--out", r.out, "Output file (default stdout)");
 }
 
