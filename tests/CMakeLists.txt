@@ -6,7 +6,7 @@ set(models_dir FINWING_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 
 # Force laws and the plugin host.
 foreach(name laws_foil_test laws_downwash_test laws_added_mass_test
-    laws_prescribed_motion_test body_wrenches_test)
+    laws_prescribed_motion_test laws_fluid_power_test body_wrenches_test)
   finwing_gtest(${name} LABEL unit LINK finwing)
 endforeach()
 finwing_gtest(crank_rocker_test LABEL unit LINK finwing_gait)
@@ -18,7 +18,7 @@ endforeach()
 # Plain mj_step on finwing's engine plugins against the hooked stepper, the
 # models of added mass and downwash, and the pipeline stages skipped at load.
 foreach(name added_mass_model_test downwash_model_test plain_step_test
-    host_stages_test)
+    host_stages_test foil_sensor_model_test)
   finwing_gtest(${name} LABEL model LINK finwing DEFINES ${models_dir})
 endforeach()
 finwing_gtest(cli_test LABEL cli LINK finwing_output

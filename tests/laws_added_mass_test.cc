@@ -85,5 +85,36 @@ TEST(AddedMassLaws, SteadyTranslationFeelsOnlyTheMunkMoment) {
   EXPECT_NEAR(w.moment[2], -am.m2 * c * s, 1e-15);
 }
 
+// The bias and acceleration parts together are the whole reaction, however
+// the acceleration is split between them: a foil spinning at omega about e3
+// with a constant midpoint velocity u, against -dP/dt and -dH/dt - u x P by
+// central differences of P = m2 (b2.u) b2, H = m3 (e3.omega) e3.
+TEST(AddedMassLaws, BiasAndAccelerationPartsMakeTheWholeReaction) {
+  const AddedMass am{3.0, 0.5};
+  const Vec3 e3 = Vec3::UnitZ(), u(0.7, -0.4, 0);
+  const double w = 2.0, alpha = 0.8;  // spin rate, angular acceleration
+  const auto b2_at = [&](double t) {
+    const double th = w * t + 0.5 * alpha * t * t;
+    return Vec3(-std::sin(th), std::cos(th), 0);
+  };
+  const auto impulse = [&](double t) {
+    return Vec3(am.m2 * b2_at(t).dot(u) * b2_at(t));
+  };
+  const double h = 1e-5;
+  const Vec3 p_dot = (impulse(h) - impulse(-h)) / (2 * h);
+  for (double a_bias : {0.0, 0.3, -1.2}) {
+    // The midpoint's acceleration is zero: a_bias + a_normal = 0.
+    const Wrench bias =
+        AddedMassBiasWrench(am, b2_at(0), e3, u, w * e3, a_bias, alpha - 0.5);
+    const Wrench acc =
+        AddedMassAccelerationWrench(am, b2_at(0), e3, -a_bias, 0.5);
+    const Vec3 force = bias.force + acc.force;
+    const Vec3 moment = bias.moment + acc.moment;
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(force[i], -p_dot[i], 1e-8);
+    const Vec3 expected = -am.m3 * alpha * e3 - u.cross(impulse(0));
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(moment[i], expected[i], 1e-12);
+  }
+}
+
 }  // namespace
 }  // namespace finwing::laws
