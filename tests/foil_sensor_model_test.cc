@@ -145,7 +145,8 @@ TEST(FoilSensorModel, WrenchesMakeUpTheGeneralizedPassiveForce) {
                foil.body());
         for (int i = 0; i < nv; ++i) {
           for (int a = 0; a < 3; ++a) {
-            qfrc[i] += jacp[a * nv + i] * force[a] + jacr[a * nv + i] * couple[a];
+            qfrc[i] +=
+                jacp[a * nv + i] * force[a] + jacr[a * nv + i] * couple[a];
           }
         }
       };

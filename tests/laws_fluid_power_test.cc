@@ -35,12 +35,8 @@ TEST(FluidPower, ZeroForAFoilAtRest) {
 // A foil moving through still fluid: drag opposes its motion, so it works on
 // the fluid (P > 0), and lift is normal to the flow, so it costs nothing.
 TEST(FluidPower, DragCostsAndLiftIsFreeInStillFluid) {
-  FoilSection s;
-  s.rho = 1000;
-  s.chord = 0.1;
-  s.cl = 6;
-  s.cd = 2;
-  s.cd_linear = 0.5;
+  const FoilSection s{
+      .rho = 1000, .chord = 0.1, .cl = 6, .cd = 2, .cd_linear = 0.5};
   const Vec3 b1(1, 0, 0), e3(0, 0, 1);
   for (double deg = -170; deg <= 180; deg += 10) {
     const double a = deg * std::numbers::pi / 180;

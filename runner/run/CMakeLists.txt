@@ -17,6 +17,7 @@ target_link_libraries(finwing_run
 
 if(FINWING_BUILD_TESTS)
   finwing_gtest(fish_test LABEL model LINK finwing_run)
+  finwing_gtest(foil_sensor_series_test LABEL model LINK finwing_run)
   finwing_gtest(timestep_policy_test LABEL model LINK finwing_run)
   finwing_gtest(foil_heave_pitch_test LABEL model LINK finwing_run
     DEFINES FINWING_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")

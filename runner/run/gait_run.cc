@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "plugins/foil/foil_plugin.h"
+#include "plugins/foil_sensor/foil_sensor_plugin.h"
 #include "runner/output/progress.h"
 
 namespace finwing::run {
@@ -113,6 +114,7 @@ GaitRun::GaitRun(Simulation& sim, const RunSettings& settings)
   }
   morphology_ = ModelMorphology(sim.model(), where);
   foils_ = sim.plugins().All<FoilPlugin>();
+  foil_sensors_ = sim.plugins().All<FoilSensorPlugin>();
   const mjModel* m = sim.model();
   x_dof_ = JointDof(m, "x");
   y_dof_ = JointDof(m, "y");
@@ -193,6 +195,11 @@ void GaitRun::Sample() {
         c.push_back(f->instance_name() + s);
       }
     }
+    for (const auto* f : foil_sensors_) {
+      for (const char* s : FoilSensorPlugin::ValueNames()) {
+        c.push_back(f->instance_name() + "_" + s);
+      }
+    }
   }
   auto& v = series_.values;
   v.push_back(d->time);
@@ -221,6 +228,12 @@ void GaitRun::Sample() {
     const auto& s = f->state();
     v.insert(v.end(),
              {s.lift.x(), s.lift.y(), s.drag.x(), s.drag.y(), s.alpha()});
+  }
+  // What the sensors would read, from the state the steps left (after the
+  // forward pass at d->time), without their stage in every step.
+  for (const auto* f : foil_sensors_) {
+    v.resize(v.size() + FoilSensorPlugin::kDim);
+    f->Values(d, v.data() + v.size() - FoilSensorPlugin::kDim);
   }
 }
 

@@ -19,6 +19,7 @@
 
 namespace finwing {
 class FoilPlugin;
+class FoilSensorPlugin;
 }  // namespace finwing
 
 namespace finwing::output {
@@ -144,6 +145,8 @@ class GaitRun {
   RunSettings settings_;
   GaitServoPlugin* servo_ = nullptr;
   std::vector<FoilPlugin*> foils_;  // the model's foils, for Observe()
+  // The model's foil sensors: their values are columns of the series.
+  std::vector<FoilSensorPlugin*> foil_sensors_;
   std::optional<fish::Morphology> morphology_;
   int x_dof_ = -1, y_dof_ = -1, theta_dof_ = -1;
   double sample_interval_ = 0;
