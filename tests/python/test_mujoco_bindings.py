@@ -43,6 +43,7 @@ def test_the_library_registers_every_plugin() -> None:
         "finwing.foil",
         "finwing.downwash",
         "finwing.added_mass",
+        "finwing.foil_sensor",
         "finwing.damper",
         "finwing.balance",
         "finwing.gait_servo",
