@@ -30,10 +30,10 @@ std::string FoilNames(const PluginSet& plugins) {
 const std::array<const char*, FoilSensorPlugin::kDim>&
 FoilSensorPlugin::ValueNames() {
   static const std::array<const char*, kDim> names = {
-      "lift_x",       "lift_y",       "lift_z",       "drag_x",
-      "drag_y",       "drag_z",       "added_mass_x", "added_mass_y",
-      "added_mass_z", "couple_x",     "couple_y",     "couple_z",
-      "downwash_x",   "downwash_y",   "downwash_z",   "power"};
+      "lift_x",       "lift_y",     "lift_z",       "drag_x",
+      "drag_y",       "drag_z",     "added_mass_x", "added_mass_y",
+      "added_mass_z", "couple_x",   "couple_y",     "couple_z",
+      "downwash_x",   "downwash_y", "downwash_z",   "power"};
   return names;
 }
 

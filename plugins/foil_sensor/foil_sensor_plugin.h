@@ -27,7 +27,7 @@ class FoilSensorPlugin : public Plugin {
   static constexpr int kLift = 0;            // f_L (3.15) [N]
   static constexpr int kDrag = 3;            // f_D (3.16) [N]
   static constexpr int kAddedMassForce = 6;  // f_A (3.10) at the midpoint [N]
-  static constexpr int kCouple = 9;    // tau_d (3.49) + tau_A [N m]
+  static constexpr int kCouple = 9;          // tau_d (3.49) + tau_A [N m]
   static constexpr int kDownwash = 12;  // w at the quarter chord (3.20) [m/s]
   static constexpr int kPower = 15;     // P given to the fluid [W]
   static constexpr int kDim = 16;

@@ -22,7 +22,7 @@ struct FoilLoad {
 // work on the fluid (a swimmer's cost), negative when the fluid does work on
 // the foil (a turbine, a glider's lift). v_qc_W, v_mid_W are the absolute
 // velocities of the two points, omega_W the foil's angular velocity.
-double FluidPower(const FoilLoad& load, const Vec3& v_qc_W,
-                  const Vec3& v_mid_W, const Vec3& omega_W);
+double FluidPower(const FoilLoad& load, const Vec3& v_qc_W, const Vec3& v_mid_W,
+                  const Vec3& omega_W);
 
 }  // namespace finwing::laws

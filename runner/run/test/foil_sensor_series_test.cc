@@ -23,8 +23,8 @@ struct Swum {
 Swum Swim(bool foil_sensors) {
   fish::FishModelOptions o;
   o.foil_sensors = foil_sensors;
-  auto sim = Simulation::FromXml(
-      fish::FishMjcf(fish::Morphology::TextSet(), o), "fish.xml");
+  auto sim = Simulation::FromXml(fish::FishMjcf(fish::Morphology::TextSet(), o),
+                                 "fish.xml");
   run::RunSettings s;
   s.duration = 2;
   s.average_from = 1;
@@ -55,7 +55,8 @@ TEST(FoilSensorSeries, ColumnsWithoutChangingTheMotion) {
   EXPECT_EQ(with.summary.mean_power, without.summary.mean_power);
   EXPECT_EQ(with.summary.steps, without.summary.steps);
   const size_t dim = FoilSensorPlugin::kDim;
-  ASSERT_EQ(with.series.columns.size(), without.series.columns.size() + 2 * dim);
+  ASSERT_EQ(with.series.columns.size(),
+            without.series.columns.size() + 2 * dim);
   ASSERT_EQ(with.series.rows(), without.series.rows());
   for (size_t c = 0; c < without.series.columns.size(); ++c) {
     EXPECT_EQ(with.series.columns[c], without.series.columns[c]);
@@ -82,8 +83,7 @@ TEST(FoilSensorSeries, ColumnsWithoutChangingTheMotion) {
   int count = 0;
   for (size_t r = 0; r < s.rows(); ++r) {
     const double time = s.values[r * n + t];
-    if (time < with.summary.average_start ||
-        time >= with.summary.average_end) {
+    if (time < with.summary.average_start || time >= with.summary.average_end) {
       continue;
     }
     sum += s.values[r * n + p_body] + s.values[r * n + p_fin];
