@@ -422,6 +422,7 @@ std::string EllipsoidReferenceXml(const fish::Morphology& morphology,
   fish::FishModelOptions options;
   options.name = "mujoco_ellipsoid_reference";
   options.gait = gait;
+  options.foil_sensors = false;  // no foils to read
   options.comment =
       "finwing compare --reference mujoco-ellipsoid: MuJoCo's ellipsoid fluid "
       "model in place of finwing's foil, downwash and added-mass plugins";
