@@ -13,6 +13,7 @@ add_library(finwing SHARED
   laws/added_mass.cc
   laws/prescribed_motion.cc
   laws/buoyancy.cc
+  laws/fluid_power.cc
   host/medium.cc
   host/registry.cc
   host/plugin_set.cc
@@ -37,6 +38,8 @@ add_library(finwing SHARED
   damper/register.cc
   buoyancy/buoyancy_plugin.cc
   buoyancy/register.cc
+  foil_sensor/foil_sensor_plugin.cc
+  foil_sensor/register.cc
   balance/balance_plugin.cc
   balance/register.cc
   gait_servo/gait_servo_plugin.cc
