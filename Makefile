@@ -69,4 +69,5 @@ lint: deps
 	@scripts/lint.sh
 
 format:
-	@git ls-files '*.cc' '*.h' | grep -E '^(plugins|runner|tests|render|assets|models)/' | xargs clang-format-14 -i
+	@git ls-files '*.cc' '*.h' | grep -E '^(plugins|runner|tests|render|assets|models|python)/' | xargs clang-format-14 -i
+	@git ls-files '*.py' | xargs .venv/bin/ruff format -q

@@ -47,3 +47,13 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/models/ DESTINATION finwing/models
   COMPONENT python EXCLUDE_FROM_ALL
   FILES_MATCHING PATTERN "*.xml" PATTERN "*.obj" PATTERN "*.stl"
   PATTERN "generator" EXCLUDE PATTERN "files" EXCLUDE)
+
+# Type stubs of the extension module (nanobind's stubgen imports the built
+# module), installed beside it.
+nanobind_add_stub(finwing_python_stub
+  MODULE _finwing
+  OUTPUT ${CMAKE_BINARY_DIR}/python/finwing/_finwing.pyi
+  PYTHON_PATH ${CMAKE_BINARY_DIR}/python/finwing
+  DEPENDS finwing_python)
+install(FILES ${CMAKE_BINARY_DIR}/python/finwing/_finwing.pyi DESTINATION finwing
+  COMPONENT python EXCLUDE_FROM_ALL)

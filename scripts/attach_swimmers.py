@@ -7,6 +7,7 @@ same gait servo under the model's own MuJoCo fluid model (docs/attach.md).
 Writes each model with `finwing attach`, steps it with plain mujoco.mj_step
 and prints the mean forward speed over the last periods.
 """
+
 import argparse
 import pathlib
 import subprocess
@@ -27,8 +28,10 @@ def source_model(name, folder):
     """The input MJCF of a case, written into `folder` when generated."""
     if name == "gymnasium":
         import gymnasium
+
         return pathlib.Path(gymnasium.__file__).parent / "envs/mujoco/assets/swimmer.xml"
     from dm_control.suite import swimmer
+
     xml, assets = swimmer.get_model_and_assets(6)
     for path, data in assets.items():
         target = folder / path
@@ -49,8 +52,12 @@ def builtin_spec(spec_path, folder):
 
 
 def attach(finwing, model, spec, out):
-    subprocess.run([finwing, "attach", str(model), "--spec", str(spec),
-                    "--out", str(out)], check=True, capture_output=True, text=True)
+    subprocess.run(
+        [finwing, "attach", str(model), "--spec", str(spec), "--out", str(out)],
+        check=True,
+        capture_output=True,
+        text=True,
+    )
     return out
 
 
@@ -77,8 +84,9 @@ def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--finwing", default=str(ROOT / "build/bin/finwing"))
     args = parser.parse_args()
-    library = subprocess.run([args.finwing, "--plugin-library"], check=True,
-                             capture_output=True, text=True).stdout.strip()
+    library = subprocess.run(
+        [args.finwing, "--plugin-library"], check=True, capture_output=True, text=True
+    ).stdout.strip()
     mujoco.mj_loadPluginLibrary(library)
     print("| model | gait | finwing foils (m/s) | MuJoCo's fluid model (m/s) |")
     print("|---|---|---|---|")
@@ -88,14 +96,20 @@ def main():
             spec = ROOT / "experiments" / spec_name
             model = source_model(name, folder)
             ours = attach(args.finwing, model, spec, folder / f"{name}_finwing.xml")
-            theirs = attach(args.finwing, model, builtin_spec(spec, folder),
-                            folder / f"{name}_builtin.xml")
+            theirs = attach(
+                args.finwing, model, builtin_spec(spec, folder), folder / f"{name}_builtin.xml"
+            )
             v_ours, _ = forward_speed(ours, root, forward)
             v_theirs, _ = forward_speed(theirs, root, forward)
-            gait = [l for l in spec.read_text().splitlines()
-                    if l.split("=")[0].strip() in ("omega_hz", "amp_deg", "wave_deg")]
-            print(f"| {name} | {', '.join(g.replace(' ', '') for g in gait)} "
-                  f"| {v_ours:.4f} | {v_theirs:.4f} |")
+            gait = [
+                l
+                for l in spec.read_text().splitlines()
+                if l.split("=")[0].strip() in ("omega_hz", "amp_deg", "wave_deg")
+            ]
+            print(
+                f"| {name} | {', '.join(g.replace(' ', '') for g in gait)} "
+                f"| {v_ours:.4f} | {v_theirs:.4f} |"
+            )
     return 0
 
 

@@ -61,8 +61,10 @@ def main() -> None:
     if hasattr(os, "sched_setaffinity"):
         os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})
     print(f"finwing/Tuna-v0 against plain mujoco.mj_step (mujoco {mujoco.__version__}, one core)")
-    print(f"{'variant':>8} {'frame_skip':>10} {'env steps/s':>12} {'physics/s':>10} "
-          f"{'plain/s':>9} {'ratio':>6}")
+    print(
+        f"{'variant':>8} {'frame_skip':>10} {'env steps/s':>12} {'physics/s':>10} "
+        f"{'plain/s':>9} {'ratio':>6}"
+    )
     gait = np.array([15.0, 30.0, 90.0])
     for kind, action in (("gait", gait), ("torque", np.array([1.0, -1.0]))):
         for frame_skip in (1, 10):
@@ -70,8 +72,10 @@ def main() -> None:
             plain = plain_rate(env.model, args.physics_steps, args.repeats)
             rate = env_rate(env, action, args.physics_steps // frame_skip, args.repeats)
             physics = rate * frame_skip
-            print(f"{kind:>8} {frame_skip:>10} {rate:>12.0f} {physics:>10.0f} "
-                  f"{plain:>9.0f} {physics / plain:>6.2f}")
+            print(
+                f"{kind:>8} {frame_skip:>10} {rate:>12.0f} {physics:>10.0f} "
+                f"{plain:>9.0f} {physics / plain:>6.2f}"
+            )
     print(f"plugin library: {finwing.plugin_library()}")
 
 

@@ -28,20 +28,38 @@ ALLOWED = {
     "runner/output/": ["plugins/", "assets/"],
     "runner/run/": ["runner/output/", "plugins/", "models/", "assets/"],
     "runner/analytic/": ["models/"] + PLUGINS_PURE,
-    "runner/compare/": ["runner/sweep/", "runner/run/", "runner/analytic/",
-                        "runner/output/", "plugins/", "models/", "assets/"],
+    "runner/compare/": [
+        "runner/sweep/",
+        "runner/run/",
+        "runner/analytic/",
+        "runner/output/",
+        "plugins/",
+        "models/",
+        "assets/",
+    ],
     "runner/averaging/": ["runner/output/", "plugins/", "assets/"],
-    "runner/sweep/": ["runner/run/", "runner/output/", "plugins/", "models/",
-                      "assets/"],
-    "runner/optimize/": ["runner/sweep/", "runner/run/", "runner/output/",
-                         "plugins/", "models/", "assets/"],
-    "runner/tunnel/": ["runner/optimize/", "runner/sweep/", "runner/run/",
-                       "runner/output/", "plugins/", "models/", "assets/"],
+    "runner/sweep/": ["runner/run/", "runner/output/", "plugins/", "models/", "assets/"],
+    "runner/optimize/": [
+        "runner/sweep/",
+        "runner/run/",
+        "runner/output/",
+        "plugins/",
+        "models/",
+        "assets/",
+    ],
+    "runner/tunnel/": [
+        "runner/optimize/",
+        "runner/sweep/",
+        "runner/run/",
+        "runner/output/",
+        "plugins/",
+        "models/",
+        "assets/",
+    ],
     "runner/attach/": ["plugins/", "assets/"],
     "runner/cli/": ["runner/", "render/", "plugins/", "models/", "assets/"],
 }
-PROJECT_ROOTS = ("plugins/", "models/", "assets/", "render/", "runner/",
-                 "tests/")
+PROJECT_ROOTS = ("plugins/", "models/", "assets/", "render/", "runner/", "tests/")
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.M)
 
 
@@ -61,8 +79,10 @@ def problems_of(path, text):
             continue  # a system or generated header
         if is_test(path):
             if include.startswith("runner/cli/"):
-                problems.append(f"{path}: a test includes {include} (the "
-                                "command line is tested through the program)")
+                problems.append(
+                    f"{path}: a test includes {include} (the "
+                    "command line is tested through the program)"
+                )
             continue
         if is_test(include):
             problems.append(f"{path}: includes the test header {include}")
@@ -74,9 +94,10 @@ def problems_of(path, text):
         if include.startswith(layer):
             continue
         if not any(include.startswith(f) for f in ALLOWED[layer]):
-            problems.append(f"{path}: includes {include}, but {layer} may "
-                            "include only " +
-                            (", ".join(ALLOWED[layer]) or "itself"))
+            problems.append(
+                f"{path}: includes {include}, but {layer} may "
+                "include only " + (", ".join(ALLOWED[layer]) or "itself")
+            )
     return problems
 
 
@@ -86,11 +107,13 @@ def cli_problems(root):
     folder = root / "runner/cli"
     if not folder.is_dir():
         return []
-    return [f"runner/cli/{p.name}: only main.cc and cmd_*.cc belong in the "
-            "command line; put the code in a library of runner/"
-            for p in sorted(folder.iterdir())
-            if p.name not in ("main.cc", "CMakeLists.txt")
-            and not (p.name.startswith("cmd_") and p.suffix == ".cc")]
+    return [
+        f"runner/cli/{p.name}: only main.cc and cmd_*.cc belong in the "
+        "command line; put the code in a library of runner/"
+        for p in sorted(folder.iterdir())
+        if p.name not in ("main.cc", "CMakeLists.txt")
+        and not (p.name.startswith("cmd_") and p.suffix == ".cc")
+    ]
 
 
 def main():
@@ -109,8 +132,7 @@ def main():
     problems += cli_problems(root)
     for p in problems:
         print(p)
-    print(f"layering: {files} files, {len(problems)} findings against the "
-          "layers")
+    print(f"layering: {files} files, {len(problems)} findings against the layers")
     return 1 if problems else 0
 
 

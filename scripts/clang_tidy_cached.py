@@ -17,6 +17,7 @@ DIR (default ${XDG_CACHE_HOME:-~/.cache}/finwing/clang-tidy), which can be
 deleted at any time. This is what ctcache does for clang-tidy; checking all
 160 units costs about 26 min of CPU on this project, the keys under 1.
 """
+
 import argparse
 import concurrent.futures
 import hashlib
@@ -46,8 +47,9 @@ def drop_output(args):
 def unit_key(entry, root, salt):
     args = entry.get("arguments") or shlex.split(entry["command"])
     args = drop_output(args)
-    pre = subprocess.run(args + ["-E", "-C"], cwd=entry["directory"],
-                         capture_output=True, check=False)
+    pre = subprocess.run(
+        args + ["-E", "-C"], cwd=entry["directory"], capture_output=True, check=False
+    )
     if pre.returncode != 0:
         return None  # clang-tidy will report the error itself
     h = hashlib.sha256(salt)
@@ -64,8 +66,7 @@ def check_unit(entry, args, salt, root):
     cmd = [TIDY, "-p", args.build, "--quiet"]
     if args.checks:
         cmd.append("--checks=" + args.checks)
-    run = subprocess.run(cmd + [path], capture_output=True, text=True,
-                         check=False)
+    run = subprocess.run(cmd + [path], capture_output=True, text=True, check=False)
     text = run.stdout + run.stderr
     clean = run.returncode == 0 and not re.search(r"(warning|error):", text)
     if clean and key:
@@ -80,10 +81,8 @@ def main():
     p.add_argument("regex")
     p.add_argument("--checks", default="")
     p.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
-    cache_home = os.environ.get("XDG_CACHE_HOME",
-                                os.path.expanduser("~/.cache"))
-    p.add_argument("--cache",
-                   default=os.path.join(cache_home, "finwing", "clang-tidy"))
+    cache_home = os.environ.get("XDG_CACHE_HOME", os.path.expanduser("~/.cache"))
+    p.add_argument("--cache", default=os.path.join(cache_home, "finwing", "clang-tidy"))
     p.add_argument("--no-cache", action="store_true")
     args = p.parse_args()
     root = os.path.realpath(args.root)
@@ -91,8 +90,7 @@ def main():
 
     with open(os.path.join(args.build, "compile_commands.json")) as f:
         entries = [e for e in json.load(f) if re.search(args.regex, e["file"])]
-    version = subprocess.run([TIDY, "--version"], capture_output=True,
-                             check=True).stdout
+    version = subprocess.run([TIDY, "--version"], capture_output=True, check=True).stdout
     with open(os.path.join(root, ".clang-tidy"), "rb") as f:
         salt = version + f.read() + args.checks.encode()
 
@@ -105,9 +103,11 @@ def main():
             if not clean:
                 failed += 1
                 print(f"clang-tidy: {os.path.relpath(path, root)}:\n{text}")
-    print(f"clang-tidy: {len(entries)} units, {len(entries) - skipped} "
-          f"checked, {skipped} unchanged since a clean check, {failed} with "
-          f"findings")
+    print(
+        f"clang-tidy: {len(entries)} units, {len(entries) - skipped} "
+        f"checked, {skipped} unchanged since a clean check, {failed} with "
+        f"findings"
+    )
     return 1 if failed else 0
 
 

@@ -11,7 +11,7 @@ JOBS=${JOBS:-$(nproc)}
 # Extra clang-tidy checks, added to .clang-tidy's (CI passes
 # -checks=-clang-analyzer-* to stay within its time).
 TIDY_CHECKS=${TIDY_CHECKS:-}
-DIRS='plugins|runner|tests|render|assets|models'
+DIRS='plugins|runner|tests|render|assets|models|python'
 
 if git rev-parse --is-inside-work-tree >/dev/null 2>&1; then
   mapfile -t sources < <(git ls-files '*.cc' '*.h' | grep -E "^($DIRS)/")
@@ -24,6 +24,22 @@ status=0
 echo "lint: clang-format (${#sources[@]} files)"
 if ! clang-format-14 --dry-run --Werror "${sources[@]}"; then
   echo "lint: clang-format: run 'make format'"
+  status=1
+fi
+
+echo "lint: Python (ruff format and check, mypy --strict on the package)"
+PY_TYPED=(python/finwing tests/python/test_package.py tests/python/test_tuna_env.py
+  scripts/bench_env.py)
+mapfile -t py_sources < <(git ls-files '*.py' 2>/dev/null || find . -name '*.py' -not -path './.venv/*' -not -path './build*')
+if ! .venv/bin/ruff format --check -q "${py_sources[@]}" ||
+   ! .venv/bin/ruff check -q "${PY_TYPED[@]}"; then
+  echo "lint: ruff: run 'make format'"
+  status=1
+fi
+# mypy reads the installed package, whose extension stubs the build made.
+if ! (cd /tmp && "$OLDPWD/.venv/bin/mypy" --config-file "$OLDPWD/pyproject.toml" -p finwing) ||
+   ! .venv/bin/mypy --config-file pyproject.toml "${PY_TYPED[@]:1}"; then
+  echo "lint: mypy found problems (the package: make python first)"
   status=1
 fi
 

@@ -79,8 +79,8 @@ void BindLive(nb::module_& m) {
         "Merges gait keys over the servo's model gait (strict parse).");
   m.def("servo_gait", &Gait, nb::arg("model"), nb::arg("data"),
         nb::arg("instance"), "The servo's gait as key=value text.");
-  m.def("servo_start_on_path", &StartOnPath, nb::arg("model"),
-        nb::arg("data"), nb::arg("instance"),
+  m.def("servo_start_on_path", &StartOnPath, nb::arg("model"), nb::arg("data"),
+        nb::arg("instance"),
         "Puts the servo's joints on their paths at data.time.");
 }
 

@@ -26,8 +26,9 @@ std::string FishMjcf(const std::string& preset,
                      bool downwash, const std::string& name, double timestep,
                      const std::string& integrator) {
   if (!fish::Preset(preset)) {
-    throw ConfigError("finwing.fish: preset '" + preset +
-                      "': expected text, appendix, carangiform or anguilliform");
+    throw ConfigError(
+        "finwing.fish: preset '" + preset +
+        "': expected text, appendix, carangiform or anguilliform");
   }
   fish::FishModelRequest request;
   request.preset = preset;
@@ -115,7 +116,8 @@ std::string OrnithopterMjcf(const nb::dict& options) {
     const auto it = keys.find(name);
     if (it == keys.end()) {
       std::string valid;
-      for (const auto& [k, setter] : keys) valid += (valid.empty() ? "" : ", ") + k;
+      for (const auto& [k, setter] : keys)
+        valid += (valid.empty() ? "" : ", ") + k;
       throw ConfigError("finwing.ornithopter: unknown option '" + name +
                         "'; valid: " + valid);
     }

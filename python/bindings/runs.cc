@@ -10,8 +10,8 @@
 
 #include <cmath>
 #include <map>
-#include <nlohmann/json.hpp>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -57,8 +57,8 @@ nb::tuple RunModel(const RunRequest& request) {
                             request.progress);
     const run::RunSummary s = run.Run(&bar);
     summary = run::SummaryJson(s).dump();
-    gait = run.servo() ? run.servo()->gait().ToString(run.servo()->layout())
-                       : "";
+    gait =
+        run.servo() ? run.servo()->gait().ToString(run.servo()->layout()) : "";
     series = run.series();
   }
   const size_t columns = series.columns.size();
@@ -136,8 +136,7 @@ void BindRuns(nb::module_& m) {
   m.def("run", &Run, nb::arg("model"), nb::arg("xml"), nb::arg("base_dir"),
         nb::arg("gait"), nb::arg("duration"), nb::arg("average_from"),
         nb::arg("initial_speed").none(), nb::arg("sample_interval"),
-        nb::arg("timestep").none(), nb::arg("integrator"),
-        nb::arg("progress"),
+        nb::arg("timestep").none(), nb::arg("integrator"), nb::arg("progress"),
         "Runs a model with its gait: (summary JSON, gait, columns, series).");
   m.def("compare", &Compare, nb::arg("fish"), nb::arg("gait"),
         nb::arg("duration"), nb::arg("average_from"), nb::arg("initial_speed"),

@@ -40,7 +40,7 @@ if _registered_elsewhere():
     )
 
 try:
-    from . import _finwing
+    from . import _finwing as _finwing
 except ImportError as error:  # a libmujoco of another version
     raise ImportError(
         f"finwing could not load its extension module with mujoco "

@@ -25,15 +25,15 @@ def read_table(path: pathlib.Path) -> npt.NDArray[np.void]:
     with open(path, newline="", encoding="utf-8") as file:
         rows = list(csv.reader(file))
     header, body = rows[0], rows[1:]
-    columns = list(zip(*body)) if body else [() for _ in header]
+    columns = list(zip(*body, strict=True)) if body else [() for _ in header]
     fields: list[tuple[str, Any]] = []
     values: list[Any] = []
-    for name, column in zip(header, columns):
+    for name, column in zip(header, columns, strict=True):
         kind, array = _column(column)
         fields.append((name, kind))
         values.append(array)
     table = np.empty(len(body), dtype=fields)
-    for (name, _), column_values in zip(fields, values):
+    for (name, _), column_values in zip(fields, values, strict=True):
         table[name] = column_values
     return table
 

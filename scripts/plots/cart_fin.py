@@ -3,6 +3,7 @@ per period) position and speed of the cart.
 
 Usage: cart_fin.py ACTUAL_CSV AVERAGED_CSV OUT_PNG (columns t, x, xdot)
 """
+
 import csv
 import sys
 

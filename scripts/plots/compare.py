@@ -4,6 +4,7 @@ model, the analytic model and (if present) the MuJoCo ellipsoid reference.
 
 usage: compare.py TRAJECTORIES.csv OUT.png [TITLE]
 """
+
 import csv
 import sys
 
@@ -29,13 +30,10 @@ def main():
     models = [("plugin", "C0", "-"), ("analytic", "C3", "--")]
     if "x_reference" in data:
         models.append(("reference", "C2", ":"))
-    fig, (ax_path, ax_head, ax_err) = plt.subplots(
-        3, 1, figsize=(8, 10), constrained_layout=True)
+    fig, (ax_path, ax_head, ax_err) = plt.subplots(3, 1, figsize=(8, 10), constrained_layout=True)
     for name, color, style in models:
-        ax_path.plot(data["x_" + name], data["y_" + name], style, color=color,
-                     label=name)
-        ax_head.plot(data["t"], data["theta_" + name], style, color=color,
-                     label=name)
+        ax_path.plot(data["x_" + name], data["y_" + name], style, color=color, label=name)
+        ax_head.plot(data["t"], data["theta_" + name], style, color=color, label=name)
     ax_path.set_xlabel("x [m]")
     ax_path.set_ylabel("y [m]")
     ax_path.set_title(f"{title}: nose path")
@@ -44,9 +42,12 @@ def main():
     ax_head.set_xlabel("t [s]")
     ax_head.set_ylabel("heading theta_b [rad]")
     ax_head.legend()
-    dist = [((xp - xa) ** 2 + (yp - ya) ** 2) ** 0.5
-            for xp, yp, xa, ya in zip(data["x_plugin"], data["y_plugin"],
-                                      data["x_analytic"], data["y_analytic"])]
+    dist = [
+        ((xp - xa) ** 2 + (yp - ya) ** 2) ** 0.5
+        for xp, yp, xa, ya in zip(
+            data["x_plugin"], data["y_plugin"], data["x_analytic"], data["y_analytic"]
+        )
+    ]
     ax_err.semilogy(data["t"], [max(d, 1e-16) for d in dist], color="C1")
     ax_err.set_xlabel("t [s]")
     ax_err.set_ylabel("|nose plugin - nose analytic| [m]")

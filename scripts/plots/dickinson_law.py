@@ -7,6 +7,7 @@ plugins/laws/foil_laws.cc (tested in tests/laws_foil_test.cc).
 
 usage: dickinson_law.py OUT.png
 """
+
 import math
 import sys
 
@@ -30,8 +31,7 @@ def corrected_lift(a_deg: float) -> float:
     """The fit minus c_l,fit(0) cos^2 a + c_l,fit(90) sin^2 a: zero at 0 and
     90 deg, the fit's slopes there."""
     a = math.radians(a_deg)
-    return (fit_lift(a_deg) - fit_lift(0) * math.cos(a) ** 2 -
-            fit_lift(90) * math.sin(a) ** 2)
+    return fit_lift(a_deg) - fit_lift(0) * math.cos(a) ** 2 - fit_lift(90) * math.sin(a) ** 2
 
 
 def extended(alpha_deg: float, corrected: bool) -> tuple[float, float]:
@@ -50,20 +50,22 @@ def main() -> None:
     if len(sys.argv) != 2:
         sys.exit(__doc__)
     # Points either side of the symmetry lines, so the jumps show as jumps.
-    alphas = sorted({x * 0.25 for x in range(-719, 721)} | {-180 + 1e-6} |
-                    {s * 1e-6 for s in (-1, 1)} |
-                    {s * (90 + e) for s in (-1, 1) for e in (-1e-6, 1e-6)})
-    fig, (ax_l, ax_d) = plt.subplots(1, 2, figsize=(10, 3.8),
-                                     constrained_layout=True)
-    for corrected, style, name in ((False, "C3--", "fit, plate-extended "
-                                    "(before)"),
-                                   (True, "C0-", "finwing (after)")):
+    alphas = sorted(
+        {x * 0.25 for x in range(-719, 721)}
+        | {-180 + 1e-6}
+        | {s * 1e-6 for s in (-1, 1)}
+        | {s * (90 + e) for s in (-1, 1) for e in (-1e-6, 1e-6)}
+    )
+    fig, (ax_l, ax_d) = plt.subplots(1, 2, figsize=(10, 3.8), constrained_layout=True)
+    for corrected, style, name in (
+        (False, "C3--", "fit, plate-extended (before)"),
+        (True, "C0-", "finwing (after)"),
+    ):
         cl, cd = zip(*(extended(a, corrected) for a in alphas))
         ax_l.plot(alphas, cl, style, lw=1.2, label=name)
         ax_d.plot(alphas, cd, style, lw=1.2, label=name)
     # Close-ups of the symmetry lines, where the extended fit jumps.
-    for box, lo, hi in (([0.70, 0.60, 0.28, 0.34], 85, 95),
-                        ([0.52, 0.06, 0.22, 0.34], -3, 3)):
+    for box, lo, hi in (([0.70, 0.60, 0.28, 0.34], 85, 95), ([0.52, 0.06, 0.22, 0.34], -3, 3)):
         inset = ax_l.inset_axes(box)
         near = [a for a in alphas if lo <= a <= hi]
         for corrected, style in ((False, "C3--"), (True, "C0-")):

@@ -1,5 +1,6 @@
 """Fig. 3.10: cumulative force impulse of the Table 3.2 foil for each pitch
 phase, and the net force per period against the phase."""
+
 import csv
 import sys
 
@@ -24,8 +25,7 @@ def main(summary_csv, series_csv, out_png):
         rows = [r for r in series if float(r["phi_deg"]) == phi]
         t = [float(r["t"]) for r in rows]
         colour = cmap(k / max(1, len(phases) - 1))
-        axes[0].plot(t, [float(r["impulse_x"]) for r in rows], color=colour,
-                     label=f"{phi:g}")
+        axes[0].plot(t, [float(r["impulse_x"]) for r in rows], color=colour, label=f"{phi:g}")
         axes[1].plot(t, [float(r["impulse_y"]) for r in rows], color=colour)
     axes[0].set_title("(a) net force in x: cumulative impulse")
     axes[1].set_title("(b) net force in y: cumulative impulse")

@@ -5,6 +5,7 @@ dashed ("before"), the second solid ("after").
 
 usage: tunnel_before_after.py BEFORE_DIR AFTER_DIR OUT.png [BEFORE AFTER]
 """
+
 import csv
 import os
 import sys
@@ -24,8 +25,13 @@ def read(run: str) -> dict[Key, tuple[float, float]]:
         rows = [r for r in csv.DictReader(f) if r["status"] == "ok"]
     if not rows:
         sys.exit(f"tunnel_before_after.py: {path}: no ok points")
-    return {(float(r["alpha_deg"]), float(r["re"]), float(r["freq_hz"])):
-            (float(r["CL"]), float(r["CD"])) for r in rows}
+    return {
+        (float(r["alpha_deg"]), float(r["re"]), float(r["freq_hz"])): (
+            float(r["CL"]),
+            float(r["CD"]),
+        )
+        for r in rows
+    }
 
 
 def main() -> None:
@@ -39,18 +45,25 @@ def main() -> None:
     freqs = sorted({k[2] for k in before})
     alphas = sorted({k[0] for k in before})
     cmap = plt.get_cmap("plasma")
-    fig, axes = plt.subplots(2, len(res), figsize=(4.2 * len(res), 6.4),
-                             squeeze=False, constrained_layout=True)
+    fig, axes = plt.subplots(
+        2, len(res), figsize=(4.2 * len(res), 6.4), squeeze=False, constrained_layout=True
+    )
     for column, re in enumerate(res):
         for row, label in enumerate(("C_L", "C_D")):
             ax = axes[row][column]
             for i, f in enumerate(freqs):
                 colour = cmap(i / max(1, len(freqs) - 1) * 0.85)
-                for run, style, name in ((before, "--", names[0]),
-                                         (after, "-", names[1])):
-                    ax.plot(alphas, [run[(a, re, f)][row] for a in alphas],
-                            style, color=colour, lw=1.1, marker="o", ms=2,
-                            label=f"{f:g} Hz, {name}")
+                for run, style, name in ((before, "--", names[0]), (after, "-", names[1])):
+                    ax.plot(
+                        alphas,
+                        [run[(a, re, f)][row] for a in alphas],
+                        style,
+                        color=colour,
+                        lw=1.1,
+                        marker="o",
+                        ms=2,
+                        label=f"{f:g} Hz, {name}",
+                    )
             ax.axhline(0, color="0.6", lw=0.5)
             ax.grid(alpha=0.3)
             ax.set_xlabel("alpha [deg]")

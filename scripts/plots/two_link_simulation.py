@@ -3,6 +3,7 @@
 Usage: two_link_simulation.py SIMULATION_CSV AVERAGED_CSV LABEL OUT_PNG
 Both CSVs have t, the coordinates and desired_<coordinate> columns.
 """
+
 import csv
 import sys
 
@@ -23,8 +24,7 @@ def main(sim_csv, avg_csv, label, out_png):
     header, sim = read(sim_csv)
     _, avg = read(avg_csv)
     names = [h for h in header[1:] if not h.startswith("desired_")]
-    fig, axes = plt.subplots(len(names), 1, sharex=True,
-                             figsize=(8, 2.4 * len(names)))
+    fig, axes = plt.subplots(len(names), 1, sharex=True, figsize=(8, 2.4 * len(names)))
     for k, name in enumerate(names):
         ax = axes[k]
         ax.plot(sim[0], sim[k + 1], linewidth=0.6, label="actual (MuJoCo)")

@@ -3,6 +3,7 @@
 Usage: two_link_waveforms.py OPTIMAL_WAVEFORMS_CSV OUT_PNG
 The CSV has t and COST_FAMILY_v<i> columns (finwing averaging --out).
 """
+
 import csv
 import sys
 
@@ -23,16 +24,22 @@ def main(path, out_png):
         columns.setdefault(label, {})[int(which)] = [r[k] for r in data]
     costs = sorted({label.split("_")[0] for label in columns})
     inputs = sorted({i for c in columns.values() for i in c})
-    fig, axes = plt.subplots(len(costs), len(inputs), squeeze=False,
-                             figsize=(5.5 * len(inputs), 3.6 * len(costs)))
+    fig, axes = plt.subplots(
+        len(costs), len(inputs), squeeze=False, figsize=(5.5 * len(inputs), 3.6 * len(costs))
+    )
     styles = ["-", "--", "-.", ":", (0, (5, 1)), (0, (3, 1, 1, 1))]
     for r, cost in enumerate(costs):
         labels = [lb for lb in columns if lb.split("_")[0] == cost]
         for c, i in enumerate(inputs):
             ax = axes[r][c]
             for k, lb in enumerate(labels):
-                ax.plot(t, columns[lb][i], linestyle=styles[k % len(styles)],
-                        linewidth=1.5, label=lb.split("_", 1)[1])
+                ax.plot(
+                    t,
+                    columns[lb][i],
+                    linestyle=styles[k % len(styles)],
+                    linewidth=1.5,
+                    label=lb.split("_", 1)[1],
+                )
             ax.set_title("least %s: v_%d" % (cost, i))
             ax.set_xlabel("t")
             ax.grid(alpha=0.3)

@@ -32,9 +32,13 @@ import sys
 import tempfile
 from pathlib import Path
 
-SANITIZER_REPORTS = ("ERROR: AddressSanitizer", "ERROR: LeakSanitizer",
-                     "runtime error:", "UndefinedBehaviorSanitizer",
-                     "ThreadSanitizer")
+SANITIZER_REPORTS = (
+    "ERROR: AddressSanitizer",
+    "ERROR: LeakSanitizer",
+    "runtime error:",
+    "UndefinedBehaviorSanitizer",
+    "ThreadSanitizer",
+)
 TIMEOUT_S = 120
 
 
@@ -70,8 +74,7 @@ def read_case(path):
         key, sep, value = line.partition(":")
         key, value = key.strip(), value.strip()
         if not sep or key not in case:
-            raise CatalogueError(
-                f"{path}:{number}: expected one of {', '.join(case)}: VALUE")
+            raise CatalogueError(f"{path}:{number}: expected one of {', '.join(case)}: VALUE")
         if key == "exit":
             case["exit"] = int(value)
         elif key == "why":
@@ -87,8 +90,9 @@ def read_case(path):
 
 def subcommands(finwing):
     """The subcommands `finwing --help` lists."""
-    out = subprocess.run([finwing, "--help"], capture_output=True, text=True,
-                         timeout=TIMEOUT_S).stdout
+    out = subprocess.run(
+        [finwing, "--help"], capture_output=True, text=True, timeout=TIMEOUT_S
+    ).stdout
     names, in_list = [], False
     for line in out.splitlines():
         if line.strip().upper().startswith("SUBCOMMANDS"):
@@ -105,14 +109,22 @@ def subcommands(finwing):
 def run_one(finwing, cases_dir, input_path, command, case):
     """Runs one command line of one case; returns a list of problems."""
     with tempfile.TemporaryDirectory(prefix="finwing-bad-input-") as work:
-        words = [fill(w, input=str(input_path or ""), cases=str(cases_dir),
-                      out=os.path.join(work, "out"))
-                 for w in shlex.split(command)]
+        words = [
+            fill(
+                w, input=str(input_path or ""), cases=str(cases_dir), out=os.path.join(work, "out")
+            )
+            for w in shlex.split(command)
+        ]
         try:
-            result = subprocess.run([finwing] + words, cwd=work,
-                                    capture_output=True, text=True,
-                                    errors="replace", timeout=TIMEOUT_S,
-                                    stdin=subprocess.DEVNULL)
+            result = subprocess.run(
+                [finwing] + words,
+                cwd=work,
+                capture_output=True,
+                text=True,
+                errors="replace",
+                timeout=TIMEOUT_S,
+                stdin=subprocess.DEVNULL,
+            )
         except subprocess.TimeoutExpired:
             return [f"hung: no exit within {TIMEOUT_S} s"]
         left = sorted(os.listdir(work))
@@ -134,23 +146,33 @@ def run_one(finwing, cases_dir, input_path, command, case):
     if left:
         problems.append(f"left output behind: {', '.join(left)}")
     if problems:
-        problems.append("stderr was:\n    " +
-                        "\n    ".join(err.strip().splitlines()[-15:]))
+        problems.append("stderr was:\n    " + "\n    ".join(err.strip().splitlines()[-15:]))
     return problems
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--finwing", required=True, help="the finwing program")
-    parser.add_argument("--cases", default=Path(__file__).parent, type=Path,
-                        help="the catalogue folder (default: this one)")
-    parser.add_argument("--jobs", default=os.cpu_count() or 1, type=int,
-                        help="runs at once (default: one per core); each "
-                        "has its own working folder")
-    parser.add_argument("--only", nargs="+", metavar="SUBCOMMAND",
-                        help="run only the command lines of these "
-                        "subcommands (a quick loop; the full run checks "
-                        "that every subcommand is covered)")
+    parser.add_argument(
+        "--cases",
+        default=Path(__file__).parent,
+        type=Path,
+        help="the catalogue folder (default: this one)",
+    )
+    parser.add_argument(
+        "--jobs",
+        default=os.cpu_count() or 1,
+        type=int,
+        help="runs at once (default: one per core); each has its own working folder",
+    )
+    parser.add_argument(
+        "--only",
+        nargs="+",
+        metavar="SUBCOMMAND",
+        help="run only the command lines of these "
+        "subcommands (a quick loop; the full run checks "
+        "that every subcommand is covered)",
+    )
     args = parser.parse_args()
     cases_dir = args.cases.resolve()
     args.finwing = str(Path(args.finwing).resolve())
@@ -170,18 +192,23 @@ def main():
         lines = case["command"] or commands.get(kind, [])
         if not lines:
             raise CatalogueError(
-                f"{expect}: no 'command:' line and no '{kind}:' line in "
-                "commands.txt")
+                f"{expect}: no 'command:' line and no '{kind}:' line in commands.txt"
+            )
         if input_path is None and not case["command"]:
-            raise CatalogueError(f"{expect}: no input file {expect.stem} "
-                                 "beside it and no 'command:' line")
+            raise CatalogueError(
+                f"{expect}: no input file {expect.stem} beside it and no 'command:' line"
+            )
         for command in lines:
             if args.only and shlex.split(command)[0] not in args.only:
                 continue
             used.add(shlex.split(command)[0])
-            jobs.append((f"{expect.relative_to(cases_dir)} [{command}]",
-                         case["why"],
-                         (args.finwing, cases_dir, input_path, command, case)))
+            jobs.append(
+                (
+                    f"{expect.relative_to(cases_dir)} [{command}]",
+                    case["why"],
+                    (args.finwing, cases_dir, input_path, command, case),
+                )
+            )
 
     # The runs are independent processes in folders of their own; the
     # failures are reported in the catalogue's order.
@@ -200,20 +227,28 @@ def main():
         raise CatalogueError("`finwing --help` lists no subcommands")
     missing = [c for c in known if c not in used and not args.only]
     for name in missing:
-        failures.append((f"subcommand '{name}'", "no bad-input case runs it",
-                         ["add a case or a commands.txt line for it"]))
+        failures.append(
+            (
+                f"subcommand '{name}'",
+                "no bad-input case runs it",
+                ["add a case or a commands.txt line for it"],
+            )
+        )
     after = sorted(p for p in cases_dir.rglob("*"))
     if after != before:
         new = sorted(set(after) - set(before))
-        failures.append(("the catalogue folder", "a command wrote into it",
-                         [", ".join(str(p) for p in new)]))
+        failures.append(
+            ("the catalogue folder", "a command wrote into it", [", ".join(str(p) for p in new)])
+        )
 
     for label, why, problems in failures:
         print(f"FAIL {label}: {why}")
         for p in problems:
             print(f"  - {p}")
-    print(f"bad inputs: {len(expect_files)} cases, {runs} runs over "
-          f"{len(known) - len(missing)} of {len(known)} subcommands")
+    print(
+        f"bad inputs: {len(expect_files)} cases, {runs} runs over "
+        f"{len(known) - len(missing)} of {len(known)} subcommands"
+    )
     print(f"{passed} passed, {runs - passed} failed")
     return 1 if failures else 0
 

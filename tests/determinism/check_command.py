@@ -42,19 +42,22 @@ POLL_S = 0.01
 
 
 def command_line(command, out, threads):
-    return [w.replace("{out}", str(out)).replace("{threads}", str(threads))
-            for w in command]
+    return [w.replace("{out}", str(out)).replace("{threads}", str(threads)) for w in command]
 
 
 def run_to_end(command, out, threads):
     out.mkdir(parents=True, exist_ok=True)
     cmd = command_line(command, out, threads)
-    result = subprocess.run(cmd, capture_output=True, text=True,
-                            errors="replace", timeout=TIMEOUT_S,
-                            stdin=subprocess.DEVNULL)
+    result = subprocess.run(
+        cmd,
+        capture_output=True,
+        text=True,
+        errors="replace",
+        timeout=TIMEOUT_S,
+        stdin=subprocess.DEVNULL,
+    )
     if result.returncode != 0:
-        raise CheckFailed(f"`{' '.join(cmd)}` exited {result.returncode}:\n"
-                          f"{result.stderr[-3000:]}")
+        raise CheckFailed(f"`{' '.join(cmd)}` exited {result.returncode}:\n{result.stderr[-3000:]}")
 
 
 def snapshot(folder):
@@ -80,8 +83,9 @@ def compare(label_a, a, label_b, b, ignore=()):
             where = label_b if name not in b else label_a
             problems.append(f"{name}: missing from the {where} run")
         elif name not in ignore and a[name] != b[name]:
-            problems.append(f"{name}: {label_a} and {label_b} differ at "
-                            f"{first_difference(a[name], b[name])}")
+            problems.append(
+                f"{name}: {label_a} and {label_b} differ at {first_difference(a[name], b[name])}"
+            )
     if not a:
         problems.append(f"the {label_a} run wrote no files")
     if problems:
@@ -110,10 +114,13 @@ def count_entries(path):
 def kill_part_way(command, out, threads, watch, lines, count=count_lines):
     out.mkdir(parents=True, exist_ok=True)
     cmd = command_line(command, out, threads)
-    process = subprocess.Popen(cmd, stdout=subprocess.DEVNULL,
-                               stderr=subprocess.PIPE,
-                               stdin=subprocess.DEVNULL,
-                               start_new_session=True)
+    process = subprocess.Popen(
+        cmd,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.PIPE,
+        stdin=subprocess.DEVNULL,
+        start_new_session=True,
+    )
     deadline = time.monotonic() + TIMEOUT_S
     while count(out / watch) < lines:
         if process.poll() is not None:
@@ -122,7 +129,8 @@ def kill_part_way(command, out, threads, watch, lines, count=count_lines):
                 f"`{' '.join(cmd)}` exited {process.returncode} before "
                 f"{watch} held {lines} lines or entries, so it was never "
                 f"killed part-way; lower the count or lengthen the run\n"
-                f"{err[-2000:]}")
+                f"{err[-2000:]}"
+            )
         if time.monotonic() > deadline:
             os.killpg(process.pid, signal.SIGKILL)
             raise CheckFailed(f"{watch} did not reach {lines}")
@@ -139,21 +147,22 @@ def main():
         print(__doc__)
         return 2
     split = argv.index("--")
-    command = argv[split + 1:]
+    command = argv[split + 1 :]
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("mode", choices=["threads", "resume", "repeat"])
     parser.add_argument("--threads-list", default="1,2,3")
-    parser.add_argument("--threads", default="2",
-                        help="thread count of the resume runs")
-    parser.add_argument("--kill-when", default=None,
-                        help="FILE:LINES, for resume")
-    parser.add_argument("--ignore", default="",
-                        help="FILE,...: files whose content is not compared "
-                        "(timings, provenance); they must still exist")
-    parser.add_argument("--kill-when-files", default=None,
-                        help="DIR:FILES, for resume")
-    parser.add_argument("--make-out", action="store_true",
-                        help="accepted; the output folder is always made")
+    parser.add_argument("--threads", default="2", help="thread count of the resume runs")
+    parser.add_argument("--kill-when", default=None, help="FILE:LINES, for resume")
+    parser.add_argument(
+        "--ignore",
+        default="",
+        help="FILE,...: files whose content is not compared "
+        "(timings, provenance); they must still exist",
+    )
+    parser.add_argument("--kill-when-files", default=None, help="DIR:FILES, for resume")
+    parser.add_argument(
+        "--make-out", action="store_true", help="accepted; the output folder is always made"
+    )
     opts = parser.parse_args(argv[:split])
     if not command:
         parser.error("no command after --")
@@ -178,17 +187,18 @@ def main():
                 run_to_end(command, out, n)
                 outputs[n] = snapshot(out)
             for n in counts[1:]:
-                compare(f"{counts[0]}-thread", outputs[counts[0]],
-                        f"{n}-thread", outputs[n], ignore)
-            print(f"same bytes with {opts.threads_list} threads "
-                  f"({len(outputs[counts[0]]) - len(ignore)} files compared, "
-                  f"{len(ignore)} ignored)")
+                compare(
+                    f"{counts[0]}-thread", outputs[counts[0]], f"{n}-thread", outputs[n], ignore
+                )
+            print(
+                f"same bytes with {opts.threads_list} threads "
+                f"({len(outputs[counts[0]]) - len(ignore)} files compared, "
+                f"{len(ignore)} ignored)"
+            )
         else:
             trigger = opts.kill_when or opts.kill_when_files
-            if not trigger or ":" not in trigger or (
-                    opts.kill_when and opts.kill_when_files):
-                parser.error("resume needs --kill-when FILE:LINES or "
-                             "--kill-when-files DIR:FILES")
+            if not trigger or ":" not in trigger or (opts.kill_when and opts.kill_when_files):
+                parser.error("resume needs --kill-when FILE:LINES or --kill-when-files DIR:FILES")
             watch, lines = trigger.rsplit(":", 1)
             count = count_lines if opts.kill_when else count_entries
             whole, resumed = tmp / "whole", tmp / "resumed"
@@ -196,22 +206,22 @@ def main():
                 whole.mkdir()
                 resumed.mkdir()
             run_to_end(command, whole, opts.threads)
-            killed_at = kill_part_way(command, resumed, opts.threads, watch,
-                                      int(lines), count)
+            killed_at = kill_part_way(command, resumed, opts.threads, watch, int(lines), count)
             if opts.kill_when:
                 total = count_lines(whole / watch)
                 if killed_at >= total:
-                    raise CheckFailed(f"killed only after all {total} lines "
-                                      f"of {watch} were written")
+                    raise CheckFailed(
+                        f"killed only after all {total} lines of {watch} were written"
+                    )
                 at = f"{killed_at} of {total} lines of {watch}"
             else:
                 if snapshot(resumed) == snapshot(whole):
-                    raise CheckFailed("killed only after the run had "
-                                      "written all its output")
+                    raise CheckFailed("killed only after the run had written all its output")
                 at = f"{killed_at} entries in {watch}"
             run_to_end(command, resumed, opts.threads)
-            compare("uninterrupted", snapshot(whole), "killed-and-resumed",
-                    snapshot(resumed), ignore)
+            compare(
+                "uninterrupted", snapshot(whole), "killed-and-resumed", snapshot(resumed), ignore
+            )
             print(f"killed with {at}; the resumed run gave the same bytes")
     return 0
 

@@ -34,7 +34,7 @@ def kept_lines(path):
     if not path.exists():
         return []
     data = path.read_bytes()
-    complete = data[:data.rfind(b"\n") + 1]
+    complete = data[: data.rfind(b"\n") + 1]
     if len(complete) != len(data):
         with open(path, "r+b") as f:
             f.truncate(len(complete))
@@ -64,8 +64,7 @@ def main():
             os.fsync(f.fileno())
 
         with concurrent.futures.ThreadPoolExecutor(args.threads) as pool:
-            jobs = {pool.submit(point_value, i): i
-                    for i in range(done, args.points)}
+            jobs = {pool.submit(point_value, i): i for i in range(done, args.points)}
             if args.bug == "completion-order":
                 for job in concurrent.futures.as_completed(jobs):
                     write(jobs[job], job.result())

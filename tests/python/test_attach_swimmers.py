@@ -20,15 +20,15 @@ import pytest
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 FINWING = os.environ.get("FINWING", str(ROOT / "build" / "bin" / "finwing"))
 _spec = importlib.util.spec_from_file_location(
-    "attach_swimmers", ROOT / "scripts" / "attach_swimmers.py")
+    "attach_swimmers", ROOT / "scripts" / "attach_swimmers.py"
+)
 swimmers = importlib.util.module_from_spec(_spec)
 _spec.loader.exec_module(swimmers)
 
 
 @pytest.fixture(scope="module", autouse=True)
 def loaded_plugins() -> None:
-    out = subprocess.run([FINWING, "--plugin-library"], check=True,
-                         capture_output=True, text=True)
+    out = subprocess.run([FINWING, "--plugin-library"], check=True, capture_output=True, text=True)
     mujoco.mj_loadPluginLibrary(out.stdout.strip())
 
 
@@ -36,8 +36,9 @@ def loaded_plugins() -> None:
 def test_swims_forward_with_finwing_foils(name: str, tmp_path) -> None:
     spec_name, root, forward = swimmers.CASES[name]
     model = swimmers.source_model(name, tmp_path)
-    out = swimmers.attach(FINWING, model, ROOT / "experiments" / spec_name,
-                          tmp_path / "attached.xml")
+    out = swimmers.attach(
+        FINWING, model, ROOT / "experiments" / spec_name, tmp_path / "attached.xml"
+    )
     xml = ElementTree.parse(out).getroot()
     option = xml.find("option")
     assert option is None or float(option.get("density", "0")) == 0
@@ -55,12 +56,14 @@ def test_swims_forward_with_finwing_foils(name: str, tmp_path) -> None:
 
 def test_refuses_an_unknown_body_and_writes_nothing(tmp_path) -> None:
     spec = tmp_path / "spec.toml"
-    spec.write_text('forward = [1, 0, 0]\n[foils]\nbodies = ["tail"]\n'
-                    'cl = 1\ncd = 2\n')
+    spec.write_text('forward = [1, 0, 0]\n[foils]\nbodies = ["tail"]\ncl = 1\ncd = 2\n')
     model = swimmers.source_model("gymnasium", tmp_path)
     out = tmp_path / "out.xml"
-    run = subprocess.run([FINWING, "attach", str(model), "--spec", str(spec),
-                          "--out", str(out)], capture_output=True, text=True)
+    run = subprocess.run(
+        [FINWING, "attach", str(model), "--spec", str(spec), "--out", str(out)],
+        capture_output=True,
+        text=True,
+    )
     assert run.returncode == 1
     assert "swimmer.xml" in run.stderr and "tail" in run.stderr
     assert list(tmp_path.glob("out*")) == []

@@ -15,9 +15,7 @@ import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 FINWING = os.environ.get("FINWING", str(ROOT / "build" / "bin" / "finwing"))
-SHIPPED = sorted(ROOT.glob("models/*.xml")) + sorted(
-    ROOT.glob("tests/bad_inputs/good/*.xml")
-)
+SHIPPED = sorted(ROOT.glob("models/*.xml")) + sorted(ROOT.glob("tests/bad_inputs/good/*.xml"))
 
 
 @pytest.mark.parametrize("path", SHIPPED, ids=lambda p: p.name)
@@ -34,9 +32,7 @@ def test_shipped_model_is_well_formed(path: pathlib.Path) -> None:
     ],
     ids=["fish_text", "fish_appendix", "ornithopter"],
 )
-def test_generated_model_is_well_formed(
-    command: list[str], tmp_path: pathlib.Path
-) -> None:
+def test_generated_model_is_well_formed(command: list[str], tmp_path: pathlib.Path) -> None:
     out = tmp_path / "model.xml"
     subprocess.run([FINWING, *command, "--out", str(out)], check=True)
     root = ElementTree.parse(out).getroot()

@@ -23,9 +23,7 @@ FINWING = os.environ.get("FINWING", str(ROOT / "build" / "bin" / "finwing"))
 
 
 def plugin_library() -> str:
-    out = subprocess.run(
-        [FINWING, "--plugin-library"], check=True, capture_output=True, text=True
-    )
+    out = subprocess.run([FINWING, "--plugin-library"], check=True, capture_output=True, text=True)
     return out.stdout.strip()
 
 
@@ -68,9 +66,7 @@ def test_bundled_model_loads_and_steps(path: pathlib.Path) -> None:
     assert np.all(np.isfinite(data.qpos)) and np.all(np.isfinite(data.qvel))
 
 
-def tuna_run(
-    integrator: int, timestep: float, duration: float = 30.0
-) -> dict[str, float]:
+def tuna_run(integrator: int, timestep: float, duration: float = 30.0) -> dict[str, float]:
     """The tuna at its default gait (15 Hz, 30 deg, psi_f 90 deg), as
     finwing run starts it: shape on its path at t = 0, 0.3 m/s forward."""
     model = mujoco.MjModel.from_xml_path(str(ROOT / "models" / "tuna.xml"))
@@ -110,9 +106,7 @@ def tuna_run(
         )
         # The servo's torques are MuJoCo's actuator forces.
         tau = data.qfrc_actuator[model.joint("ped1").dofadr[0]]
-        max_torque_mismatch = max(
-            max_torque_mismatch, abs(tau - data.actuator_force[0])
-        )
+        max_torque_mismatch = max(max_torque_mismatch, abs(tau - data.actuator_force[0]))
         if t > 10.0 + 1e-9:
             speed_integral += dt * math.hypot(data.qvel[0], data.qvel[1])
     return {

@@ -13,6 +13,7 @@ import os
 import pathlib
 import subprocess
 import sys
+from collections.abc import Callable
 
 import mujoco
 import numpy as np
@@ -71,11 +72,19 @@ def test_a_second_copy_of_the_plugin_library_is_refused() -> None:
 def test_fish_is_the_generators_model() -> None:
     xml = finwing.fish("carangiform", l0=1.2, mass_fin=[0.5, 0.6], gait={"omega_hz": 8})
     text = cli(
-        "model", "fish", "--preset", "carangiform", "--set", "l0=1.2", "mass_fin=0.5,0.6",
-        "--gait", "omega_hz=8", "--no-meshes",
+        "model",
+        "fish",
+        "--preset",
+        "carangiform",
+        "--set",
+        "l0=1.2",
+        "mass_fin=0.5,0.6",
+        "--gait",
+        "omega_hz=8",
+        "--no-meshes",
     ).stdout
-    body = lambda s: s[s.index("<mujoco"):]  # noqa: E731 (the comments differ)
-    assert body(xml) == body(text)
+    # The comments at the top differ (they name the command).
+    assert xml[xml.index("<mujoco") :] == text[text.index("<mujoco") :]
     model = mujoco.MjModel.from_xml_string(xml)
     assert model.nu == 4  # two peduncle and two fin hinges, servoed
 
@@ -109,7 +118,9 @@ def test_ornithopter_takes_the_cli_options() -> None:
         (lambda: finwing.tunnel(alpha_deg="10", re="-5", freq_hz="0"), "re"),
     ],
 )
-def test_bad_input_raises_value_error_with_finwings_message(call, message: str) -> None:
+def test_bad_input_raises_value_error_with_finwings_message(
+    call: Callable[[], object], message: str
+) -> None:
     with pytest.raises(ValueError) as error:
         call()
     assert message in str(error.value)
@@ -118,17 +129,30 @@ def test_bad_input_raises_value_error_with_finwings_message(call, message: str) 
 def test_a_diverging_simulation_raises_runtime_error() -> None:
     # A gait the servo cannot follow at a fixed 1 ms step (500 Hz, 170 deg).
     with pytest.raises(RuntimeError) as error:
-        finwing.run("tuna", {"omega_hz": 500, "amp_deg": 170}, duration=0.05,
-                    average_from=0, timestep=1e-3)
+        finwing.run(
+            "tuna", {"omega_hz": 500, "amp_deg": 170}, duration=0.05, average_from=0, timestep=1e-3
+        )
     assert "t = " in str(error.value) or "time" in str(error.value)
 
 
 def test_run_agrees_with_the_cli(tmp_path: pathlib.Path) -> None:
     gait = {"omega_hz": 12, "amp_deg": 25, "phase_deg": 80}
     run = finwing.run("tuna", gait, duration=6, average_from=2)
-    cli("run", str(ROOT / "models" / "tuna.xml"), "--duration", "6", "--average-from", "2",
-        "--gait", "omega_hz=12", "amp_deg=25", "phase_deg=80", "--quiet", "--out",
-        str(tmp_path))
+    cli(
+        "run",
+        str(ROOT / "models" / "tuna.xml"),
+        "--duration",
+        "6",
+        "--average-from",
+        "2",
+        "--gait",
+        "omega_hz=12",
+        "amp_deg=25",
+        "phase_deg=80",
+        "--quiet",
+        "--out",
+        str(tmp_path),
+    )
     summary = json.loads((tmp_path / "summary.json").read_text())
     for key in ("mean_speed", "turn_rate", "cost_energy", "stroke_length", "mean_power"):
         assert run.summary[key] == summary[key], key  # the same code, bit for bit
@@ -195,8 +219,21 @@ def test_sweep_agrees_with_the_cli_and_resumes(tmp_path: pathlib.Path) -> None:
 
 def test_tunnel_agrees_with_the_cli(tmp_path: pathlib.Path) -> None:
     result = finwing.tunnel(alpha_deg="5,15", re="13000", freq_hz="0,12", threads=2)
-    cli("tunnel", str(ROOT / "models" / "ornithopter.xml"), "--alpha-deg", "5,15", "--re",
-        "13000", "--freq-hz", "0,12", "--threads", "2", "--out", str(tmp_path), "--no-plots")
+    cli(
+        "tunnel",
+        str(ROOT / "models" / "ornithopter.xml"),
+        "--alpha-deg",
+        "5,15",
+        "--re",
+        "13000",
+        "--freq-hz",
+        "0,12",
+        "--threads",
+        "2",
+        "--out",
+        str(tmp_path),
+        "--no-plots",
+    )
     columns, table = read_csv(tmp_path / "tunnel.csv")
     assert result.points.shape == (4,)
     np.testing.assert_array_equal(result.points["CL"], table[:, columns.index("CL")])
@@ -222,4 +259,4 @@ def test_set_gait_on_a_live_model() -> None:
     with pytest.raises(ValueError, match="0 finwing.gait_servo"):
         finwing.gait(plain, mujoco.MjData(plain))
     with pytest.raises(TypeError):
-        finwing.gait("model", "data")  # type: ignore[arg-type]
+        finwing.gait("model", "data")

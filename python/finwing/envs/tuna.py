@@ -71,7 +71,7 @@ def torque_model(path: str, torque_limit: float) -> mujoco.MjModel:
     for plugin in list(spec.plugins):
         if plugin.plugin_name == "finwing.gait_servo":
             spec.delete(plugin)
-    for name, joint in zip(names, joints):
+    for name, joint in zip(names, joints, strict=True):
         spec.add_actuator(
             name=name,
             target=joint,
@@ -111,7 +111,9 @@ class TunaEnv(gymnasium.Env[Observation, npt.NDArray[np.float64]]):
         _check("reset_noise_scale", reset_noise_scale, 0 <= reset_noise_scale < 1, "in [0, 1)")
         _check("initial_speed", initial_speed, True, "finite [m/s]")
         if frame_skip < 1:
-            raise ValueError(f"finwing/Tuna-v0: frame_skip = {frame_skip}; expected an integer >= 1")
+            raise ValueError(
+                f"finwing/Tuna-v0: frame_skip = {frame_skip}; expected an integer >= 1"
+            )
         path = model_path("tuna")
         self.action_kind = action
         self.model = (
@@ -152,7 +154,7 @@ class TunaEnv(gymnasium.Env[Observation, npt.NDArray[np.float64]]):
         if text_id < 0:
             return ""
         start = self.model.text_adr[text_id]
-        return self.model.text_data[start : start + self.model.text_size[text_id] - 1].decode()
+        return str(self.model.text_data[start : start + self.model.text_size[text_id] - 1].decode())
 
     def _foil_sensors(self) -> dict[str, slice]:
         sensors = {}
@@ -216,16 +218,20 @@ class TunaEnv(gymnasium.Env[Observation, npt.NDArray[np.float64]]):
         return self._observation(), float(reward), False, bool(truncated), info
 
     def _action_values(self, action: npt.NDArray[np.float64]) -> tuple[float, ...]:
-        size = self.action_space.shape[0]
+        size = 3 if self.action_kind == "gait" else 2
         values = tuple(float(v) for v in np.ravel(action))
         if len(values) != size or not all(math.isfinite(v) for v in values):
-            raise ValueError(f"finwing/Tuna-v0: action: expected {size} finite values, got {action!r}")
+            raise ValueError(
+                f"finwing/Tuna-v0: action: expected {size} finite values, got {action!r}"
+            )
         return values
 
     def _apply_gait(self, values: tuple[float, ...]) -> None:
         if values == self._gait:
             return
-        omega, amp, phase = (min(max(v, lo), hi) for v, lo, hi in zip(values, GAIT_LOW, GAIT_HIGH))
+        omega, amp, phase = (
+            min(max(v, lo), hi) for v, lo, hi in zip(values, GAIT_LOW, GAIT_HIGH, strict=True)
+        )
         set_gait(self.model, self.data, {"omega_hz": omega, "amp_deg": amp, "phase_deg": phase})
         self._gait = values
 
@@ -239,7 +245,17 @@ class TunaEnv(gymnasium.Env[Observation, npt.NDArray[np.float64]]):
         rate_p = d.qvel[self._ped]
         rate_f = rate_p + d.qvel[self._fin]
         return np.array(
-            [c * vx + s * vy, -s * vx + c * vy, d.qvel[self._theta], c, s, phi_p, phi_f, rate_p, rate_f]
+            [
+                c * vx + s * vy,
+                -s * vx + c * vy,
+                d.qvel[self._theta],
+                c,
+                s,
+                phi_p,
+                phi_f,
+                rate_p,
+                rate_f,
+            ]
         )
 
     def _info(self, speed: float, cost: float) -> dict[str, Any]:
