@@ -20,6 +20,7 @@ add_library(finwing SHARED
   host/accelerations.cc
   host/mujoco_errors.cc
   host/kinematics.cc
+  host/named_body.cc
   host/actuated_joints.cc
   host/simulation.cc
   host/simulation_kinks.cc

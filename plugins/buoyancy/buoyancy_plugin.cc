@@ -1,5 +1,6 @@
 #include "plugins/buoyancy/buoyancy_plugin.h"
 
+#include "plugins/host/named_body.h"
 #include "plugins/host/plugin_set.h"
 #include "plugins/laws/buoyancy.h"
 
@@ -8,12 +9,7 @@ namespace finwing {
 void BuoyancyPlugin::Init(const mjModel* m, Config& config,
                           const PluginSet& plugins) {
   plugins_ = &plugins;
-  body_name_ = config.RequiredString(kBody);
-  body_ = mj_name2id(m, mjOBJ_BODY, body_name_.c_str());
-  if (body_ <= 0) {
-    throw ConfigError(config.KeyMessage(
-        kBody, "no moving <body name=\"" + body_name_ + "\">"));
-  }
+  body_ = RequiredMovingBody(m, config, kBody, &body_name_);
   volume_ = config.RequiredNumber(kVolume, Range::Positive(), "m^3");
   const std::vector<double> cob =
       config.NumberList(kCob, {0, 0, 0}, 0, Range::Any(), "m");

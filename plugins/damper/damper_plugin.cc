@@ -1,5 +1,6 @@
 #include "plugins/damper/damper_plugin.h"
 
+#include "plugins/host/named_body.h"
 #include "plugins/host/plugin_set.h"
 
 namespace finwing {
@@ -7,12 +8,7 @@ namespace finwing {
 void DamperPlugin::Init(const mjModel* m, Config& config,
                         const PluginSet& plugins) {
   plugins_ = &plugins;
-  body_name_ = config.RequiredString(kBody);
-  body_ = mj_name2id(m, mjOBJ_BODY, body_name_.c_str());
-  if (body_ <= 0) {
-    throw ConfigError(config.KeyMessage(
-        kBody, "no moving <body name=\"" + body_name_ + "\">"));
-  }
+  body_ = RequiredMovingBody(m, config, kBody, &body_name_);
   bd_ = config.RequiredNumber(kBd, Range::NonNegative(), "N m s/rad");
   config.Finish(Keys());
 }
