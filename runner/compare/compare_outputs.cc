@@ -81,7 +81,6 @@ void PrintResult(const ComparisonSettings& settings, const CompareResult& r,
   }
 }
 
-
 // compare.json: where the numbers came from, then the results.
 std::string CompareJson(const ComparisonSettings& settings,
                         const FishSource& fish, const CompareResult& r,
