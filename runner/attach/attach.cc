@@ -67,12 +67,12 @@ void AddMedium(mjSpec* s, const AttachSpec& spec,
   }
 }
 
-void AddFoils(mjSpec* s, const AttachSpec& spec,
-              std::vector<AttachedFoil>& foils,
+void AddFoils(const AttachSpec& spec, std::vector<AttachedFoil>& foils,
               std::vector<PluginInstance>* instances) {
-  AddFoilSites(s, foils);
   std::vector<std::string> names;
-  for (const AttachedFoil& f : foils) {
+  for (AttachedFoil& f : foils) {
+    f.site = f.body + "_foil_qc";
+    f.instance = f.body + "_foil";
     const FoilSpec* own = &spec.foil_defaults;
     for (const FoilSpec& listed : spec.foils) {
       if (listed.body == f.body) own = &listed;
@@ -143,7 +143,7 @@ AttachResult Attach(const std::string& model_path, const AttachSpec& spec) {
   }
   std::vector<PluginInstance> instances;
   AddMedium(s.get(), spec, &instances);
-  AddFoils(s.get(), spec, result.foils, &instances);
+  AddFoils(spec, result.foils, &instances);
   if (spec.gait) {
     result.removed_actuators =
         PrepareGaitServo(s.get(), *spec.gait, model_path, &instances);
@@ -153,7 +153,7 @@ AttachResult Attach(const std::string& model_path, const AttachSpec& spec) {
   const std::string where = model_path + " with " + spec.label;
   Compile(s.get(), where);
   result.xml = AddPlugins(
-      SaveXml(s.get(), where), instances,
+      SaveXml(s.get(), where), instances, result.foils,
       spec.gait ? spec.gait->joints : std::vector<std::string>{}, where);
   // finwing's own checks of every instance (ranges, gait keys, links).
   Simulation::FromXml(result.xml, where);

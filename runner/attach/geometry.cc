@@ -1,5 +1,6 @@
 #include "runner/attach/geometry.h"
 
+#include <charconv>
 #include <cmath>
 #include <numbers>
 
@@ -46,6 +47,22 @@ double HalfWidth(const Geom& g, const Eigen::Vector3d& v) {
 }
 
 }  // namespace
+
+double Tidy(double v) {
+  char text[32];
+  const auto end = std::to_chars(text, text + sizeof(text), v,
+                                 std::chars_format::general, 12)
+                       .ptr;
+  double out = v;
+  std::from_chars(text, end, out);
+  return out;
+}
+
+Eigen::Vector3d Tidy(const Eigen::Vector3d& v) {
+  const double zero = 1e-12 * v.norm();
+  return v.unaryExpr(
+      [zero](double c) { return std::abs(c) < zero ? 0.0 : Tidy(c); });
+}
 
 double Volume(const Geom& g) {
   const Eigen::Vector3d& s = g.size;
@@ -115,20 +132,21 @@ FoilFrame MeasureFoilFrame(const Geom& g, const Eigen::Vector3d& b1_B,
   f.R_BF.col(2) = e3_B;
   const Interval along = Extent(g, b1_B);
   const Interval across = Extent(g, e3_B);
-  f.chord = chord.value_or(along.hi - along.lo);
-  f.span = span.value_or(across.hi - across.lo);
+  f.chord = chord.value_or(Tidy(along.hi - along.lo));
+  f.span = span.value_or(Tidy(across.hi - across.lo));
   // The quarter chord on the line through the geom's centre along b1.
   const Eigen::Vector3d centre_B = Centroid_B(g);
-  f.p_BQ = centre_B + (along.hi - f.chord / 4 - b1_B.dot(centre_B)) * b1_B;
+  f.p_BQ = Tidy(Eigen::Vector3d(
+      centre_B + (along.hi - f.chord / 4 - b1_B.dot(centre_B)) * b1_B));
   if (g.shape == Shape::kMesh && !chord && !span) {
     // A fin's mean chord S/b and chord-weighted quarter chord.
     assets::Mesh m = g.mesh;
     const Eigen::Matrix3d R_FG = f.R_BF.transpose() * g.R_BG;
     for (Eigen::Vector3d& p : m.vertices) p = R_FG * p;
     const assets::FoilGeometry fg = assets::MeasureFoil(m, {0, 2, 200}, where);
-    f.chord = fg.mean_chord;
-    f.span = fg.span;
-    f.p_BQ = g.p_BG + f.R_BF * fg.quarter_chord;
+    f.chord = Tidy(fg.mean_chord);
+    f.span = Tidy(fg.span);
+    f.p_BQ = Tidy(Eigen::Vector3d(g.p_BG + f.R_BF * fg.quarter_chord));
   }
   if (!(f.chord > 1e-9) || !(f.span > 1e-9)) {
     throw ConfigError(where + ": geom '" + g.name +

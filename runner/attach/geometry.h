@@ -32,6 +32,13 @@ struct Geom {
   assets::Mesh mesh;
 };
 
+// `v` to 12 significant digits. A measurement's last bits are the rounding
+// noise of MuJoCo's compiled rotations (a capsule 1.2 m long measures
+// 1.2000000000000002 m), far below any model's precision.
+double Tidy(double v);
+// Each component to 12 significant digits, and to zero below 1e-12 |v|.
+Eigen::Vector3d Tidy(const Eigen::Vector3d& v);
+
 // Volume [m^3]; 0 for shapes without one (planes, height fields).
 double Volume(const Geom& g);
 // Centroid of the volume in the body frame [m].
@@ -59,7 +66,8 @@ struct FoilFrame {
 
 // The foil of geom `g` with chord axis b1_B and span axis e3_B (unit,
 // orthogonal): chord and span are its extents along them (a mesh's mean
-// chord S/b, as `finwing assets measure` gives), unless given; the quarter
+// chord S/b, as `finwing assets measure` gives), unless given, all that is
+// measured Tidy; the quarter
 // chord lies chord/4 behind the leading edge, on the geom's centre line.
 // `where` names the body in messages. Throws ConfigError on a chord or span
 // of zero length.

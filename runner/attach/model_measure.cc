@@ -231,10 +231,10 @@ std::vector<AttachedBuoyancy> MeasureBuoyancy(const mjModel* m,
     }
     AttachedBuoyancy a;
     a.body = spec_b.body;
-    a.volume = spec_b.volume.value_or(volume);
-    a.cob_B =
-        spec_b.cob_B.value_or(volume > 0 ? Eigen::Vector3d(moment / volume)
-                                         : Eigen::Vector3d::Zero());
+    a.volume = spec_b.volume.value_or(Tidy(volume));
+    a.cob_B = spec_b.cob_B.value_or(volume > 0
+                                        ? Tidy(Eigen::Vector3d(moment / volume))
+                                        : Eigen::Vector3d::Zero());
     out.push_back(a);
   }
   return out;

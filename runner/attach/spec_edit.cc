@@ -3,6 +3,7 @@
 #include <tinyxml2.h>
 
 #include <filesystem>
+#include <initializer_list>
 
 #include "plugins/config/config.h"
 #include "plugins/config/number_text.h"
@@ -79,10 +80,55 @@ void AddServoActuators(tinyxml2::XMLDocument& doc,
   }
 }
 
+// "x y z" in FormatNumber's shortest text: MuJoCo's own writer keeps six
+// significant digits, too few for a measured site.
+std::string Numbers(std::initializer_list<double> values) {
+  std::string text;
+  for (double v : values) text += (text.empty() ? "" : " ") + FormatNumber(v);
+  return text;
+}
+
+// The <body name="`name`"> anywhere below `parent` (in frames too).
+tinyxml2::XMLElement* FindBody(tinyxml2::XMLElement* parent,
+                               const std::string& name) {
+  for (tinyxml2::XMLElement* e = parent->FirstChildElement(); e;
+       e = e->NextSiblingElement()) {
+    const char* own = e->Attribute("name");
+    if (std::string(e->Name()) == "body" && own && name == own) return e;
+    if (tinyxml2::XMLElement* found = FindBody(e, name)) return found;
+  }
+  return nullptr;
+}
+
+void AddFoilSites(tinyxml2::XMLDocument& doc,
+                  const std::vector<AttachedFoil>& foils,
+                  const std::string& where) {
+  tinyxml2::XMLElement* world =
+      doc.RootElement()->FirstChildElement("worldbody");
+  for (const AttachedFoil& f : foils) {
+    tinyxml2::XMLElement* body = world ? FindBody(world, f.body) : nullptr;
+    if (!body) {
+      throw ConfigError(where + ": MuJoCo wrote no <body name=\"" + f.body +
+                        "\">");
+    }
+    const Eigen::Vector3d& p = f.frame.p_BQ;
+    const Eigen::Vector3d b1 = Tidy(f.frame.R_BF.col(0));
+    const Eigen::Vector3d b2 = Tidy(f.frame.R_BF.col(1));
+    tinyxml2::XMLElement* site = body->InsertNewChildElement("site");
+    site->SetAttribute("name", f.site.c_str());
+    site->SetAttribute("pos", Numbers({p.x(), p.y(), p.z()}).c_str());
+    site->SetAttribute(
+        "xyaxes",
+        Numbers({b1.x(), b1.y(), b1.z(), b2.x(), b2.y(), b2.z()}).c_str());
+    site->SetAttribute("group", 5);  // out of the way of the model's groups
+  }
+}
+
 }  // namespace
 
 std::string AddPlugins(const std::string& xml,
                        const std::vector<PluginInstance>& instances,
+                       const std::vector<AttachedFoil>& foils,
                        const std::vector<std::string>& servo_joints,
                        const std::string& where) {
   tinyxml2::XMLDocument doc;
@@ -116,23 +162,11 @@ std::string AddPlugins(const std::string& xml,
   } else {
     doc.RootElement()->InsertFirstChild(note);
   }
+  AddFoilSites(doc, foils, where);
   AddServoActuators(doc, servo_joints);
   tinyxml2::XMLPrinter printer;
   doc.Print(&printer);
   return printer.CStr();
-}
-
-void AddFoilSites(mjSpec* s, std::vector<AttachedFoil>& foils) {
-  for (AttachedFoil& f : foils) {
-    f.site = f.body + "_foil_qc";
-    f.instance = f.body + "_foil";
-    mjsSite* site = mjs_addSite(mjs_findBody(s, f.body.c_str()), nullptr);
-    mjs_setName(site->element, f.site.c_str());
-    Eigen::Map<Eigen::Vector3d>(site->pos) = f.frame.p_BQ;
-    const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor> R_BF = f.frame.R_BF;
-    mju_mat2Quat(site->quat, R_BF.data());
-    site->group = 5;  // out of the way of the model's own visual groups
-  }
 }
 
 std::vector<std::string> PrepareGaitServo(

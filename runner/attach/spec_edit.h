@@ -1,5 +1,6 @@
-// Additions to a parsed MJCF (mjSpec): plugin instances, foil sites, the
-// gait servo's actuators, the fluid options and absolute asset folders.
+// Additions to a parsed MJCF (mjSpec) and to the text written from it:
+// plugin instances, foil sites, the gait servo and its actuators, and
+// absolute asset folders.
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -18,20 +19,19 @@ struct PluginInstance {
   std::map<std::string, std::string> config;
 };
 
-// Adds <extension> with the instances and their <config> keys, and one
-// plugin actuator of the gait servo per joint of `servo_joints`, to MJCF
-// text written from the spec. They go into the text, not the spec: MuJoCo's
+// Adds <extension> with the instances and their <config> keys, each foil's
+// quarter-chord site (named in `foils`) to its body, and one plugin actuator
+// of the gait servo per joint of `servo_joints`, to MJCF text written from
+// the spec. They go into the text, not the spec: MuJoCo's
 // mjs_setPluginAttributes takes a std::map of the C++ library libmujoco was
 // built with (libc++ in the official wheel), not one of ours, and a spec
 // with finwing instances but no keys does not compile. Throws ConfigError
 // naming `where`.
 std::string AddPlugins(const std::string& xml,
                        const std::vector<PluginInstance>& instances,
+                       const std::vector<AttachedFoil>& foils,
                        const std::vector<std::string>& servo_joints,
                        const std::string& where);
-
-// Adds each foil's quarter-chord site to its body (names set in `foils`).
-void AddFoilSites(mjSpec* s, std::vector<AttachedFoil>& foils);
 
 // The gait servo's instance; removes the joints' own actuators (returns
 // their names) or refuses them.

@@ -99,6 +99,15 @@ bodies = ["b"]
   ASSERT_EQ(r.buoyancy.size(), 1u);
   EXPECT_NEAR(r.buoyancy[0].volume, 0.8 * 0.04 * 0.2, 1e-12);
   EXPECT_TRUE(r.buoyancy[0].cob_B.isApprox(Eigen::Vector3d(-0.4, 0, 0)));
+  // Measured numbers in their shortest text, not MuJoCo's six digits.
+  EXPECT_NE(r.xml.find(R"(<config key="chord" value="1.2"/>)"),
+            std::string::npos);
+  EXPECT_NE(r.xml.find(R"(<site name="a_foil_qc" pos="-0.2 0 0" )"
+                       R"(xyaxes="1 0 0 0 1 0")"),
+            std::string::npos)
+      << r.xml;
+  EXPECT_NE(r.xml.find(R"(<config key="cob" value="-0.4,0,0"/>)"),
+            std::string::npos);
   EXPECT_NE(r.xml.find("finwing.gait_servo"), std::string::npos);
   EXPECT_EQ(r.xml.find("density=\"1000\""), std::string::npos);
 }
