@@ -16,5 +16,6 @@ target_link_libraries(finwing_attach
   PRIVATE finwing_flags tinyxml2::tinyxml2)
 
 if(FINWING_BUILD_TESTS)
-  finwing_gtest(attach_test LABEL unit LINK finwing_attach)
+  finwing_gtest(attach_test LABEL unit LINK finwing_attach
+    DEFINES FINWING_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 endif()

@@ -1,12 +1,15 @@
-// finwing_attach: chords measured from capsules and boxes, the buoyancy
-// volume and centre, and the refusals of bad bodies and keys.
+// finwing_attach: chords measured from capsules, boxes and a fin's mesh, the
+// buoyancy volume and centre, and the refusals of bad bodies and keys.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <numbers>
 
+#include "assets/measure.h"
+#include "assets/mesh_io.h"
 #include "plugins/config/config.h"
+#include "plugins/host/simulation.h"
 #include "runner/attach/attach.h"
 #include "runner/attach/geometry.h"
 
@@ -110,6 +113,48 @@ bodies = ["b"]
             std::string::npos);
   EXPECT_NE(r.xml.find("finwing.gait_servo"), std::string::npos);
   EXPECT_EQ(r.xml.find("density=\"1000\""), std::string::npos);
+}
+
+TEST_F(AttachModel, MeasuresAFinMeshAsFinwingAssetsDoes) {
+  // tuna_fin.obj in the foil convention: x chord (leading edge at +x), y
+  // thickness, z span (its longest side, hence chord_axis); beside the model,
+  // so the output needs absolute asset folders to load from anywhere.
+  const std::filesystem::path obj =
+      std::filesystem::path(FINWING_MODELS_DIR) / "meshes" / "tuna_fin.obj";
+  std::filesystem::create_directories(dir_ / "meshes");
+  std::filesystem::copy_file(obj, dir_ / "meshes" / "fin.obj");
+  const std::string model = (dir_ / "fin.xml").string();
+  std::ofstream(model) << R"(<mujoco><compiler meshdir="meshes"/>
+  <asset><mesh name="fin" file="fin.obj"/></asset>
+  <worldbody><body name="fin" pos="0.3 0 0">
+    <joint name="h" type="hinge" axis="0 0 1"/>
+    <geom type="mesh" mesh="fin"/>
+  </body></worldbody></mujoco>)";
+  const AttachResult r = Attach(model, Spec(R"(forward = [1, 0, 0]
+[foils]
+bodies = ["fin"]
+chord_axis = [1, 0, 0]
+cl = 1
+cd = 2
+)"));
+  const assets::FoilGeometry expected =
+      assets::MeasureFoil(assets::ReadMesh(obj.string()), {}, "tuna_fin.obj");
+  ASSERT_EQ(r.foils.size(), 1u);
+  const FoilFrame& f = r.foils[0].frame;
+  // MuJoCo keeps the vertices as floats, recentred on the mesh's centroid.
+  EXPECT_NEAR(f.chord, expected.mean_chord, 1e-6 * expected.mean_chord);
+  EXPECT_NEAR(f.span, expected.span, 1e-6 * expected.span);
+  EXPECT_LT((f.p_BQ - expected.quarter_chord).norm(), 1e-6);
+  EXPECT_TRUE(f.R_BF.isApprox(Eigen::Matrix3d::Identity(), 1e-6));
+
+  // The output loads from another folder; its site is the measured one.
+  auto sim = Simulation::FromXml(r.xml, "out.xml");
+  const mjModel* m = sim->model();
+  const int site = mj_name2id(m, mjOBJ_SITE, "fin_foil_qc");
+  ASSERT_GE(site, 0);
+  EXPECT_LT((Eigen::Map<const Eigen::Vector3d>(m->site_pos + 3 * site) - f.p_BQ)
+                .norm(),
+            1e-12);
 }
 
 void ExpectRefusal(const std::function<void()>& f,
