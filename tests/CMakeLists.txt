@@ -11,7 +11,8 @@ foreach(name laws_foil_test laws_downwash_test laws_added_mass_test
 endforeach()
 finwing_gtest(crank_rocker_test LABEL unit LINK finwing_gait)
 finwing_gtest(mjcf_common_test LABEL unit LINK finwing_models)
-foreach(name foil_model_test host_bad_input_test host_threads_test
+foreach(name foil_model_test buoyancy_model_test host_bad_input_test
+    host_threads_test
     host_numerical_safety_test fuzz_findings_test stepper_test kink_steps_test)
   finwing_gtest(${name} LABEL model LINK finwing)
 endforeach()
