@@ -10,6 +10,11 @@ int RequiredMovingBody(const mjModel* m, Config& config, const std::string& key,
     throw ConfigError(
         config.KeyMessage(key, "no moving <body name=\"" + *name + "\">"));
   }
+  if (m->body_weldid[body] == 0) {
+    throw ConfigError(config.KeyMessage(
+        key, "body '" + *name +
+                 "' does not move (no joint between it and the world)"));
+  }
   return body;
 }
 

@@ -11,7 +11,7 @@ namespace finwing {
 
 // The id of the body named by the required key `key`, its name in `*name`.
 // Throws ConfigError naming the key when the model has no such body, or
-// when it names the world, which never moves.
+// when the body is the world or welded to it: no force there does anything.
 int RequiredMovingBody(const mjModel* m, Config& config, const std::string& key,
                        std::string* name);
 
