@@ -93,8 +93,8 @@ TEST(BuoyancyModel, ACentreOfBuoyancyAboveTheMassRightsTheBody) {
 }
 
 TEST(BuoyancyModel, ACentreOfBuoyancyBelowTheMassCapsizesIt) {
-  auto sim = Hull(R"(<joint type="hinge" axis="0 1 0"/>)", kRho * kVolume,
-                  -0.05);
+  auto sim =
+      Hull(R"(<joint type="hinge" axis="0 1 0"/>)", kRho * kVolume, -0.05);
   sim->data()->qpos[0] = 0.1;
   mj_forward(sim->model(), sim->data());
   EXPECT_GT(sim->data()->qacc[0], 0);  // away from upright
