@@ -160,6 +160,9 @@ def test_run_agrees_with_the_cli(tmp_path: pathlib.Path) -> None:
     assert list(run.columns) == columns
     np.testing.assert_allclose(run.table, table, rtol=1e-9, atol=1e-12)
     assert run["t"][0] == 0 and run.series["x"][-1] == run.table[-1, 1]
+    # The foil sensors' columns read the same foil state as the foil columns.
+    np.testing.assert_array_equal(run["fin1_forces_lift_x"], run["fin1_lift_x"])
+    np.testing.assert_array_equal(run["body_forces_drag_y"], run["body_drag_y"])
     assert "omega_hz=12" in run.gait
 
 

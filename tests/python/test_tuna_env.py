@@ -115,3 +115,27 @@ def test_bad_actions_raise_value_error() -> None:
         env.step(np.array([15.0, math.nan, 90.0]))
     with pytest.raises(ValueError, match="3 finite values"):
         env.step(np.array([15.0, 30.0]))
+
+
+def test_info_holds_the_foil_sensors_and_their_power_balances_the_servo() -> None:
+    env = TunaEnv(duration=16.0)
+    env.reset(seed=0)
+    m, d = env.model, env.data
+    joints = [m.actuator(i).trnid[0] for i in range(m.nu)]
+    fluid, servo = [], []
+    truncated = False
+    while not truncated:
+        _, _, _, truncated, info = env.step(DEFAULT_GAIT)
+        foils = info["foils"]
+        assert sorted(foils) == ["body_forces", "fin1_forces"]
+        for name, values in foils.items():
+            adr = m.sensor(name).adr[0]
+            np.testing.assert_array_equal(values, d.sensordata[adr : adr + 16])
+        if info["time"] > 10.0 + 1e-9:
+            fluid.append(sum(v[15] for v in foils.values()))
+            servo.append(
+                sum(d.actuator_force[k] * d.qvel[m.jnt_dofadr[j]] for k, j in enumerate(joints))
+            )
+    # In steady swimming the servo's work goes to the fluid (docs/plugins.md).
+    assert np.mean(fluid) == pytest.approx(np.mean(servo), rel=2e-2)
+    assert np.mean(fluid) > 0

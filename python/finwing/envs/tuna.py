@@ -25,7 +25,7 @@ Reward per step: forward progress minus a J_E-style input-energy cost,
 dx the nose's displacement along the world x axis (the initial heading)
 [m], l0 the body length [m]. Over a gait period the cost is
 energy_weight * T * J_E^2, J_E the T-averaged 2-norm of the shape
-accelerations (4.5). The default weight 1e-8 s^3/rad^2 makes it 7 % of the
+accelerations (4.5). The default weight 1e-8 s^3/rad^2 makes it 7.7 % of the
 progress at the default gait (15 Hz, 30 deg, psi_f = 90 deg).
 
 Episodes end by time only (truncation at ``duration`` seconds). ``reset``
