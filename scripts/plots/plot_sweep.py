@@ -32,6 +32,9 @@ import sys
 # Imported by plot_all, so that a bad input fails before the slow import.
 plt = np = None
 
+# The contours of a cost over its largest value (Fig. 4.3).
+COST_LEVELS = [0.005, 0.01, 0.02, 0.05, 0.1, 0.15, 0.25, 0.35, 0.45, 0.55, 0.65, 0.75, 0.85, 0.95]
+
 
 def read_csv(path):
     with open(path, newline="") as f:
@@ -175,22 +178,7 @@ def plot_contours(sweep, fits, optimal, out):
                 amps,
                 rates,
                 norm,
-                levels=[
-                    0.005,
-                    0.01,
-                    0.02,
-                    0.05,
-                    0.1,
-                    0.15,
-                    0.25,
-                    0.35,
-                    0.45,
-                    0.55,
-                    0.65,
-                    0.75,
-                    0.85,
-                    0.95,
-                ],
+                levels=COST_LEVELS,
                 colors="b",
                 linestyles="dashed",
                 linewidths=0.7,
@@ -588,22 +576,7 @@ def plot_turn_contours(sweep, fits, turns, tj, out):
             amps,
             rates,
             cost / np.nanmax(cost),
-            levels=[
-                0.005,
-                0.01,
-                0.02,
-                0.05,
-                0.1,
-                0.15,
-                0.25,
-                0.35,
-                0.45,
-                0.55,
-                0.65,
-                0.75,
-                0.85,
-                0.95,
-            ],
+            levels=COST_LEVELS,
             colors="b",
             linestyles="dashed",
             linewidths=0.7,
