@@ -65,7 +65,7 @@ fuzz: asan-build
 	@tests/fuzz/run_fuzzers.sh build-asan $(FUZZ_SECONDS)
 
 
-lint: deps
+lint: python
 	@scripts/lint.sh
 
 format:

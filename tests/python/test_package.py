@@ -15,9 +15,11 @@ import subprocess
 import sys
 from collections.abc import Callable
 
+import gymnasium
 import mujoco
 import numpy as np
 import pytest
+import tomllib
 
 import finwing
 
@@ -263,3 +265,19 @@ def test_set_gait_on_a_live_model() -> None:
         finwing.gait(plain, mujoco.MjData(plain))
     with pytest.raises(TypeError):
         finwing.gait("model", "data")
+
+
+def test_attach_agrees_with_the_cli(tmp_path: pathlib.Path) -> None:
+    swimmer = pathlib.Path(gymnasium.__file__).parent / "envs/mujoco/assets/swimmer.xml"
+    spec_file = ROOT / "experiments" / "attach_gymnasium_swimmer.toml"
+    xml = finwing.attach(swimmer, tomllib.loads(spec_file.read_text()), out=tmp_path / "a.xml")
+    cli("attach", str(swimmer), "--spec", str(spec_file), "--out", str(tmp_path / "b.xml"))
+    assert xml == (tmp_path / "a.xml").read_text() == (tmp_path / "b.xml").read_text()
+    model = mujoco.MjModel.from_xml_string(xml)
+    assert model.opt.density == 0 and model.opt.viscosity == 0  # MuJoCo's fluid off
+    with pytest.raises(ValueError, match="tail"):
+        finwing.attach(swimmer, {"foils": {"bodies": ["tail"]}})
+    with pytest.raises(ValueError, match="foils.cl"):
+        finwing.attach(swimmer, {"foils": {"bodies": "all", "cl": math.nan}})
+    with pytest.raises(ValueError, match="no such file"):
+        finwing.attach(tmp_path / "missing.xml", {})
