@@ -107,18 +107,28 @@ Interval Extent(const Geom& g, const Eigen::Vector3d& u_B) {
   return g.mesh.vertices.empty() ? Interval{centre, centre} : out;
 }
 
-std::optional<Eigen::Vector3d> LongAxis_B(const Geom& g) {
+std::optional<Eigen::Vector3d> LongAxisAcross_B(const Geom& g,
+                                                const Eigen::Vector3d& e3_B) {
+  // An axis within 1e-3 rad of e3 has no direction across it.
+  constexpr double kAlong = 1e-3;
+  const auto across = [&](const Eigen::Vector3d& axis) {
+    return Eigen::Vector3d(axis - axis.dot(e3_B) * e3_B);
+  };
   if (g.shape == Shape::kSphere) return std::nullopt;
   if (g.shape == Shape::kCapsule || g.shape == Shape::kCylinder) {
-    return g.R_BG.col(2);
+    const Eigen::Vector3d u = across(g.R_BG.col(2));
+    if (u.norm() < kAlong) return std::nullopt;
+    return u.normalized();
   }
-  int longest = 0;
+  std::optional<Eigen::Vector3d> longest;
   double widest = -1;
   for (int k = 0; k < 3; ++k) {
-    const Interval e = Extent(g, g.R_BG.col(k));
-    if (e.hi - e.lo > widest) widest = e.hi - e.lo, longest = k;
+    const Eigen::Vector3d u = across(g.R_BG.col(k));
+    if (u.norm() < kAlong) continue;
+    const Interval e = Extent(g, u.normalized());
+    if (e.hi - e.lo > widest) widest = e.hi - e.lo, longest = u.normalized();
   }
-  return g.R_BG.col(longest);
+  return longest;
 }
 
 FoilFrame MeasureFoilFrame(const Geom& g, const Eigen::Vector3d& b1_B,

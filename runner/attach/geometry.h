@@ -51,10 +51,14 @@ struct Interval {
 };
 Interval Extent(const Geom& g, const Eigen::Vector3d& u_B);
 
-// The geom's long axis in the body frame, of either sign: a capsule's or a
-// cylinder's axis, a box's, ellipsoid's or mesh's axis of largest extent;
-// nullopt for a sphere (every axis is alike).
-std::optional<Eigen::Vector3d> LongAxis_B(const Geom& g);
+// The geom's long axis across the span axis e3_B (unit, body frame): a unit
+// vector perpendicular to e3_B, of either sign. A capsule's or cylinder's
+// axis made perpendicular to e3_B; of a box's, ellipsoid's or mesh's three
+// axes, each made perpendicular to e3_B, the one along which the geom is
+// widest (a fin's chord, not its span). nullopt for a geom round about e3_B
+// (a sphere, a capsule or cylinder along e3_B): every direction is alike.
+std::optional<Eigen::Vector3d> LongAxisAcross_B(const Geom& g,
+                                                const Eigen::Vector3d& e3_B);
 
 // A foil site: x = b1 (trailing edge -> leading edge), y = b2, z = e3.
 struct FoilFrame {

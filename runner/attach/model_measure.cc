@@ -81,16 +81,18 @@ Eigen::Vector3d SpanAxis(const mjModel* m, int b, const FoilSpec& foil,
                     "span axis from; give span_axis = [x, y, z]");
 }
 
-// b1 (TE -> LE): given, or the geom's long axis, pointing forward.
+// b1 (TE -> LE): given, or the geom's long axis across the span axis e3,
+// pointing forward.
 Eigen::Vector3d ChordAxis(const mjData* d, int b, const Geom& g,
-                          const FoilSpec& foil, const AttachSpec& spec,
-                          const std::string& where) {
+                          const Eigen::Vector3d& e3, const FoilSpec& foil,
+                          const AttachSpec& spec, const std::string& where) {
   if (foil.chord_axis_B) return foil.chord_axis_B->normalized();
-  const auto axis = LongAxis_B(g);
+  const auto axis = LongAxisAcross_B(g, e3);
   if (!axis) {
     throw ConfigError(where + ": key 'chord_axis': geom '" + g.name +
-                      "' is a sphere, with no chord direction; give "
-                      "chord_axis = [x, y, z]");
+                      "' is round about the span axis (a sphere, or a "
+                      "capsule or cylinder along it), with no chord "
+                      "direction; give chord_axis = [x, y, z]");
   }
   if (!spec.forward_W) {
     throw ConfigError(spec.label +
@@ -115,7 +117,7 @@ AttachedFoil MeasureOne(const mjModel* m, const mjData* d, const FoilSpec& foil,
   const int b = FindMovingBody(m, foil.body, model_path);
   const Geom g = PickGeom(m, b, foil.geom, where);
   const Eigen::Vector3d e3 = SpanAxis(m, b, foil, where);
-  const Eigen::Vector3d b1_raw = ChordAxis(d, b, g, foil, spec, where);
+  const Eigen::Vector3d b1_raw = ChordAxis(d, b, g, e3, foil, spec, where);
   const Eigen::Vector3d b1 = b1_raw - b1_raw.dot(e3) * e3;
   if (b1.norm() < 1e-6) {
     throw ConfigError(where +

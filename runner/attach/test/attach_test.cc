@@ -29,14 +29,27 @@ TEST(AttachGeometry, CapsuleChordIsItsLengthTipToTip) {
   // Leading edge at x = 0.1, quarter chord 0.3 behind it.
   EXPECT_TRUE(f.p_BQ.isApprox(Eigen::Vector3d(-0.2, 0, 0)));
   EXPECT_TRUE(f.R_BF.col(1).isApprox(Eigen::Vector3d(0, 1, 0)));
-  EXPECT_TRUE(LongAxis_B(g)->cwiseAbs().isApprox(Eigen::Vector3d(1, 0, 0)));
+  EXPECT_TRUE(LongAxisAcross_B(g, {0, 0, 1})
+                  ->cwiseAbs()
+                  .isApprox(Eigen::Vector3d(1, 0, 0)));
+  // A capsule along the span is round about it: no chord direction.
+  EXPECT_FALSE(LongAxisAcross_B(g, {1, 0, 0}));
+  // Oblique to the span: its axis made perpendicular to it, (1, 0, -1)/√2.
+  const Eigen::Vector3d e3 = Eigen::Vector3d(1, 0, 1).normalized();
+  const Eigen::Vector3d across = *LongAxisAcross_B(g, e3);
+  EXPECT_NEAR(std::abs(across.dot(Eigen::Vector3d(1, 0, -1))), std::sqrt(2),
+              1e-12);
   EXPECT_NEAR(Volume(g), kPi * 0.01 * (1.0 + 0.4 / 3), 1e-12);
 }
 
-TEST(AttachGeometry, BoxChordAlongItsLongestSide) {
+TEST(AttachGeometry, BoxChordAlongItsLongestSideAcrossTheSpan) {
   const Geom g{"plate", Shape::kBox, {0.001, 0.05, 0.01}};
-  const Eigen::Vector3d b1 = -*LongAxis_B(g);
+  const Eigen::Vector3d b1 = -*LongAxisAcross_B(g, {0, 0, 1});
   EXPECT_TRUE(b1.cwiseAbs().isApprox(Eigen::Vector3d(0, 1, 0)));
+  // Spanning along its longest side, the chord is the next longest.
+  EXPECT_TRUE(LongAxisAcross_B(g, {0, 1, 0})
+                  ->cwiseAbs()
+                  .isApprox(Eigen::Vector3d(0, 0, 1)));
   const FoilFrame f = MeasureFoilFrame(g, {0, -1, 0}, {0, 0, 1}, {}, {}, "b");
   EXPECT_NEAR(f.chord, 0.1, 1e-12);
   EXPECT_NEAR(f.span, 0.02, 1e-12);
@@ -117,8 +130,9 @@ bodies = ["b"]
 
 TEST_F(AttachModel, MeasuresAFinMeshAsFinwingAssetsDoes) {
   // tuna_fin.obj in the foil convention: x chord (leading edge at +x), y
-  // thickness, z span (its longest side, hence chord_axis); beside the model,
-  // so the output needs absolute asset folders to load from anywhere.
+  // thickness, z span, its longest side: the chord is the longest side
+  // across the hinge's axis. Beside the model, so the output needs absolute
+  // asset folders to load from anywhere.
   const std::filesystem::path obj =
       std::filesystem::path(FINWING_MODELS_DIR) / "meshes" / "tuna_fin.obj";
   std::filesystem::create_directories(dir_ / "meshes");
@@ -133,7 +147,6 @@ TEST_F(AttachModel, MeasuresAFinMeshAsFinwingAssetsDoes) {
   const AttachResult r = Attach(model, Spec(R"(forward = [1, 0, 0]
 [foils]
 bodies = ["fin"]
-chord_axis = [1, 0, 0]
 cl = 1
 cd = 2
 )"));
