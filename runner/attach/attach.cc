@@ -97,6 +97,13 @@ void AddFoils(const AttachSpec& spec, std::vector<AttachedFoil>& foils,
     instances->push_back(
         {"finwing.added_mass", "added_mass", std::move(config)});
   }
+  // After the downwash and the added mass, as in the generated models.
+  for (AttachedFoil& f : foils) {
+    if (!spec.foil_sensors) break;
+    f.sensor = f.instance + "_forces";
+    instances->push_back(
+        {"finwing.foil_sensor", f.sensor, {{"foil", f.instance}}});
+  }
 }
 
 void AddBuoyancy(std::vector<AttachedBuoyancy>& buoyancy,
@@ -174,7 +181,9 @@ void PrintReport(const AttachResult& r, std::ostream& os) {
        << FormatNumber(f.frame.span) << " m, quarter chord (" << p.x() << ", "
        << p.y() << ", " << p.z() << ") m, b1 (" << b1.x() << ", " << b1.y()
        << ", " << b1.z() << "), e3 (" << e3.x() << ", " << e3.y() << ", "
-       << e3.z() << ")\n";
+       << e3.z() << ")";
+    if (!f.sensor.empty()) os << ", sensor " << f.sensor;
+    os << "\n";
   }
   for (const AttachedBuoyancy& b : r.buoyancy) {
     os << "buoyancy " << b.instance << ": volume " << FormatNumber(b.volume)

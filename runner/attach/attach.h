@@ -14,7 +14,8 @@ namespace finwing::attach {
 
 struct AttachedFoil {
   std::string body, geom, site, instance;
-  FoilFrame frame;  // in the body frame
+  std::string sensor;  // its finwing.foil_sensor and sensor; empty: none
+  FoilFrame frame;     // in the body frame
 };
 
 struct AttachedBuoyancy {

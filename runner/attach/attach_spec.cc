@@ -49,6 +49,14 @@ class TableReader {
     if (!node->is_string()) throw ConfigError(Where(key) + ": expected text");
     return node->as_string()->get();
   }
+  std::optional<bool> Bool(const std::string& key) const {
+    const toml::node* node = t_.get(key);
+    if (!node) return std::nullopt;
+    if (!node->is_boolean()) {
+      throw ConfigError(Where(key) + ": expected true or false");
+    }
+    return node->as_boolean()->get();
+  }
   std::string Choice(const std::string& key, const std::string& fallback,
                      const std::set<std::string>& choices) const {
     const std::string v = String(key).value_or(fallback);
@@ -195,9 +203,10 @@ void ReadFoils(const TableReader& root, AttachSpec& spec) {
   if (!t) return;
   const TableReader r = root.Sub(*t, "foils");
   std::set<std::string> keys = kFoilKeys;
-  keys.insert("bodies");
+  keys.insert({"bodies", "sensors"});
   r.CheckKeys(keys, true);
   spec.foil_defaults = ReadFoil(r, FoilSpec{});
+  spec.foil_sensors = r.Bool("sensors").value_or(true);
   const auto bodies = r.NamesOrAll("bodies");
   spec.all_foils = !bodies;
   for (const std::string& body : bodies.value_or(std::vector<std::string>{})) {

@@ -52,6 +52,7 @@ struct AttachSpec {
   FoilSpec foil_defaults;  // for all_foils, and below any FoilSpec
   std::map<std::string, FoilSpec> foil_overrides;  // by body, for all_foils
   std::vector<FoilSpec> foils;
+  bool foil_sensors = true;  // a finwing.foil_sensor on every foil
   bool downwash = false;
   std::map<std::string, std::string> downwash_keys;  // c_gamma, form, ...
   bool added_mass = false;

@@ -124,6 +124,22 @@ void AddFoilSites(tinyxml2::XMLDocument& doc,
   }
 }
 
+// One plugin sensor per foil with a finwing.foil_sensor, in the model's
+// <sensor> (a new one after the actuators when it has none).
+void AddFoilSensors(tinyxml2::XMLDocument& doc,
+                    const std::vector<AttachedFoil>& foils) {
+  tinyxml2::XMLElement* root = doc.RootElement();
+  tinyxml2::XMLElement* sensors = root->FirstChildElement("sensor");
+  for (const AttachedFoil& f : foils) {
+    if (f.sensor.empty()) continue;
+    if (!sensors) sensors = root->InsertNewChildElement("sensor");
+    tinyxml2::XMLElement* s = sensors->InsertNewChildElement("plugin");
+    s->SetAttribute("name", f.sensor.c_str());
+    s->SetAttribute("plugin", "finwing.foil_sensor");
+    s->SetAttribute("instance", f.sensor.c_str());
+  }
+}
+
 }  // namespace
 
 std::string AddPlugins(const std::string& xml,
@@ -164,6 +180,7 @@ std::string AddPlugins(const std::string& xml,
   }
   AddFoilSites(doc, foils, where);
   AddServoActuators(doc, servo_joints);
+  AddFoilSensors(doc, foils);
   tinyxml2::XMLPrinter printer;
   doc.Print(&printer);
   return printer.CStr();

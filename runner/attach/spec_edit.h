@@ -20,13 +20,13 @@ struct PluginInstance {
 };
 
 // Adds <extension> with the instances and their <config> keys, each foil's
-// quarter-chord site (named in `foils`) to its body, and one plugin actuator
-// of the gait servo per joint of `servo_joints`, to MJCF text written from
-// the spec. They go into the text, not the spec: MuJoCo's
-// mjs_setPluginAttributes takes a std::map of the C++ library libmujoco was
-// built with (libc++ in the official wheel), not one of ours, and a spec
-// with finwing instances but no keys does not compile. Throws ConfigError
-// naming `where`.
+// quarter-chord site (named in `foils`) to its body and its plugin sensor
+// (when it has one), and one plugin actuator of the gait servo per joint of
+// `servo_joints`, to MJCF text written from the spec. They go into the text,
+// not the spec: MuJoCo's mjs_setPluginAttributes takes a std::map of the C++
+// library libmujoco was built with (libc++ in the official wheel), not one of
+// ours, and a spec with finwing instances but no keys does not compile. Throws
+// ConfigError naming `where`.
 std::string AddPlugins(const std::string& xml,
                        const std::vector<PluginInstance>& instances,
                        const std::vector<AttachedFoil>& foils,

@@ -1,5 +1,6 @@
 // finwing_attach: chords measured from capsules, boxes and a fin's mesh, the
-// buoyancy volume and centre, and the refusals of bad bodies and keys.
+// buoyancy volume and centre, the foil sensors under plain mj_step, and the
+// refusals of bad bodies and keys.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -9,6 +10,9 @@
 #include "assets/measure.h"
 #include "assets/mesh_io.h"
 #include "plugins/config/config.h"
+#include "plugins/foil/foil_plugin.h"
+#include "plugins/foil_sensor/foil_sensor_plugin.h"
+#include "plugins/host/plugin_set.h"
 #include "plugins/host/simulation.h"
 #include "runner/attach/attach.h"
 #include "runner/attach/geometry.h"
@@ -88,12 +92,8 @@ class AttachModel : public ::testing::Test {
   AttachSpec Spec(const std::string& text) {
     return ParseAttachSpec(toml::parse(text), "spec.toml");
   }
-  std::filesystem::path dir_;
-  std::string model_;
-};
-
-TEST_F(AttachModel, MeasuresEveryFoilAndReplacesTheActuator) {
-  const AttachResult r = Attach(model_, Spec(R"(forward = [1, 0, 0]
+  // Foils on every body, the gait servo on h.
+  static constexpr const char* kFoilsAndGait = R"(forward = [1, 0, 0]
 [foils]
 bodies = "all"
 cl = 1
@@ -102,9 +102,14 @@ cd = 2
 joints = ["h"]
 omega_hz = 1
 amp_deg = 20
-[buoyancy]
-bodies = ["b"]
-)"));
+)";
+  std::filesystem::path dir_;
+  std::string model_;
+};
+
+TEST_F(AttachModel, MeasuresEveryFoilAndReplacesTheActuator) {
+  const AttachResult r = Attach(model_, Spec(std::string(kFoilsAndGait) +
+                                             "[buoyancy]\nbodies = [\"b\"]\n"));
   ASSERT_EQ(r.foils.size(), 2u);
   EXPECT_EQ(r.foils[0].body, "a");  // upstream first
   EXPECT_NEAR(r.foils[0].frame.chord, 1.2, 1e-12);
@@ -170,6 +175,60 @@ cd = 2
             1e-12);
 }
 
+TEST_F(AttachModel, AddsAFoilSensorPerFoilThatReadsTheFoilsLoad) {
+  const AttachResult r = Attach(model_, Spec(kFoilsAndGait));
+  ASSERT_EQ(r.foils.size(), 2u);
+  const std::string out = (dir_ / "out.xml").string();
+  std::ofstream(out) << r.xml;
+  // Plain MuJoCo, every stage on.
+  char error[512] = "";
+  std::unique_ptr<mjModel, decltype(&mj_deleteModel)> m(
+      mj_loadXML(out.c_str(), nullptr, error, sizeof(error)), &mj_deleteModel);
+  ASSERT_TRUE(m) << error;
+  std::unique_ptr<mjData, decltype(&mj_deleteData)> d(mj_makeData(m.get()),
+                                                      &mj_deleteData);
+  ASSERT_EQ(m->nsensor, 2);
+  std::vector<const FoilPlugin*> foils;
+  for (int k = 0; k < m->nsensor; ++k) {
+    EXPECT_EQ(m->sensor_type[k], mjSENS_PLUGIN);
+    EXPECT_EQ(m->sensor_dim[k], 16);
+    EXPECT_EQ(mj_id2name(m.get(), mjOBJ_SENSOR, k), r.foils[k].sensor);
+    EXPECT_EQ(r.foils[k].sensor, r.foils[k].body + "_foil_forces");
+    foils.push_back(
+        PluginSet::Of(m.get(), d.get())->Find<FoilPlugin>(r.foils[k].instance));
+    ASSERT_TRUE(foils.back());
+  }
+  double largest_lift = 0;
+  for (int step = 0; step < 500; ++step) {
+    // mj_step evaluates the sensors at the state it steps from.
+    mj_step(m.get(), d.get());
+    for (int k = 0; k < m->nsensor; ++k) {
+      const mjtNum* v = d->sensordata + m->sensor_adr[k];
+      const FoilPlugin::State& s = foils[k]->state();
+      for (int i = 0; i < 3; ++i) {
+        ASSERT_EQ(v[FoilSensorPlugin::kLift + i], s.lift[i]) << step;
+        ASSERT_EQ(v[FoilSensorPlugin::kDrag + i], s.drag[i]) << step;
+      }
+      const Eigen::Vector3d lift(v[0], v[1], v[2]);
+      ASSERT_NEAR(lift.dot(s.v_rel), 0, 1e-9 * lift.norm() * s.v_rel.norm())
+          << step;
+      largest_lift = std::max(largest_lift, lift.norm());
+    }
+  }
+  EXPECT_GT(largest_lift, 1e-3);
+
+  const AttachResult without = Attach(model_, Spec(R"(forward = [1, 0, 0]
+[foils]
+bodies = "all"
+sensors = false
+cl = 1
+cd = 2
+)"));
+  EXPECT_EQ(without.xml.find("finwing.foil_sensor"), std::string::npos);
+  EXPECT_EQ(without.xml.find("<sensor"), std::string::npos);
+  EXPECT_TRUE(without.foils[0].sensor.empty());
+}
+
 void ExpectRefusal(const std::function<void()>& f,
                    const std::vector<std::string>& texts) {
   try {
@@ -199,6 +258,8 @@ TEST_F(AttachModel, RefusesBadBodiesJointsAndValues) {
                 {"spec.toml", "foils.cl", "[0, 100]"});
   ExpectRefusal([&] { Spec("[foils]\nbodies = \"all\"\nchord = nan"); },
                 {"foils.chord", "(0, inf) m"});
+  ExpectRefusal([&] { Spec("[foils]\nbodies = \"all\"\nsensors = 1"); },
+                {"foils.sensors", "true or false"});
   ExpectRefusal(
       [&] {
         Spec(
