@@ -53,6 +53,12 @@ if(NOT FINWING_SANITIZE)
   endforeach()
 endif()
 
+# Every bench case runs: each bundled model, plugins and sensors included,
+# compiles bare too (runner/run/bare_model.h).
+add_test(NAME bench_cli_runs_every_case
+  COMMAND finwing_cli bench --steps 200 --repeats 1)
+set_tests_properties(bench_cli_runs_every_case PROPERTIES LABELS cli
+  PASS_REGULAR_EXPRESSION "three-foils.*tuna-hydro.*tuna-servo.*appendix-40hz.*tuna-run")
 add_test(NAME compare_cli_writes_outputs
   COMMAND finwing_cli compare text --duration 2 --average-from 1
     --reference mujoco-ellipsoid --out ${CMAKE_BINARY_DIR}/compare_cli_test)

@@ -81,6 +81,18 @@ mjModel* CompileWithoutPlugins(const std::string& xml, const std::string& label,
     mjsBody* b = mjs_asBody(e);
     if (removed(b->plugin)) b->plugin.active = 0;
   }
+  // A plugin sensor of a removed plugin (finwing.foil_sensor) becomes a
+  // clock, the cheapest sensor: deleting it from the spec crashes MuJoCo's
+  // compiler, and a bare step then reads one number instead.
+  for (mjsElement* e = mjs_firstElement(s, mjOBJ_SENSOR); e;
+       e = mjs_nextElement(s, e)) {
+    mjsSensor* sensor = mjs_asSensor(e);
+    if (!removed(sensor->plugin)) continue;
+    sensor->plugin.active = 0;
+    sensor->type = mjSENS_CLOCK;
+    sensor->objtype = mjOBJ_UNKNOWN;
+    sensor->dim = 1;
+  }
   for (mjsElement* e : instances) {
     if (mjs_delete(s, e) != 0) {
       throw ConfigError(
