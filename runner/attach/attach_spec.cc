@@ -59,7 +59,7 @@ class TableReader {
   }
   std::string Choice(const std::string& key, const std::string& fallback,
                      const std::set<std::string>& choices) const {
-    const std::string v = String(key).value_or(fallback);
+    std::string v = String(key).value_or(fallback);
     if (!choices.count(v)) {
       throw ConfigError(Where(key) + ": expected one of " + Join(choices) +
                         ", got '" + v + "'");
