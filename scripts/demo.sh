@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The main job on the bundled default model (the tuna, text set): its
-# default gait, the Table 3.2 foil, and the benchmark. Outputs in demo_out/.
+# default gait, the Table 3.2 foil, the benchmark, and the same tuna from
+# Python and in its Gymnasium environment. Outputs in demo_out/.
 set -euo pipefail
 BUILD=${1:-build}
 FINWING="$BUILD/bin/finwing"
@@ -26,6 +27,9 @@ echo "== Plugin cost against bare MuJoCo (same tree, same run) =="
 "$FINWING" bench --repeats 3 --steps 5000
 
 echo "== Gait sweep, optimization and the figures of Ch. 4 (quick experiment) =="
+# A fresh sweep each demo: a folder of an earlier build holds another
+# fingerprint, which the sweep refuses to resume.
+rm -rf "$OUT/quick" "$OUT/quick_optimal" "$OUT/tunnel"
 "$FINWING" sweep experiments/quick.toml --out "$OUT/quick" --quiet
 "$FINWING" optimize "$OUT/quick" --out "$OUT/quick_optimal" \
   --gamma 0,1,5,10,20,50,75,100 --speeds 1,2,5,10,15 --adaptive
@@ -62,3 +66,22 @@ echo "== The ornithopter in the wind tunnel (Ch. 5, docs/ornithopter.md) =="
 # The 13 g model finds no trim on this sweep (docs/ornithopter.md, Trim);
 # 11.5 g does at 2 m/s.
 "$FINWING" trim "$OUT/tunnel" --speed 2 --mass-kg 0.0115
+
+echo "== finwing from Python: a run and the Tuna-v0 environment (docs/python.md) =="
+.venv/bin/python - <<'PY'
+import gymnasium
+import numpy as np
+
+import finwing
+
+run = finwing.run("tuna", {"omega_hz": 15, "amp_deg": 30, "phase_deg": 90}, duration=12, average_from=4)
+print(f"finwing.run: mean speed {run.summary['mean_speed']:.4f} m/s over {run.table.shape[0]} samples")
+env = gymnasium.make("finwing/Tuna-v0", duration=12.0)
+env.reset(seed=0)
+speeds, truncated = [], False
+while not truncated:
+    _, _, _, truncated, info = env.step(np.array([15.0, 30.0, 90.0]))
+    if info["time"] > 4.0 + 1e-9:
+        speeds.append(info["speed"])
+print(f"finwing/Tuna-v0 at the same gait: mean speed {np.mean(speeds):.4f} m/s")
+PY
