@@ -31,30 +31,19 @@ namespace {
 
 using Pairs = std::map<std::string, std::string>;
 
-struct RunRequest {
-  std::string model;  // a file, or MJCF text when xml is true
-  bool xml = false;
-  std::string base_dir;  // the text's meshes are relative to it
-  run::RunSettings settings;
-  std::string integrator;  // empty: the model's
-  bool progress = false;
-};
-
-nb::tuple RunModel(const RunRequest& request) {
+// `model` is a file, or MJCF text when `xml` is true, whose meshes are
+// relative to `base_dir`.
+nb::tuple RunModel(const std::string& model, bool xml,
+                   const std::string& base_dir,
+                   const run::RunSettings& settings, bool progress) {
   std::string summary, gait;
   run::TimeSeries series;
   {
     nb::gil_scoped_release unlocked;
-    auto sim = request.xml ? Simulation::FromXml(request.model, "<string>",
-                                                 request.base_dir)
-                           : Simulation::Load(request.model);
-    run::RunSettings settings = request.settings;
-    if (!request.integrator.empty()) {
-      settings.integrator = ParseIntegrator(request.integrator);
-    }
+    auto sim = xml ? Simulation::FromXml(model, "<string>", base_dir)
+                   : Simulation::Load(model);
     run::GaitRun run(*sim, settings);
-    output::ProgressBar bar("run", settings.duration, "sim s",
-                            request.progress);
+    output::ProgressBar bar("run", settings.duration, "sim s", progress);
     const run::RunSummary s = run.Run(&bar);
     summary = run::SummaryJson(s).dump();
     gait =
@@ -71,20 +60,16 @@ nb::tuple Run(const std::string& model, bool xml, const std::string& base_dir,
               std::optional<double> initial_speed, double sample_interval,
               std::optional<double> timestep, const std::string& integrator,
               bool progress) {
-  RunRequest r;
-  r.model = model;
-  r.xml = xml;
-  r.base_dir = base_dir;
-  r.settings.gait = gait;
-  r.settings.gait_origin = "gait";
-  r.settings.duration = duration;
-  r.settings.average_from = average_from;
-  r.settings.initial_speed = initial_speed.value_or(run::kNaN);
-  r.settings.sample_interval = sample_interval;
-  r.settings.timestep = timestep;
-  r.integrator = integrator;
-  r.progress = progress;
-  return RunModel(r);
+  run::RunSettings settings;
+  settings.gait = gait;
+  settings.gait_origin = "gait";
+  settings.duration = duration;
+  settings.average_from = average_from;
+  settings.initial_speed = initial_speed.value_or(run::kNaN);
+  settings.sample_interval = sample_interval;
+  settings.timestep = timestep;
+  if (!integrator.empty()) settings.integrator = ParseIntegrator(integrator);
+  return RunModel(model, xml, base_dir, settings, progress);
 }
 
 // Trajectory columns: t, then x, y, theta_b of the plugin model, of the

@@ -49,9 +49,8 @@ except ImportError as error:  # a libmujoco of another version
         f"rebuild finwing against this one"
     ) from error
 
-if _finwing.MUJOCO_VERSION != mujoco.__version__ or not (
-    _finwing.mujoco_loaded_version() == _finwing.MUJOCO_VERSION
-):
+# The package's version, its libmujoco's and the build's pin must be one.
+if {mujoco.__version__, _finwing.mujoco_loaded_version()} != {_finwing.MUJOCO_VERSION}:
     raise ImportError(
         f"finwing is built for MuJoCo {_finwing.MUJOCO_VERSION}, but this "
         f"process runs mujoco {mujoco.__version__} (libmujoco "

@@ -28,22 +28,20 @@ def model_path(name: str) -> str:
     return str(path)
 
 
-def key_values(values: Mapping[str, Any], where: str) -> list[str]:
-    """``key=value`` tokens of a mapping, as the command line takes them.
+def value_text(key: str, value: Any, where: str, noun: str = "key") -> str:
+    """The command line's text of one value; sequences become comma-separated
+    lists. NaN and infinite numbers are refused here with a message naming
+    the key: the text form would hide them."""
+    items = value if isinstance(value, (list, tuple)) else [value]
+    for item in items:
+        if isinstance(item, float) and not math.isfinite(item):
+            raise ValueError(f"{where}: {noun} '{key}' is {item}; expected a finite number")
+    return ",".join(_text(item) for item in items)
 
-    Sequences become comma-separated lists. NaN and infinite numbers are
-    refused here with a message naming the key: the text form would hide
-    them.
-    """
-    tokens = []
-    for key, value in values.items():
-        items = value if isinstance(value, (list, tuple)) else [value]
-        for item in items:
-            if isinstance(item, float) and not math.isfinite(item):
-                raise ValueError(f"{where}: key '{key}' is {item}; expected a finite number")
-        text = ",".join(_text(item) for item in items)
-        tokens.append(f"{key}={text}")
-    return tokens
+
+def key_values(values: Mapping[str, Any], where: str) -> list[str]:
+    """``key=value`` tokens of a mapping, as the command line takes them."""
+    return [f"{key}={value_text(key, value, where)}" for key, value in values.items()]
 
 
 def _text(value: Any) -> str:
@@ -111,12 +109,7 @@ def ornithopter(**options: Any) -> str:
     option or a bad value.
     """
     for key, value in options.items():
-        values = value if isinstance(value, (list, tuple)) else [value]
-        for v in values:
-            if isinstance(v, float) and not math.isfinite(v):
-                raise ValueError(
-                    f"finwing.ornithopter: option '{key}' is {v}; expected a finite number"
-                )
+        value_text(key, value, "finwing.ornithopter", noun="option")
     return _finwing.ornithopter_mjcf(dict(options))
 
 

@@ -13,16 +13,12 @@ import numpy as np
 import numpy.typing as npt
 
 from ._library import _finwing
-from ._models import key_values, resolve_model
+from ._models import resolve_model, value_text
 
 
 def gait_pairs(gait: Mapping[str, Any] | None, where: str) -> dict[str, str]:
     """Gait keys as the strict parser takes them (``key=value`` pairs)."""
-    pairs = {}
-    for token in key_values(gait or {}, where):
-        key, _, value = token.partition("=")
-        pairs[key] = value
-    return pairs
+    return {key: value_text(key, value, where) for key, value in (gait or {}).items()}
 
 
 @dataclass(frozen=True)
