@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import math
 import warnings
+from collections.abc import Iterator
+from typing import Any
 
 import gymnasium
 import numpy as np
@@ -56,13 +58,22 @@ def test_seeded_episodes_repeat_exactly() -> None:
     assert np.max(np.abs(a - c)) > 1e-3
 
 
-def test_fixed_gait_swims_as_finwing_run() -> None:
-    env = TunaEnv(duration=30.0)
-    env.reset(seed=0)
-    speeds, rewards, costs = [], [], []
+def episode(
+    env: TunaEnv, action: np.ndarray, start_on_it: bool = False
+) -> Iterator[tuple[float, dict[str, Any]]]:
+    """(reward, info) of every step of a seed-0 episode under one action,
+    started on the model's gait path or on the action's."""
+    env.reset(seed=0, options={"gait": action} if start_on_it else None)
     truncated = False
     while not truncated:
-        _, reward, _, truncated, info = env.step(DEFAULT_GAIT)
+        _, reward, _, truncated, info = env.step(action)
+        yield float(reward), info
+
+
+def test_fixed_gait_swims_as_finwing_run() -> None:
+    env = TunaEnv(duration=30.0)
+    speeds, rewards, costs = [], [], []
+    for reward, info in episode(env, DEFAULT_GAIT):
         if info["time"] > 10.0 + 1e-9:  # the whole periods of [10, 30] s
             speeds.append(info["speed"])
             rewards.append(reward)
@@ -78,17 +89,26 @@ def test_fixed_gait_swims_as_finwing_run() -> None:
     assert progress == pytest.approx(run.summary["progress_speed"] * 20.0, rel=5e-3)
 
 
+@pytest.mark.parametrize(
+    "gait",
+    [[1.0, 5.0, 90.0], [1.0, 55.0, 90.0], [40.0, 5.0, 90.0], [40.0, 55.0, 90.0]],
+    ids=["1Hz_5deg", "1Hz_55deg", "40Hz_5deg", "40Hz_55deg"],
+)
+def test_the_action_ranges_corners_swim_as_finwing_run(gait: list[float]) -> None:
+    # The environment's plain 1 ms RK4 steps against finwing run's policy
+    # steps, each started on the gait's path at 0.3 m/s.
+    env = TunaEnv(duration=30.0, reset_noise_scale=0.0)
+    steps = episode(env, np.array(gait), start_on_it=True)
+    speed = np.mean([info["speed"] for _, info in steps if info["time"] > 10.0 + 1e-9])
+    omega_hz, amp_deg, phase_deg = gait
+    run = finwing.run("tuna", {"omega_hz": omega_hz, "amp_deg": amp_deg, "phase_deg": phase_deg})
+    assert speed == pytest.approx(run.summary["mean_speed"], rel=5e-3)
+
+
 def test_gait_actions_change_the_speed() -> None:
     def mean_speed(gait: np.ndarray) -> float:
-        env = TunaEnv(duration=6.0)
-        env.reset(seed=0)
-        speeds = []
-        truncated = False
-        while not truncated:
-            _, _, _, truncated, info = env.step(gait)
-            if info["time"] > 3.0:
-                speeds.append(info["speed"])
-        return float(np.mean(speeds))
+        steps = episode(TunaEnv(duration=6.0), gait)
+        return float(np.mean([info["speed"] for _, info in steps if info["time"] > 3.0]))
 
     # Faster tail beats swim faster (Fig. 4.3's contours).
     assert mean_speed(np.array([20.0, 30.0, 90.0])) > 1.2 * mean_speed(DEFAULT_GAIT)
@@ -119,13 +139,10 @@ def test_bad_actions_raise_value_error() -> None:
 
 def test_info_holds_the_foil_sensors_and_their_power_balances_the_servo() -> None:
     env = TunaEnv(duration=16.0)
-    env.reset(seed=0)
     m, d = env.model, env.data
     joints = [m.actuator(i).trnid[0] for i in range(m.nu)]
     fluid, servo = [], []
-    truncated = False
-    while not truncated:
-        _, _, _, truncated, info = env.step(DEFAULT_GAIT)
+    for _, info in episode(env, DEFAULT_GAIT):
         foils = info["foils"]
         assert sorted(foils) == ["body_forces", "fin1_forces"]
         for name, values in foils.items():

@@ -31,7 +31,10 @@ progress at the default gait (15 Hz, 30 deg, psi_f = 90 deg).
 Episodes end by time only (truncation at ``duration`` seconds). ``reset``
 with a seed perturbs the initial forward speed (0.3 m/s, App. D.2) and the
 heading by up to ``reset_noise_scale`` (relative and in rad); the same seed
-gives the same episode.
+gives the same episode. ``reset(options={"gait": (omega_hz,
+amp_deg, phase_deg)})`` starts the shape on that gait's path instead of
+the model's own (15 Hz, 30 deg, psi_f = 90 deg); a slow gait started from
+another gait's path carries that start's kick for tens of seconds.
 
 ``info`` holds the time, the nose position and its mean speed over the
 step, the step's energy cost, and the foil sensors' outputs (lift, drag,
@@ -178,6 +181,9 @@ class TunaEnv(gymnasium.Env[Observation, npt.NDArray[np.float64]]):
         self._gait = None
         if self.action_kind == "gait":
             set_gait(m, d, self._model_gait)  # whatever the last episode set
+            start = (options or {}).get("gait")
+            if start is not None:
+                self._apply_gait(self._action_values(start))
             start_on_path(m, d)
         noise = self.reset_noise_scale
         heading = self.np_random.uniform(-noise, noise)
