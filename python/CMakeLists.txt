@@ -27,7 +27,7 @@ nanobind_add_module(finwing_python NB_STATIC
 # finwing_flags: the libraries' instruction set (-mavx), which sets Eigen's
 # alignment and so the layout of the types the bindings share with them.
 target_link_libraries(finwing_python PRIVATE
-  finwing_attach finwing_tunnel finwing_optimize finwing_sweep finwing_compare finwing_run
+  finwing_requests finwing_attach finwing_tunnel finwing_optimize finwing_sweep finwing_compare finwing_run
   finwing_model_files finwing_output finwing_flags)
 target_include_directories(finwing_python PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(finwing_python PRIVATE

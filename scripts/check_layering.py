@@ -57,6 +57,21 @@ ALLOWED = {
         "assets/",
     ],
     "runner/attach/": ["plugins/", "assets/"],
+    # Every request's keys: the domains' declarations, for the CLI and Python.
+    "runner/requests/": [
+        "runner/tunnel/",
+        "runner/optimize/",
+        "runner/compare/",
+        "runner/sweep/",
+        "runner/run/",
+        "runner/attach/",
+        "runner/averaging/",
+        "runner/output/",
+        "plugins/",
+        "models/",
+        "assets/",
+        "render/",
+    ],
     "runner/cli/": ["runner/", "render/", "plugins/", "models/", "assets/"],
 }
 PROJECT_ROOTS = ("plugins/", "models/", "assets/", "render/", "runner/", "tests/")

@@ -11,6 +11,7 @@ foreach(name laws_foil_test laws_downwash_test laws_added_mass_test
   finwing_gtest(${name} LABEL unit LINK finwing)
 endforeach()
 finwing_gtest(crank_rocker_test LABEL unit LINK finwing_gait)
+finwing_gtest(request_keys_test LABEL unit LINK finwing_config)
 finwing_gtest(mjcf_common_test LABEL unit LINK finwing_models)
 foreach(name foil_model_test buoyancy_model_test host_bad_input_test
     host_threads_test
@@ -44,7 +45,7 @@ add_test(NAME BundledModelsAreGenerated
 # not carry; the C++ tests run the same plugin code under the sanitizers.
 if(NOT FINWING_SANITIZE)
   foreach(name mujoco_bindings mjcf_well_formed foil_sensor attach_swimmers
-      package tuna_env)
+      package tuna_env catalogue request_keys)
     add_test(NAME python.${name}
       COMMAND ${FINWING_PYTHON} -m pytest -q -p no:cacheprovider
         ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${name}.py)
@@ -128,6 +129,13 @@ set_tests_properties(bad_inputs.catalogue bad_inputs.good_model_validates
   PROPERTIES ENVIRONMENT "FINWING_MODELS=${PROJECT_SOURCE_DIR}/models")
 set_tests_properties(bad_inputs.catalogue PROPERTIES COST 500 LABELS slow)
 set_tests_properties(bad_inputs.good_model_validates PROPERTIES LABELS cli)
+
+# The key tables of docs/ are the ones the program declares
+# (scripts/check_key_tables.py; --update rewrites them).
+add_test(NAME docs.key_tables
+  COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/check_key_tables.py
+    $<TARGET_FILE:finwing_cli> ${PROJECT_SOURCE_DIR}/docs)
+set_tests_properties(docs.key_tables PROPERTIES LABELS cli)
 
 # Determinism and resume (tests/determinism): one ctest per line of
 # commands.txt; and the checker's own tests on a small resumable job, which

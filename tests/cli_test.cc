@@ -51,9 +51,12 @@ TEST(Cli, RunRejectsBadGaits) {
   ExpectFails("run " + kTuna + " --gait phase_deg=1,2,3",
               {"'phase_deg'", "expected 1, 1 (per fin) or 2"});
   ExpectFails("run " + kTuna + " --gait omega_hz", {"key=value"});
-  ExpectFails("run " + kTuna + " --duration 5",
-              {"averaging window", "--duration"});
-  ExpectFails("run " + kTuna + " --duration 0", {"--duration"});
+  ExpectFails(
+      "run " + kTuna + " --duration 5",
+      {"run: key 'average_from'", "averaging window", "key 'duration'"});
+  ExpectFails(
+      "run " + kTuna + " --duration 0",
+      {"run: key 'duration': expected a number in (0, 86400] s, got 0"});
   ExpectFails("run /nonexistent.xml", {"/nonexistent.xml"});
 }
 

@@ -30,7 +30,7 @@ cp -r "$SOURCE/tests/bad_inputs/good/optimize" "$SOURCE/tests/bad_inputs/good/sw
   "$TMP/data/"
 run_installed() {
   # cart-fin runs its bundled model, found through share/finwing/models.
-  "$TMP/prefix/bin/finwing" cart-fin --duration 7 --no-plot --quiet \
+  "$TMP/prefix/bin/finwing" cart-fin --duration 7 --no-plots --quiet \
     --out "$TMP/cart_fin" >/dev/null
   "$TMP/prefix/bin/finwing" plot "$TMP/data/optimize" --sweep "$TMP/data/sweep" \
     --out "$TMP/plots" >/dev/null

@@ -118,7 +118,7 @@ TEST_F(RenderAssetsCli, RenderVideoStoppedByCtrlCResumes) {
   const std::string video = dir_ + "/v.mp4";
   const std::string args = Model() + " --video " + video +
                            " --size 160x120 --duration 1 --slowdown 2 "
-                           "--segment-frames 4 --no-progress";
+                           "--segment-frames 4 --quiet";
   const std::string script = std::string(FINWING_CLI) + " render " + args +
                              " 2>" + dir_ +
                              "/err.txt & pid=$!; "

@@ -260,7 +260,7 @@ TEST(SweepCli, BadInputIsRefusedClearly) {
                 "cannot read the file");
   ExpectRefused(
       std::string(kModel) + axis + "[solver]\nintegrator = \"leapfrog\"\n",
-      "expected rk4 or euler");
+      "expected one of {RK4, Euler}, got 'leapfrog'");
   ExpectRefused(std::string(kModel) + axis + "[run]\nmode = \"fast\"\n",
                 "expected steady or fixed");
   // A missing experiment file.

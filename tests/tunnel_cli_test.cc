@@ -44,13 +44,13 @@ void ExpectFails(const std::string& args, const std::vector<std::string>& parts,
 TEST(TunnelCli, BadInputIsRefusedWithoutOutput) {
   const std::string out = Temp("bad");
   const std::string base = "tunnel " + kModel + " --out " + out + " ";
-  ExpectFails(base + "--re 0", {"--re", "positive", "got 0"}, out);
-  ExpectFails(base + "--re 6600,0,21000", {"--re"}, out);
+  ExpectFails(base + "--re 0", {"key 're'", "[100, 1e+07]", "got 0"}, out);
+  ExpectFails(base + "--re 6600,0,21000", {"key 're'"}, out);
   ExpectFails(base + "--alpha-deg 0:70:8",
-              {"--alpha-deg", "70", "outside the sting's range", "-20, 60"},
+              {"key 'alpha_deg'", "70", "outside the sting's range", "-20, 60"},
               out);
-  ExpectFails(base + "--freq-hz 0,7,-12", {"--freq-hz", "-12"}, out);
-  ExpectFails(base + "--freq-hz 0,,7", {"--freq-hz", "empty entry"}, out);
+  ExpectFails(base + "--freq-hz 0,7,-12", {"key 'freq_hz'", "-12"}, out);
+  ExpectFails(base + "--freq-hz 0,,7", {"key 'freq_hz'", "empty entry"}, out);
   ExpectFails("tunnel /nonexistent.xml --out " + out, {"/nonexistent.xml"},
               out);
   ExpectFails(
@@ -61,12 +61,13 @@ TEST(TunnelCli, BadInputIsRefusedWithoutOutput) {
 TEST(TunnelCli, ModelOptionsAreChecked) {
   const std::string out = Temp("model.xml");
   ExpectFails("model ornithopter --span -0.3 --out " + out,
-              {"--span", "positive"}, out);
+              {"ornithopter: key 'span'", "(0, inf) m"}, out);
   ExpectFails("model ornithopter --alpha-deg 75 --out " + out,
-              {"--alpha-deg", "sting's range"}, out);
-  ExpectFails("model ornithopter --law magic --out " + out, {"--law"}, out);
+              {"ornithopter: key 'alpha_deg'", "sting's range"}, out);
+  ExpectFails("model ornithopter --law magic --out " + out,
+              {"ornithopter: key 'law'"}, out);
   ExpectFails("model ornithopter --drive rocker --crank 0.03 --out " + out,
-              {"--crank", "not a crank-rocker"}, out);
+              {"'crank'", "not a crank-rocker"}, out);
 }
 
 TEST(TunnelCli, SmallRunWritesTablesFitsPlotsAndTrims) {

@@ -68,12 +68,12 @@ class FishMeshes {
 
 Morphology RequestedMorphology(const FishModelRequest& r) {
   Morphology m = r.morphology_file.empty()
-                     ? Preset(r.preset).value()
+                     ? PresetNamed(r.preset, "fish: key 'preset'")
                      : LoadMorphologyFile(r.morphology_file);
-  auto overrides = ParsePairs(r.set, "--set");
+  auto overrides = ParsePairs(r.set, "fish");
   if (!r.added_mass) overrides["added_mass"] = "false";
   if (!r.downwash) overrides["downwash"] = "false";
-  if (!overrides.empty()) m = WithOverrides(m, overrides, "--set");
+  if (!overrides.empty()) m = WithOverrides(m, overrides, "fish");
   return m;
 }
 
@@ -84,11 +84,10 @@ FishModelOptions RequestedOptions(const FishModelRequest& r) {
   options.name = r.name.empty() ? r.preset : r.name;
   options.timestep = r.timestep;
   options.foil_sensors = r.foil_sensors;
-  options.integrator =
-      r.integrator == "euler" || r.integrator == "Euler" ? "Euler" : "RK4";
+  options.integrator = r.integrator;
   if (!r.gait.empty()) {
     std::string gait;
-    for (const auto& [k, v] : ParsePairs(r.gait, "--gait")) {
+    for (const auto& [k, v] : ParsePairs(r.gait, "fish gait")) {
       gait += (gait.empty() ? "" : " ") + k + "=" + v;
     }
     options.gait = gait;
@@ -112,7 +111,52 @@ std::string Report(const std::string& out, const Morphology& m) {
 
 }  // namespace
 
+const RequestKeys<FishModelRequest>& FishModelKeys() {
+  using R = FishModelRequest;
+  static const RequestKeys<R> keys = [] {
+    std::vector<std::string> integrators;
+    for (const auto& [name, integrator] : IntegratorNames()) {
+      integrators.push_back(name);
+    }
+    RequestKeys<R> k("fish");
+    k.Choice(
+         "preset", [](R & r) -> auto& { return r.preset; }, PresetNames(),
+         "Morphology preset (docs/models.md); the default name")
+        .Text(
+            "morphology", [](R & r) -> auto& { return r.morphology_file; },
+            "TOML morphology file instead of the preset (docs/models.md)")
+        .Flag(
+            "added_mass", [](R & r) -> auto& { return r.added_mass; },
+            "The AM switch (App. D.1)")
+        .Flag(
+            "downwash", [](R & r) -> auto& { return r.downwash; },
+            "The DW switch (App. D.1)")
+        .Flag(
+            "foil_sensors", [](R & r) -> auto& { return r.foil_sensors; },
+            "A finwing.foil_sensor per foil (docs/plugins.md)")
+        .Text(
+            "name", [](R & r) -> auto& { return r.name; },
+            "Model name; none: the preset's")
+        .Number(
+            "timestep", [](R & r) -> auto& { return r.timestep; }, "s",
+            {0, 1, true, false}, "The model's <option timestep>")
+        .Choice(
+            "integrator", [](R & r) -> auto& { return r.integrator; },
+            integrators, "The model's <option integrator>")
+        .Flag(
+            "meshes", [](R & r) -> auto& { return r.meshes; },
+            "Generated visual meshes in meshes/ beside the file (primitive "
+            "geoms without)")
+        .Text(
+            "out", [](R & r) -> auto& { return r.out; },
+            "Output file; none or '-': stdout");
+    return k;
+  }();
+  return keys;
+}
+
 mjcf::WrittenModel WriteFishModel(const FishModelRequest& request) {
+  FishModelKeys().Check(request);
   const Morphology m = RequestedMorphology(request);
   FishModelOptions options = RequestedOptions(request);
   const bool to_stdout = request.out.empty() || request.out == "-";

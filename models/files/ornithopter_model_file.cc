@@ -31,16 +31,24 @@ std::string Report(const std::string& out, const OrnithopterDesign& d,
 
 }  // namespace
 
+const RequestKeys<OrnithopterModelRequest>& OrnithopterModelKeys() {
+  using R = OrnithopterModelRequest;
+  static const RequestKeys<R> keys = [] {
+    RequestKeys<R> k("ornithopter");
+    k.Include(
+         OrnithopterDesignKeys(), [](R & r) -> auto& { return r.design; })
+        .Text(
+            "out", [](R & r) -> auto& { return r.out; },
+            "Output file; none or '-': stdout");
+    return k;
+  }();
+  return keys;
+}
+
 mjcf::WrittenModel WriteOrnithopterModel(
     const OrnithopterModelRequest& request) {
-  OrnithopterDesign d = request.design;
-  const std::vector<double>& range = request.alpha_range_deg;
-  if (!range.empty()) {
-    if (range.size() != 2) {
-      throw ConfigError("--alpha-range-deg: expected min,max");
-    }
-    d.alpha_range_deg = {range[0], range[1]};
-  }
+  OrnithopterModelKeys().Check(request);
+  const OrnithopterDesign& d = request.design;
   const std::string xml = OrnithopterMjcf(d);
   // The model must load, plugins included, before it is written.
   auto sim = Simulation::FromXml(

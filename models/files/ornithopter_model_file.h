@@ -10,14 +10,17 @@
 
 namespace finwing::ornithopter {
 
+// The keys are declared once, in OrnithopterModelKeys().
 struct OrnithopterModelRequest {
   OrnithopterDesign design;
-  // The sting's range min,max [deg] in place of the design's; empty: keep it.
-  std::vector<double> alpha_range_deg;
   std::string out;  // the file; empty or "-": stdout
 };
 
-// Throws ConfigError naming the option of a bad design, SimulationError if
+// The keys of `finwing model ornithopter` and finwing.ornithopter: the
+// design's (OrnithopterDesignKeys()) and out.
+const RequestKeys<OrnithopterModelRequest>& OrnithopterModelKeys();
+
+// Throws ConfigError naming the key of a bad design, SimulationError if
 // the model does not load, std::runtime_error if the file cannot be
 // written.
 mjcf::WrittenModel WriteOrnithopterModel(

@@ -300,13 +300,7 @@ Morphology LoadMorphologyFile(const std::string& path) {
     const std::string key(key_view.str());
     if (key == "preset") {
       const auto name = node.value<std::string>();
-      auto preset = name ? Preset(*name) : std::nullopt;
-      if (!preset) {
-        throw ConfigError(path +
-                          ": key 'preset': expected one of text, "
-                          "appendix, carangiform, anguilliform");
-      }
-      base = *preset;
+      base = PresetNamed(name.value_or(""), path + ": key 'preset'");
       continue;
     }
     if (const auto* array = node.as_array()) {

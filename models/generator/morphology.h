@@ -85,7 +85,14 @@ Morphology LoadMorphologyFile(const std::string& path);
 Morphology WithOverrides(const Morphology& base,
                          const std::map<std::string, std::string>& overrides,
                          const std::string& where);
-// Named presets: text, appendix, carangiform, anguilliform.
+// The presets' names: text, appendix, carangiform, anguilliform.
+const std::vector<std::string>& PresetNames();
+// "text, appendix, carangiform, anguilliform", for messages and help.
+std::string PresetList();
+// The named preset; nullopt for another name.
 std::optional<Morphology> Preset(const std::string& name);
+// The named preset; throws ConfigError "WHERE: expected one of {text,
+// appendix, carangiform, anguilliform}, got 'NAME'" for another name.
+Morphology PresetNamed(const std::string& name, const std::string& where);
 
 }  // namespace finwing::fish

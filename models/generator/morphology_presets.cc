@@ -91,12 +91,52 @@ Morphology Morphology::Anguilliform() {
   return m;
 }
 
+namespace {
+
+struct NamedPreset {
+  std::string name;
+  Morphology (*make)();
+};
+
+const std::vector<NamedPreset>& Presets() {
+  static const std::vector<NamedPreset> presets = {
+      {"text", &Morphology::TextSet},
+      {"appendix", &Morphology::AppendixSet},
+      {"carangiform", &Morphology::Carangiform},
+      {"anguilliform", &Morphology::Anguilliform}};
+  return presets;
+}
+
+}  // namespace
+
+const std::vector<std::string>& PresetNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const auto& p : Presets()) out.push_back(p.name);
+    return out;
+  }();
+  return names;
+}
+
+std::string PresetList() {
+  std::string list;
+  for (const auto& name : PresetNames()) {
+    list += (list.empty() ? "" : ", ") + name;
+  }
+  return list;
+}
+
 std::optional<Morphology> Preset(const std::string& name) {
-  if (name == "text") return Morphology::TextSet();
-  if (name == "appendix") return Morphology::AppendixSet();
-  if (name == "carangiform") return Morphology::Carangiform();
-  if (name == "anguilliform") return Morphology::Anguilliform();
+  for (const auto& p : Presets()) {
+    if (p.name == name) return p.make();
+  }
   return std::nullopt;
+}
+
+Morphology PresetNamed(const std::string& name, const std::string& where) {
+  if (auto m = Preset(name)) return *m;
+  throw ConfigError(where + ": expected one of {" + PresetList() + "}, got '" +
+                    name + "'");
 }
 
 }  // namespace finwing::fish

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "models/generator/planform.h"
+#include "plugins/config/request_keys.h"
 #include "plugins/gait/crank_rocker.h"
 
 namespace finwing::ornithopter {
@@ -83,8 +84,12 @@ struct OrnithopterDesign {
   double speed() const { return re * viscosity / mac; }  // U [m/s]
 };
 
-// Checks every parameter; throws ConfigError naming the command-line option
-// (--span, ...) and its range.
+// The design's keys, units and ranges (those of `finwing model ornithopter`
+// and finwing.ornithopter, docs/ornithopter.md).
+const RequestKeys<OrnithopterDesign>& OrnithopterDesignKeys();
+
+// Checks every parameter: its range (OrnithopterDesignKeys()) and how the
+// parameters fit together; throws ConfigError naming the key.
 void Validate(const OrnithopterDesign& d);
 
 std::string OrnithopterMjcf(const OrnithopterDesign& d);

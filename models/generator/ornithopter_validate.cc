@@ -1,101 +1,212 @@
-// Validate (ornithopter_generator.h): every design parameter in its range,
-// the errors naming the command-line option.
-#include "models/generator/ornithopter_generator.h"
-
+// The ornithopter's design keys and Validate (ornithopter_generator.h):
+// every parameter in its range, and how they fit together, the errors naming
+// the key.
+#include <array>
 #include <cmath>
+#include <optional>
 #include <string>
-#include <utility>
 
+#include "models/generator/ornithopter_generator.h"
 #include "plugins/config/config.h"
 #include "plugins/config/number_text.h"
 
 namespace finwing::ornithopter {
 namespace {
 
-void Require(bool ok, const std::string& option, const std::string& what) {
-  if (!ok) throw ConfigError(option + ": " + what);
+void Require(bool ok, const std::string& key, const std::string& what) {
+  if (!ok) throw ConfigError("ornithopter: key '" + key + "': " + what);
 }
 
-void Positive(double v, const std::string& option, const std::string& unit) {
-  Require(v > 0 && std::isfinite(v), option,
-          "expected a positive number" + (unit.empty() ? "" : " in " + unit) +
-              ", got " + FormatNumber(v));
+using D = OrnithopterDesign;
+
+// "min,max" [deg] of the sting's range.
+std::array<double, 2> ParseAngleRange(const std::string& text,
+                                      const std::string& where) {
+  const auto items = SplitList(text);
+  std::array<double, 2> range{};
+  for (size_t i = 0; i < items.size() && i < 2; ++i) {
+    const auto v = ParseNumber(items[i], false);
+    if (!v) break;
+    range[i] = *v;
+    if (i == 1 && items.size() == 2) return range;
+  }
+  throw ConfigError(where + ": expected min,max [deg], got '" + text + "'");
+}
+
+// Table 5.1, the planform, the force law, the masses and the twist.
+void AddWingKeys(RequestKeys<D>& k) {
+  k.Number(
+       "span", [](D & d) -> auto& { return d.span; }, "m", Range::Positive(),
+       "Total span b (Table 5.1)")
+      .Number(
+          "mac", [](D & d) -> auto& { return d.mac; }, "m", Range::Positive(),
+          "Mean aerodynamic chord (Table 5.1)")
+      .Number(
+          "mass", [](D & d) -> auto& { return d.mass; }, "kg",
+          Range::Positive(), "Ornithopter mass W/g (Table 5.1)")
+      .Number(
+          "flap_up_deg", [](D & d) -> auto& { return d.flap_up_deg; }, "deg",
+          Range::Closed(0, 90), "Upstroke limit (Gamma)_max")
+      .Number(
+          "flap_down_deg", [](D & d) -> auto& { return d.flap_down_deg; },
+          "deg", Range::Closed(0, 90), "Downstroke limit (Gamma)_min")
+      .NumberList(
+          "chord_stations", [](D & d) -> auto& { return d.chord_stations; }, 0,
+          "", Range::Closed(0, 1),
+          "Spanwise stations eta = y/(b/2) of the chords")
+      .NumberList(
+          "chord_shape", [](D & d) -> auto& { return d.chord_shape; }, 0, "",
+          Range::Any(), "Relative chords at the stations (scaled to the MAC)")
+      .Whole(
+          "elements", [](D & d) -> auto& { return d.elements; }, 1, 100,
+          "Blade elements per wing")
+      .Choice(
+          "law", [](D & d) -> auto& { return d.law; },
+          {"dickinson", "allen", "flat_plate"},
+          "Force law of each foil (docs/ornithopter.md)")
+      .Number(
+          "cl", [](D & d) -> auto& { return d.cl; }, "", Range::Closed(0, 100),
+          "C_L (allen) or C_La (flat_plate)")
+      .Number(
+          "cd", [](D & d) -> auto& { return d.cd; }, "", Range::Closed(0, 100),
+          "C_D (allen) or the sin^2 term (flat_plate)")
+      .Number(
+          "cd0", [](D & d) -> auto& { return d.cd0; }, "",
+          Range::Closed(0, 100), "C_D0 of flat_plate")
+      .Number(
+          "cd_linear", [](D & d) -> auto& { return d.cd_linear; }, "m/s",
+          Range::NonNegative(), "C_D,linear of (3.16)")
+      .Number(
+          "wing_mass", [](D & d) -> auto& { return d.wing_mass; }, "kg",
+          Range::Positive(), "Mass of each wing")
+      .Number(
+          "spar_fraction", [](D & d) -> auto& { return d.spar_fraction; }, "",
+          {0, 1, true, true}, "Part of the wing mass on the spar")
+      .Number(
+          "tail_mass", [](D & d) -> auto& { return d.tail_mass; }, "kg",
+          Range::Positive(), "Tail mass")
+      .Flag(
+          "rigid", [](D & d) -> auto& { return d.rigid; },
+          "No passive twist (rigid wings)")
+      .Number(
+          "twist_gj", [](D & d) -> auto& { return d.twist_gj; }, "N m^2/rad",
+          Range::Positive(), "Torsional rigidity GJ of the wing")
+      .Number(
+          "twist_beta", [](D & d) -> auto& { return d.twist_beta; }, "s",
+          Range::NonNegative(), "Twist damping, stiffness-proportional");
+}
+
+// The tail, the drive and the tunnel's test point.
+void AddTailDriveTunnelKeys(RequestKeys<D>& k) {
+  k.Flag(
+       "tail", [](D & d) -> auto& { return d.tail; }, "A horizontal tail")
+      .Number(
+          "tail_span", [](D & d) -> auto& { return d.tail_span; }, "m",
+          Range::Positive(), "Tail span")
+      .Number(
+          "tail_chord", [](D & d) -> auto& { return d.tail_chord; }, "m",
+          Range::Positive(), "Tail chord")
+      .Number(
+          "tail_le_x", [](D & d) -> auto& { return d.tail_le_x; }, "m",
+          Range::Any(), "Tail leading edge, x from the wing root")
+      .Whole(
+          "tail_elements", [](D & d) -> auto& { return d.tail_elements; }, 1,
+          20, "Tail foils")
+      .Choice(
+          "drive", [](D & d) -> auto& { return d.drive; }, {"sine", "rocker"},
+          "Flapping drive")
+      .Number(
+          "crank", [](D & d) -> auto& { return d.rocker.crank; }, "m",
+          Range::Any(), "Rocker drive: crank")
+      .Number(
+          "coupler", [](D & d) -> auto& { return d.rocker.coupler; }, "m",
+          Range::Any(), "Rocker drive: coupler")
+      .Number(
+          "rocker_arm", [](D & d) -> auto& { return d.rocker.rocker; }, "m",
+          Range::Any(), "Rocker drive: rocker arm on the spar")
+      .Number(
+          "ground", [](D & d) -> auto& { return d.rocker.ground; }, "m",
+          Range::Any(), "Rocker drive: crank axle to flapping hinge")
+      .Number(
+          "freq_hz", [](D & d) -> auto& { return d.freq_hz; }, "Hz",
+          {0, 1000, true, false}, "Flapping frequency")
+      .Number(
+          "alpha_deg", [](D & d) -> auto& { return d.alpha_deg; }, "deg",
+          Range::Closed(-90, 90),
+          "Angle of attack of the sting, within its range")
+      .Parsed<std::array<double, 2>>(
+          "alpha_range_deg", [](D & d) -> auto& { return d.alpha_range_deg; },
+          ParseAngleRange,
+          [](const std::array<double, 2>& range) -> std::optional<std::string> {
+            return FormatNumber(range[0]) + "," + FormatNumber(range[1]);
+          },
+          "min,max [deg] with -90 <= min < max <= 90", "The sting's range")
+      .Number(
+          "re", [](D & d) -> auto& { return d.re; }, "", Range::Positive(),
+          "Reynolds number U MAC / nu")
+      .Number(
+          "density", [](D & d) -> auto& { return d.density; }, "kg/m^3",
+          Range::Positive(), "Air density")
+      .Number(
+          "viscosity", [](D & d) -> auto& { return d.viscosity; }, "m^2/s",
+          Range::Positive(), "Kinematic viscosity")
+      .Number(
+          "timestep", [](D & d) -> auto& { return d.timestep; }, "s",
+          Range::Positive(), "Largest time step")
+      .Text(
+          "name", [](D & d) -> auto& { return d.name; }, "Model name")
+      .Flag(
+          "foil_sensors", [](D & d) -> auto& { return d.foil_sensors; },
+          "A finwing.foil_sensor per foil (docs/plugins.md)");
 }
 
 }  // namespace
 
+const RequestKeys<OrnithopterDesign>& OrnithopterDesignKeys() {
+  static const RequestKeys<D> keys = [] {
+    RequestKeys<D> k("ornithopter");
+    AddWingKeys(k);
+    AddTailDriveTunnelKeys(k);
+    return k;
+  }();
+  return keys;
+}
+
 void Validate(const OrnithopterDesign& d) {
-  Positive(d.span, "--span", "m");
-  Positive(d.mac, "--mac", "m");
-  Positive(d.mass, "--mass", "kg");
-  Require(d.flap_up_deg >= 0 && d.flap_up_deg <= 90, "--flap-up-deg",
-          "expected [0, 90] deg, got " + FormatNumber(d.flap_up_deg));
-  Require(d.flap_down_deg >= 0 && d.flap_down_deg <= 90, "--flap-down-deg",
-          "expected [0, 90] deg, got " + FormatNumber(d.flap_down_deg));
+  OrnithopterDesignKeys().Check(d);
   const std::string problem =
       PlanformProblem(Planform{d.span, d.chord_stations, d.chord_shape},
-                      "--chord-stations/--chord-shape");
-  Require(problem.empty(), "--chord-shape", problem);
-  Require(
-      d.elements >= 1 && d.elements <= 100, "--elements",
-      "expected a whole number in [1, 100], got " + std::to_string(d.elements));
-  Require(d.law == "dickinson" || d.law == "allen" || d.law == "flat_plate",
-          "--law",
-          "expected dickinson, allen or flat_plate, got '" + d.law + "'");
-  for (auto [v, option] :
-       {std::pair{d.cl, "--cl"}, {d.cd, "--cd"}, {d.cd0, "--cd0"}}) {
-    Require(v >= 0 && v <= 100, option,
-            "expected a coefficient in [0, 100], got " + FormatNumber(v));
-  }
-  Require(d.cd_linear >= 0 && std::isfinite(d.cd_linear), "--cd-linear",
-          "expected [0, inf) m/s, got " + FormatNumber(d.cd_linear));
-  Positive(d.wing_mass, "--wing-mass", "kg");
-  Require(d.spar_fraction > 0 && d.spar_fraction < 1, "--spar-fraction",
-          "expected (0, 1), got " + FormatNumber(d.spar_fraction));
-  Positive(d.tail_mass, "--tail-mass", "kg");
-  Require(d.mass > 2 * d.wing_mass + (d.tail ? d.tail_mass : 0), "--mass",
+                      "ornithopter: keys 'chord_stations' and 'chord_shape'");
+  if (!problem.empty()) throw ConfigError(problem);
+  Require(d.mass > 2 * d.wing_mass + (d.tail ? d.tail_mass : 0), "mass",
           "the wings and the tail weigh more than the ornithopter (" +
               FormatNumber(d.mass) + " kg)");
-  if (!d.rigid) {
-    Positive(d.twist_gj, "--twist-gj", "N m^2/rad");
-    Require(d.twist_beta >= 0 && std::isfinite(d.twist_beta), "--twist-beta",
-            "expected [0, inf) s, got " + FormatNumber(d.twist_beta));
-  }
   if (d.tail) {
-    Positive(d.tail_span, "--tail-span", "m");
-    Positive(d.tail_chord, "--tail-chord", "m");
     const double root_te = -d.planform().chords.front();
-    Require(d.tail_le_x < root_te, "--tail-le-x",
+    Require(d.tail_le_x < root_te, "tail_le_x",
             "the tail's leading edge must lie behind the wing root's trailing "
             "edge (x < " +
                 FormatNumber(root_te) + " m), got " +
                 FormatNumber(d.tail_le_x));
-    Require(d.tail_elements >= 1 && d.tail_elements <= 20, "--tail-elements",
-            "expected a whole number in [1, 20], got " +
-                std::to_string(d.tail_elements));
   }
-  Require(d.drive == "sine" || d.drive == "rocker", "--drive",
-          "expected sine or rocker, got '" + d.drive + "'");
   if (d.drive == "rocker") {
     const std::string why = gait::CrankRockerProblem(d.rocker);
-    Require(why.empty(), "--crank/--coupler/--rocker-arm/--ground", why);
+    if (!why.empty()) {
+      throw ConfigError(
+          "ornithopter: keys 'crank', 'coupler', 'rocker_arm' and 'ground': " +
+          why);
+    }
   }
-  Require(d.freq_hz > 0 && d.freq_hz <= 1000, "--freq-hz",
-          "expected (0, 1000] Hz, got " + FormatNumber(d.freq_hz));
   Require(d.alpha_range_deg[0] < d.alpha_range_deg[1] &&
               d.alpha_range_deg[0] >= -90 && d.alpha_range_deg[1] <= 90,
-          "--alpha-range-deg", "expected min,max with -90 <= min < max <= 90");
+          "alpha_range_deg", "expected min,max with -90 <= min < max <= 90");
   Require(d.alpha_deg >= d.alpha_range_deg[0] &&
               d.alpha_deg <= d.alpha_range_deg[1],
-          "--alpha-deg",
+          "alpha_deg",
           "expected an angle within the sting's range [" +
               FormatNumber(d.alpha_range_deg[0]) + ", " +
               FormatNumber(d.alpha_range_deg[1]) + "] deg, got " +
               FormatNumber(d.alpha_deg));
-  Positive(d.re, "--re", "");
-  Positive(d.density, "--density", "kg/m^3");
-  Positive(d.viscosity, "--viscosity", "m^2/s");
-  Positive(d.timestep, "--timestep", "s");
 }
 
 }  // namespace finwing::ornithopter

@@ -6,6 +6,7 @@
 add_library(finwing_config SHARED
   config.cc
   number_text.cc
+  request_keys.cc
 )
 add_library(finwing::config ALIAS finwing_config)
 target_include_directories(finwing_config PUBLIC

@@ -110,6 +110,23 @@ double Config::RequiredNumber(const std::string& key, const Range& range,
   return Number(key, 0.0, range, unit, allow_inf);
 }
 
+long Config::WholeNumber(const std::string& key, long fallback, long lo,
+                         long hi) {
+  if (!Has(key)) return fallback;
+  const std::string& raw = Raw(key);
+  const auto v = ParseNumber(raw, false);
+  const std::string expect = "expected a whole number in [" +
+                             std::to_string(lo) + ", " + std::to_string(hi) +
+                             "], got ";
+  if (!v || *v != std::floor(*v)) {
+    throw ConfigError(KeyMessage(key, expect + "'" + raw + "'"));
+  }
+  if (*v < static_cast<double>(lo) || *v > static_cast<double>(hi)) {
+    throw ConfigError(KeyMessage(key, expect + raw));
+  }
+  return static_cast<long>(*v);
+}
+
 std::vector<double> Config::NumberList(const std::string& key,
                                        const std::vector<double>& fallback,
                                        size_t count, const Range& range,

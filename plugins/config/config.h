@@ -58,6 +58,8 @@ class Config {
                 const std::string& unit, bool allow_inf = false);
   double RequiredNumber(const std::string& key, const Range& range,
                         const std::string& unit, bool allow_inf = false);
+  // A whole number in [lo, hi]; "3", "3.0" and "3e0" are the same.
+  long WholeNumber(const std::string& key, long fallback, long lo, long hi);
   // A comma list of numbers; a single value is repeated `count` times when
   // count > 0; count == 0 accepts any length.
   std::vector<double> NumberList(const std::string& key,

@@ -413,10 +413,18 @@ void Simulation::Reset() {
   std::fill(std::begin(warnings_seen_), std::end(warnings_seen_), 0);
 }
 
-Integrator ParseIntegrator(const std::string& name) {
-  if (name == "rk4" || name == "RK4") return Integrator::kRK4;
-  if (name == "euler" || name == "Euler") return Integrator::kEuler;
-  throw ConfigError("--integrator: expected rk4 or euler, got '" + name + "'");
+const std::vector<std::pair<std::string, Integrator>>& IntegratorNames() {
+  static const std::vector<std::pair<std::string, Integrator>> names = {
+      {"RK4", Integrator::kRK4}, {"Euler", Integrator::kEuler}};
+  return names;
+}
+
+Integrator ParseIntegrator(const std::string& name, const std::string& where) {
+  for (const auto& [text, integrator] : IntegratorNames()) {
+    if (text == name) return integrator;
+  }
+  throw ConfigError(where + ": expected one of {RK4, Euler}, got '" + name +
+                    "'");
 }
 
 }  // namespace finwing

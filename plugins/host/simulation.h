@@ -14,6 +14,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "plugins/host/mujoco_errors.h"
@@ -26,9 +27,12 @@ enum class Integrator {
   kRK4,    // classical 4th-order Runge-Kutta (MuJoCo's mj_RungeKutta)
 };
 
-// "rk4" | "euler" (or "RK4" | "Euler") -> Integrator; throws ConfigError
-// naming --integrator.
-Integrator ParseIntegrator(const std::string& name);
+// The integrators by MuJoCo's names of <option integrator>, the one
+// spelling of every finwing key "integrator".
+const std::vector<std::pair<std::string, Integrator>>& IntegratorNames();
+// "RK4" | "Euler" -> Integrator; throws ConfigError "WHERE: expected one of
+// {RK4, Euler}, got 'NAME'".
+Integrator ParseIntegrator(const std::string& name, const std::string& where);
 
 enum class Stepper {
   // mj_forward, then mj_Euler / mj_RungeKutta: exactly what mj_step does.

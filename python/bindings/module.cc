@@ -15,6 +15,7 @@
 #include "plugins/host/simulation.h"
 #include "python/bindings/bindings.h"
 #include "runner/output/provenance.h"
+#include "runner/requests/requests.h"
 
 namespace nb = nanobind;
 
@@ -68,6 +69,12 @@ NB_MODULE(_finwing, m) {
   m.def(
       "provenance", [] { return output::Provenance().dump(); },
       "finwing's provenance record (version, commit, MuJoCo) as JSON.");
+  m.def(
+      "request_keys",
+      [](const std::string& name) {
+        return requests::KeysJson(requests::RequestKeysOf(name)).dump();
+      },
+      nb::arg("name"), "The keys of a request (`finwing keys NAME --json`).");
   python::BindModels(m);
   python::BindRuns(m);
   python::BindSweeps(m);

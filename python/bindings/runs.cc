@@ -55,20 +55,12 @@ nb::tuple RunModel(const std::string& model, bool xml,
                         TableArray(std::move(series.values), columns));
 }
 
+// `keys` are run::RunKeys()'s.
 nb::tuple Run(const std::string& model, bool xml, const std::string& base_dir,
-              const Pairs& gait, double duration, double average_from,
-              std::optional<double> initial_speed, double sample_interval,
-              std::optional<double> timestep, const std::string& integrator,
-              bool progress) {
+              const Pairs& gait, const Pairs& keys, bool progress) {
   run::RunSettings settings;
+  run::RunKeys().Read(keys, &settings);
   settings.gait = gait;
-  settings.gait_origin = "gait";
-  settings.duration = duration;
-  settings.average_from = average_from;
-  settings.initial_speed = initial_speed.value_or(run::kNaN);
-  settings.sample_interval = sample_interval;
-  settings.timestep = timestep;
-  if (!integrator.empty()) settings.integrator = ParseIntegrator(integrator);
   return RunModel(model, xml, base_dir, settings, progress);
 }
 
@@ -119,10 +111,9 @@ nb::tuple Compare(const std::string& fish, const Pairs& gait, double duration,
 
 void BindRuns(nb::module_& m) {
   m.def("run", &Run, nb::arg("model"), nb::arg("xml"), nb::arg("base_dir"),
-        nb::arg("gait"), nb::arg("duration"), nb::arg("average_from"),
-        nb::arg("initial_speed").none(), nb::arg("sample_interval"),
-        nb::arg("timestep").none(), nb::arg("integrator"), nb::arg("progress"),
-        "Runs a model with its gait: (summary JSON, gait, columns, series).");
+        nb::arg("gait"), nb::arg("keys"), nb::arg("progress"),
+        "Runs a model with its gait and the keys of request_keys('run'): "
+        "(summary JSON, gait, columns, series).");
   m.def("compare", &Compare, nb::arg("fish"), nb::arg("gait"),
         nb::arg("duration"), nb::arg("average_from"), nb::arg("initial_speed"),
         nb::arg("timestep").none(), nb::arg("reference"), nb::arg("diagnose"),

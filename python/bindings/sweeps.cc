@@ -3,8 +3,10 @@
 // Python layer reads back (grid.csv, tunnel.csv). The GIL is released while
 // they run; their worker threads never call Python.
 #include <nanobind/nanobind.h>
+#include <nanobind/stl/map.h>
 #include <nanobind/stl/string.h>
 
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -27,14 +29,12 @@ nlohmann::json ReportJson(const sweep::GridRunReport& run) {
           {"status_counts", run.status_counts}};
 }
 
-std::string Sweep(const std::string& experiment, const std::string& out,
-                  int threads, bool fixed_horizon, bool progress) {
+// `keys` are sweep::SweepKeys()'s.
+std::string Sweep(const std::map<std::string, std::string>& keys,
+                  bool progress) {
   nb::gil_scoped_release unlocked;
   sweep::SweepSettings settings;
-  settings.experiment = experiment;
-  settings.out = out;
-  settings.threads = threads;
-  settings.fixed_horizon = fixed_horizon;
+  sweep::SweepKeys().Read(keys, &settings);
   settings.progress = progress;
   const sweep::SweepSummary summary = sweep::RunExperimentSweep(settings);
   nlohmann::json j = ReportJson(summary.run);
@@ -42,21 +42,11 @@ std::string Sweep(const std::string& experiment, const std::string& out,
   return j.dump();
 }
 
-std::string Tunnel(const std::string& model, const std::string& alpha_deg,
-                   const std::string& re, const std::string& freq_hz,
-                   const std::string& out, int threads, int settle_periods,
-                   int periods, int min_steps, bool progress) {
+std::string Tunnel(const std::map<std::string, std::string>& keys,
+                   bool progress) {
   nb::gil_scoped_release unlocked;
   tunnel::TunnelOptions o;
-  o.model = model;
-  o.alpha_deg = alpha_deg;
-  o.re = re;
-  o.freq_hz = freq_hz;
-  o.out = out;
-  o.threads = threads;
-  o.settings.settle_periods = settle_periods;
-  o.settings.periods = periods;
-  o.settings.min_steps = min_steps;
+  tunnel::TunnelKeys().Read(keys, &o);
   o.progress = progress;
   const tunnel::TunnelReport report = tunnel::RunTunnel(o);
   nlohmann::json j = ReportJson(report.run);
@@ -67,14 +57,12 @@ std::string Tunnel(const std::string& model, const std::string& alpha_deg,
 }  // namespace
 
 void BindSweeps(nb::module_& m) {
-  m.def("sweep", &Sweep, nb::arg("experiment"), nb::arg("out"),
-        nb::arg("threads"), nb::arg("fixed_horizon"), nb::arg("progress"),
-        "Runs or resumes an experiment's sweep into `out`; a JSON report.");
-  m.def("tunnel", &Tunnel, nb::arg("model"), nb::arg("alpha_deg"),
-        nb::arg("re"), nb::arg("freq_hz"), nb::arg("out"), nb::arg("threads"),
-        nb::arg("settle_periods"), nb::arg("periods"), nb::arg("min_steps"),
-        nb::arg("progress"),
-        "Runs or resumes a wind-tunnel campaign into `out`; a JSON report.");
+  m.def("sweep", &Sweep, nb::arg("keys"), nb::arg("progress"),
+        "Runs or resumes an experiment's sweep (keys: request_keys('sweep')) "
+        "into its `out`; a JSON report.");
+  m.def("tunnel", &Tunnel, nb::arg("keys"), nb::arg("progress"),
+        "Runs or resumes a wind-tunnel campaign (keys: request_keys('tunnel'))"
+        " into its `out`; a JSON report.");
 }
 
 }  // namespace finwing::python

@@ -6,7 +6,8 @@
 plain ``mujoco.mj_step``. On top of that:
 
 - models: ``fish``, ``ornithopter``, ``model_path``, ``attach``;
-- runs: ``run`` (a ``Run``), ``compare``, ``sweep``, ``tunnel``;
+- runs: ``run`` (a ``Run``), ``compare``, ``sweep``, ``tunnel``; their keys,
+  as the command line declares them: ``request_keys``;
 - a live model's servo: ``set_gait``, ``gait``, ``start_on_path``;
 - the Gymnasium environment ``finwing/Tuna-v0`` (``finwing.envs``), registered
   by ``import finwing`` when Gymnasium is installed.
@@ -21,6 +22,7 @@ from ._attach import attach
 from ._library import plugin_library
 from ._live import gait, set_gait, start_on_path
 from ._models import fish, model_path, models_dir, ornithopter, ornithopter_options
+from ._requests import request_keys
 from ._runs import COMPARE_COLUMNS, Run, compare, run
 from ._sweeps import Tunnel, sweep, tunnel
 
@@ -45,6 +47,7 @@ __all__ = [
     "ornithopter",
     "ornithopter_options",
     "plugin_library",
+    "request_keys",
     "run",
     "set_gait",
     "start_on_path",

@@ -8,6 +8,8 @@ from collections.abc import Mapping
 from typing import Any
 
 from ._library import MODELS_DIR, _finwing
+from ._requests import documented as _documented
+from ._requests import key_texts as _key_texts
 
 
 def models_dir() -> str:
@@ -52,15 +54,17 @@ def _text(value: Any) -> str:
     return str(value)
 
 
+@_documented("fish", skip=("out", "meshes", "morphology"))
 def fish(
-    preset: str = "text",
+    preset: str | None = None,
     *,
     gait: Mapping[str, Any] | None = None,
-    added_mass: bool = True,
-    downwash: bool = True,
-    name: str = "",
-    timestep: float = 1e-3,
-    integrator: str = "RK4",
+    added_mass: bool | None = None,
+    downwash: bool | None = None,
+    foil_sensors: bool | None = None,
+    name: str | None = None,
+    timestep: float | None = None,
+    integrator: str | None = None,
     **morphology: Any,
 ) -> str:
     """The MJCF text of a multi-link fish (Sec. 3.2), as ``finwing model fish``.
@@ -70,52 +74,50 @@ def fish(
             ``"carangiform"`` (L = 2) or ``"anguilliform"`` (L = 4).
         gait: the model's default gait keys (``omega_hz``, ``amp_deg``,
             ``phase_deg``, ...; docs/plugins.md).
-        added_mass, downwash: the App. D.1 switches.
-        name: the model's name (default: the preset's).
-        timestep: the model's ``<option timestep>`` [s].
-        integrator: ``"RK4"`` or ``"Euler"``.
         **morphology: morphology keys over the preset's (``links``, ``l0``,
             ``beta``, ``beta_f``, ``mass_fin``, ``cl``, ...; docs/models.md). Lists give one
             value per link.
 
-    The model loads with finwing's plugins before it is returned; it has
-    primitive geoms (``finwing model fish`` writes meshes beside a file).
-    Raises ValueError naming the key for a bad morphology or gait.
+    The other keywords are the keys of ``finwing model fish`` (below); None
+    takes the default. The model loads with finwing's plugins before it is
+    returned; it has primitive geoms (``finwing model fish`` writes meshes
+    beside a file). Raises ValueError naming the key for a bad morphology or
+    gait.
     """
-    try:
-        return _finwing.fish_mjcf(
-            preset,
-            key_values(morphology, "finwing.fish"),
-            key_values(gait or {}, "finwing.fish gait"),
-            added_mass,
-            downwash,
-            name,
-            timestep,
-            integrator,
-        )
-    except ValueError as error:
-        # The generator names the command line's options.
-        text = str(error).replace("--set: ", "finwing.fish: ", 1)
-        raise ValueError(text.replace("--gait: ", "finwing.fish gait: ", 1)) from None
+    keys = {
+        "preset": preset,
+        "added_mass": added_mass,
+        "downwash": downwash,
+        "foil_sensors": foil_sensors,
+        "name": name,
+        "timestep": timestep,
+        "integrator": integrator,
+    }
+    return _finwing.fish_mjcf(
+        _key_texts("fish", keys),
+        key_values(morphology, "fish"),
+        key_values(gait or {}, "fish gait"),
+    )
 
 
 def ornithopter(**options: Any) -> str:
     """The MJCF text of the Ch. 5 ornithopter on a sting in a wind tunnel.
 
-    The keyword arguments are the options of ``finwing model ornithopter``
-    without their dashes: ``span``, ``mac``, ``mass``, ``flap_up_deg``,
-    ``law``, ``freq_hz``, ``alpha_deg``, ``re``, ... (Table 5.1 defaults;
-    ``ornithopter_options()`` lists them). Raises ValueError for an unknown
-    option or a bad value.
+    The keyword arguments are the keys of ``finwing model ornithopter``
+    (``span``, ``mac``, ``mass``, ``flap_up_deg``, ``law``, ``freq_hz``,
+    ``alpha_deg``, ``re``, ...; Table 5.1 defaults) but ``out``:
+    ``ornithopter_options()`` lists them, ``request_keys("ornithopter")``
+    gives their ranges. Raises ValueError for an unknown key or a bad value,
+    with the command's message.
     """
-    for key, value in options.items():
-        value_text(key, value, "finwing.ornithopter", noun="option")
-    return _finwing.ornithopter_mjcf(dict(options))
+    return _finwing.ornithopter_mjcf(_key_texts("ornithopter", options))
 
 
 def ornithopter_options() -> list[str]:
     """The keyword arguments ``ornithopter()`` takes."""
-    return list(_finwing.ornithopter_options())
+    from ._requests import request_keys
+
+    return [k["name"] for k in request_keys("ornithopter") if k["name"] != "out"]
 
 
 def resolve_model(model: str | os.PathLike[str]) -> tuple[str, bool]:

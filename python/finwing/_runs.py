@@ -14,6 +14,7 @@ import numpy.typing as npt
 
 from ._library import _finwing
 from ._models import resolve_model, value_text
+from ._requests import documented, key_texts
 
 
 def gait_pairs(gait: Mapping[str, Any] | None, where: str) -> dict[str, str]:
@@ -52,16 +53,17 @@ class Run:
         return {name: self.table[:, i] for i, name in enumerate(self.columns)}
 
 
+@documented("run", skip=("model", "out"))
 def run(
     model: str | os.PathLike[str],
     gait: Mapping[str, Any] | None = None,
     *,
-    duration: float = 30.0,
-    average_from: float = 10.0,
+    duration: float | None = None,
+    average_from: float | None = None,
     initial_speed: float | None = None,
-    sample_interval: float = 0.0,
+    sample_interval: float | None = None,
     timestep: float | None = None,
-    integrator: str = "",
+    integrator: str | None = None,
     base_dir: str | os.PathLike[str] = "",
     progress: bool = False,
 ) -> Run:
@@ -71,33 +73,28 @@ def run(
         model: an MJCF file, MJCF text or a bundled model's name (``"tuna"``).
         gait: gait keys merged over the model's (``omega_hz``, ``amp_deg``,
             ``phase_deg``, ``mean_deg``, ...; docs/plugins.md).
-        duration: simulated time [s].
-        average_from: the averages are over the whole gait periods in
-            [average_from, duration] [s].
-        initial_speed: a fish's initial forward speed [m/s]; None: 0.3 m/s
-            for a fish (App. D.2), 0 for other models.
-        sample_interval: time-series interval [s]; 0: min(5 ms, T/40).
-        timestep: a fixed step [s] instead of the time-step policy
-            (docs/timestep.md).
-        integrator: ``"rk4"`` or ``"euler"``; empty: the model's.
         base_dir: the folder MJCF text's files (meshes) are relative to.
         progress: a progress bar with ETA on stderr.
 
-    Raises ValueError for bad input (the message names the key and the
-    valid range), RuntimeError when the simulation fails.
+    The other keywords are the keys of ``finwing run`` (below); None takes
+    the default. Raises ValueError for bad input (the message names the key
+    and the valid range), RuntimeError when the simulation fails.
     """
     source, is_xml = resolve_model(model)
+    keys = {
+        "duration": duration,
+        "average_from": average_from,
+        "initial_speed": initial_speed,
+        "sample_interval": sample_interval,
+        "timestep": timestep,
+        "integrator": integrator,
+    }
     summary, gait_text, columns, table = _finwing.run(
         source,
         is_xml,
         os.fspath(base_dir),
         gait_pairs(gait, "gait"),
-        float(duration),
-        float(average_from),
-        None if initial_speed is None else float(initial_speed),
-        float(sample_interval),
-        None if timestep is None else float(timestep),
-        integrator,
+        key_texts("run", keys),
         progress,
     )
     return Run(json.loads(summary), gait_text, tuple(columns), table)

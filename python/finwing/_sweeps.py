@@ -17,6 +17,7 @@ import numpy.typing as npt
 
 from ._library import _finwing
 from ._models import resolve_model
+from ._requests import documented, key_texts
 
 
 def read_table(path: pathlib.Path) -> npt.NDArray[np.void]:
@@ -61,12 +62,14 @@ def _frame(table: npt.NDArray[np.void]) -> Any:
     return pandas.DataFrame.from_records(table)
 
 
+@documented("sweep")
 def sweep(
     experiment: str | os.PathLike[str],
     *,
     out: str | os.PathLike[str] | None = None,
-    threads: int = 0,
-    fixed_horizon: bool = False,
+    threads: int | None = None,
+    shard: str | None = None,
+    fixed_horizon: bool | None = None,
     progress: bool = False,
     as_frame: bool = False,
 ) -> Any:
@@ -77,17 +80,25 @@ def sweep(
         out: the output folder (journal.tsv, grid.csv, sweep.json); a run
             into a folder that holds part of the same sweep resumes it.
             None: a temporary folder, removed afterwards.
-        threads: worker threads (0: every core).
-        fixed_horizon: the dissertation's fixed horizon instead of the
-            experiment's steady-state stop.
+        progress: a progress bar with ETA on stderr.
         as_frame: a pandas DataFrame instead of the structured array.
+
+    The other keywords are the keys of ``finwing sweep`` (below); None takes
+    the default.
 
     Returns grid.csv: one row per grid point, the swept keys, then the
     result columns (``mean_speed``, ``turn_rate``, ``cost_energy``, ...,
     ``status``). Raises ValueError for a bad experiment.
     """
     with _folder(out) as folder:
-        _finwing.sweep(os.fspath(experiment), str(folder), threads, fixed_horizon, progress)
+        keys = {
+            "experiment": os.fspath(experiment),
+            "out": _out_text(out, folder),
+            "threads": threads,
+            "shard": shard,
+            "fixed_horizon": fixed_horizon,
+        }
+        _finwing.sweep(key_texts("sweep", keys), progress)
         table = read_table(folder / "grid.csv")
     return _frame(table) if as_frame else table
 
@@ -109,24 +120,27 @@ class Tunnel:
     report: dict[str, Any]
 
 
+@documented("tunnel")
 def tunnel(
     model: str | os.PathLike[str] = "ornithopter",
     *,
-    alpha_deg: str = "0:50:11",
-    re: str = "6600,13000,21000",
-    freq_hz: str = "0,7,12,15",
+    alpha_deg: str | None = None,
+    re: str | None = None,
+    freq_hz: str | None = None,
     out: str | os.PathLike[str] | None = None,
-    threads: int = 0,
-    settle_periods: int = 2,
-    periods: int = 3,
-    min_steps: int = 200,
+    threads: int | None = None,
+    settle_periods: int | None = None,
+    periods: int | None = None,
+    steps_per_period: int | None = None,
+    hold_period: float | None = None,
     progress: bool = False,
 ) -> Tunnel:
     """The ornithopter's wind-tunnel campaign (Sec. 5.2), as ``finwing tunnel``.
 
     ``alpha_deg``, ``re`` and ``freq_hz`` are lists (``"0,7,12"``) or ranges
     (``"start:stop:count"``), as on the command line. ``out`` as in
-    ``sweep``. Raises ValueError for bad input.
+    ``sweep``. The keys are those of ``finwing tunnel`` (below); bad values
+    raise ValueError with its message.
     """
     source, is_xml = resolve_model(model)
     with _folder(out) as folder, tempfile.TemporaryDirectory(prefix="finwing-") as scratch:
@@ -134,21 +148,28 @@ def tunnel(
             source_file = pathlib.Path(scratch) / "model.xml"
             source_file.write_text(source, encoding="utf-8")
             source = str(source_file)
-        report = _finwing.tunnel(
-            source,
-            alpha_deg,
-            re,
-            freq_hz,
-            str(folder),
-            threads,
-            settle_periods,
-            periods,
-            min_steps,
-            progress,
-        )
+        keys = {
+            "model": source,
+            "alpha_deg": alpha_deg,
+            "re": re,
+            "freq_hz": freq_hz,
+            "out": _out_text(out, folder),
+            "threads": threads,
+            "settle_periods": settle_periods,
+            "periods": periods,
+            "steps_per_period": steps_per_period,
+            "hold_period": hold_period,
+        }
+        report = _finwing.tunnel(key_texts("tunnel", keys), progress)
         points = read_table(folder / "tunnel.csv")
         fits = json.loads((folder / "fits.json").read_text(encoding="utf-8"))
     return Tunnel(points, fits, json.loads(report))
+
+
+def _out_text(out: str | os.PathLike[str] | None, folder: pathlib.Path) -> str:
+    """The ``out`` key as given (the library refuses an empty one), or the
+    temporary folder."""
+    return str(folder) if out is None else os.fspath(out)
 
 
 class _folder:

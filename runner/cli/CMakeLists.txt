@@ -10,6 +10,7 @@ add_executable(finwing_cli
   cmd_bench.cc
   cmd_cart_fin.cc
   cmd_compare.cc
+  cmd_keys.cc
   cmd_merge.cc
   cmd_model.cc
   cmd_optimize.cc
@@ -26,5 +27,5 @@ add_executable(finwing_cli
 set_target_properties(finwing_cli PROPERTIES OUTPUT_NAME finwing)
 target_link_libraries(finwing_cli PRIVATE
   finwing_run finwing_compare finwing_averaging finwing_sweep
-  finwing_optimize finwing_tunnel finwing_attach finwing_render finwing_assets
+  finwing_optimize finwing_tunnel finwing_attach finwing_requests finwing_render finwing_assets
   finwing_models finwing_model_files CLI11::CLI11 NLopt::nlopt finwing_flags)

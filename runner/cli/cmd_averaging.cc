@@ -104,7 +104,7 @@ void AddRunOptions(CLI::App* cmd, Settings* s) {
           output::IntegerCheck([](int n) { return n >= 1; },
                                "--last-periods: expected a whole number >= 1"));
   cmd->add_flag_callback(
-      "--no-plot", [s] { s->plot = false; }, "Do not draw the PNG figures");
+      "--no-plots", [s] { s->plot = false; }, "Do not draw the PNG figures");
   cmd->add_flag_callback(
       "--quiet", [s] { s->progress = false; }, "No progress bar");
 }

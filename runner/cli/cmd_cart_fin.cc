@@ -61,7 +61,7 @@ void AddCartFinCommand(CLI::App& app) {
                    std::to_string(n);
           }));
   cmd->add_flag_callback(
-      "--no-plot", [s] { s->plot = false; }, "Do not draw the PNG figure");
+      "--no-plots", [s] { s->plot = false; }, "Do not draw the PNG figure");
   cmd->add_flag_callback(
       "--quiet", [s] { s->progress = false; }, "No progress bar");
   cmd->callback([s] { CartFinCommand(*s); });

@@ -35,7 +35,7 @@ void AddPhaseSweepCommand(CLI::App& app) {
   cmd->add_option("--gait", s.gait, "Other gait overrides key=value")
       ->expected(1, -1);
   cmd->add_option("--out", s.out, "Output folder")->required();
-  cmd->add_flag("--no-plot", o->no_plot, "CSV only");
+  cmd->add_flag("--no-plots", o->no_plot, "CSV only");
   cmd->callback([o] {
     if (o->settings.phases_deg.empty()) {
       o->settings.phases_deg =

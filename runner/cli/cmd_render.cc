@@ -3,6 +3,7 @@
 // strobe image (--strobe N), an MP4 video (--video) and/or PNG frames
 // (--frames); --bench times a montage and a video.
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -31,7 +32,7 @@ double StartAsRun(Simulation& sim, double simulated, const RenderOptions& o) {
   run::RunSettings settings;
   settings.duration = simulated;
   settings.average_from = 0;
-  settings.initial_speed = o.initial_speed;
+  if (!std::isnan(o.initial_speed)) settings.initial_speed = o.initial_speed;
   settings.gait = ParsePairs(o.gait, "--gait");
   settings.record = false;
   run::GaitRun run(sim, settings);
@@ -162,7 +163,7 @@ void AddRenderCommand(CLI::App& app) {
   cmd->add_option("--stop-after-frames", o->request.stop_after_frames)
       ->check(CLI::NonNegativeNumber)
       ->group("");
-  cmd->add_flag("--no-progress", o->no_progress, "no progress bar");
+  cmd->add_flag("--quiet", o->no_progress, "No progress bar");
   cmd->add_flag("--bench", o->request.bench,
                 "time an 8-panel montage (one period after --start) and a "
                 "video following the root body (--duration, default 3 s) at "

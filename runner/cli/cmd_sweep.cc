@@ -6,7 +6,7 @@
 #include <iostream>
 #include <memory>
 
-#include "runner/output/validators.h"
+#include "runner/output/cli_keys.h"
 #include "runner/sweep/experiment_sweep.h"
 
 namespace finwing::cli {
@@ -14,6 +14,7 @@ namespace {
 
 struct SweepOptions {
   sweep::SweepSettings settings;
+  std::shared_ptr<output::KeyTexts> keys = std::make_shared<output::KeyTexts>();
   bool quiet = false;
 };
 
@@ -33,28 +34,10 @@ void AddSweepCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "sweep", "Run the gait grid of an experiment (resumable, parallel)");
   auto o = std::make_shared<SweepOptions>();
-  auto& s = o->settings;
-  cmd->add_option("experiment", s.experiment, "Experiment file (TOML)")
-      ->required();
-  cmd->add_option("--out", s.out,
-                  "Output folder (grid.csv, sweep.json, "
-                  "journal.tsv)")
-      ->required();
-  cmd->add_option("--threads", s.threads, "Worker threads (0: all cores)")
-      ->check(output::ThreadsCheck());
-  cmd->add_option_function<std::string>(
-      "--shard",
-      [o](const std::string& text) {
-        if (!text.empty()) {
-          o->settings.shard = sweep::ParseShard(text, "--shard");
-        }
-      },
-      "Run shard K of N (job arrays; join with finwing merge)");
-  cmd->add_flag("--fixed-horizon", s.fixed_horizon,
-                "The dissertation's fixed horizon: 30 s, averages over "
-                "t >= 10 s (the experiment's [run] duration/average_from)");
+  output::AddKeyOptions(cmd, sweep::SweepKeys().decls(), o->keys);
   cmd->add_flag("--quiet", o->quiet, "No progress bar");
   cmd->callback([o] {
+    sweep::SweepKeys().Read(*o->keys, &o->settings);
     o->settings.progress = !o->quiet;
     const auto summary = sweep::RunExperimentSweep(o->settings);
     if (summary.run.root) PrintSummary(summary, o->settings.out);

@@ -2,13 +2,11 @@
 // wind-tunnel campaign of Sec. 5.2 (Figs. 5.6-5.11), resumable and parallel,
 // see runner/tunnel/tunnel_sweep.h.
 #include <CLI/CLI.hpp>
-#include <cmath>
 #include <iostream>
 #include <memory>
 
-#include "plugins/config/number_text.h"
+#include "runner/output/cli_keys.h"
 #include "runner/output/plot.h"
-#include "runner/output/validators.h"
 #include "runner/tunnel/tunnel_sweep.h"
 
 namespace finwing::cli {
@@ -16,12 +14,14 @@ namespace {
 
 struct TunnelCli {
   tunnel::TunnelOptions options;
+  std::shared_ptr<output::KeyTexts> keys = std::make_shared<output::KeyTexts>();
   bool quiet = false;
   bool no_plots = false;
 };
 
 void TunnelCommand(TunnelCli& c) {
   auto& o = c.options;
+  tunnel::TunnelKeys().Read(*c.keys, &o);
   o.progress = !c.quiet;
   const auto report = tunnel::RunTunnel(o);
   std::cout << "tunnel: " << report.run.points << " points ("
@@ -49,39 +49,7 @@ void AddTunnelCommand(CLI::App& app) {
       "tunnel",
       "Wind-tunnel sweep of an ornithopter model (Sec. 5.2, eq. 5.1)");
   auto c = std::make_shared<TunnelCli>();
-  auto& o = c->options;
-  cmd->add_option("model", o.model, "Ornithopter model (MJCF with a balance)")
-      ->required();
-  cmd->add_option("--alpha-deg", o.alpha_deg,
-                  "Angles of attack [deg]: start:stop:count or a list "
-                  "(0:50:11)");
-  cmd->add_option("--re", o.re,
-                  "Reynolds numbers U c / nu (6600,13000,21000, Table 5.2)");
-  cmd->add_option("--freq-hz", o.freq_hz,
-                  "Flapping frequencies [Hz], 0 = held still (0,7,12,15)");
-  cmd->add_option("--out", o.out, "Output folder")
-      ->required()
-      ->check(output::TextCheck(
-          [](const std::string& text) { return !text.empty(); },
-          [](const std::string&) { return "--out: a folder is required"; }));
-  cmd->add_option("--threads", o.threads, "Worker threads (0: all cores)")
-      ->check(output::ThreadsCheck());
-  cmd->add_option("--settle-periods", o.settings.settle_periods,
-                  "Periods discarded as transient (2)")
-      ->check(output::WholeNumberInRange("--settle-periods", 0, 1000));
-  cmd->add_option("--periods", o.settings.periods, "Periods averaged (3)")
-      ->check(output::WholeNumberInRange("--periods", 1, 1000));
-  cmd->add_option("--steps-per-period", o.settings.min_steps,
-                  "Time steps per period at least (200)")
-      ->check(output::WholeNumberInRange("--steps-per-period", 8, 1000000));
-  cmd->add_option("--hold-period", o.settings.hold_period,
-                  "Averaging window length at f = 0 [s] (0.05)")
-      ->check(output::NumberCheck(
-          [](double v) { return v > 0 && std::isfinite(v); },
-          [](double v) {
-            return "--hold-period: expected a positive time in s, got " +
-                   FormatNumber(v);
-          }));
+  output::AddKeyOptions(cmd, tunnel::TunnelKeys().decls(), c->keys);
   cmd->add_flag("--no-plots", c->no_plots, "Skip the figures");
   cmd->add_flag("--quiet", c->quiet, "No progress bar");
   cmd->callback([c] { TunnelCommand(*c); });

@@ -93,7 +93,7 @@ void AddOptimizeCommand(CLI::App* waveform) {
   opt->add_option("--seed", s->seed, "Random seed (1)");
   opt->add_option("--out", s->out, "Output folder")->required();
   opt->add_flag_callback(
-      "--no-plot", [s] { s->plot = false; }, "Do not draw the PNG figures");
+      "--no-plots", [s] { s->plot = false; }, "Do not draw the PNG figures");
   opt->callback([s] { OptimizeCommand(*s); });
 }
 

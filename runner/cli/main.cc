@@ -32,6 +32,7 @@ void AddAveragingCommand(CLI::App& app);
 void AddCartFinCommand(CLI::App& app);
 void AddTunnelCommand(CLI::App& app);
 void AddTrimCommand(CLI::App& app);
+void AddKeysCommand(CLI::App& app);
 }  // namespace finwing::cli
 
 int main(int argc, char** argv) try {
@@ -69,6 +70,7 @@ int main(int argc, char** argv) try {
   finwing::cli::AddCartFinCommand(app);
   finwing::cli::AddTunnelCommand(app);
   finwing::cli::AddTrimCommand(app);
+  finwing::cli::AddKeysCommand(app);
   // CLI11 answers an unknown subcommand with "A subcommand is required";
   // name the word instead.
   if (argc > 1 && argv[1][0] != '-') {

@@ -292,8 +292,8 @@ FishSource LoadFish(const std::string& arg) {
     throw ConfigError(
         "MODEL_OR_MORPHOLOGY '" + arg +
         "': expected an MJCF file (.xml) made by `finwing model fish`, a "
-        "morphology file (.toml) or a preset (text, appendix, carangiform, "
-        "anguilliform)");
+        "morphology file (.toml) or a preset (" +
+        fish::PresetList() + ")");
   }
   return GeneratedFish(*m, arg);
 }

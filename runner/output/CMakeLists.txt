@@ -15,6 +15,7 @@ endif()
 configure_file(version.h.in ${CMAKE_BINARY_DIR}/generated/runner/output/version.h)
 
 add_library(finwing_output STATIC
+  cli_keys.cc
   paths.cc
   plot.cc
   progress.cc

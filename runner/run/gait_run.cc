@@ -79,25 +79,50 @@ double StrokeLength(const GaitServoPlugin& servo,
   return sl;
 }
 
+const RequestKeys<RunSettings>& RunKeys() {
+  using S = RunSettings;
+  static const RequestKeys<S> keys = [] {
+    RequestKeys<S> k("run");
+    k.Number(
+         "duration", [](S & s) -> auto& { return s.duration; }, "s",
+         {0, kMaxDuration, true, false}, "Simulated time")
+        .Number(
+            "average_from", [](S & s) -> auto& { return s.average_from; }, "s",
+            Range::Closed(0, kMaxDuration),
+            "The averages are over the whole gait periods in t >= this")
+        .OptionalNumber(
+            "initial_speed", [](S & s) -> auto& { return s.initial_speed; },
+            "m/s", Range::Closed(-100, 100),
+            "Initial forward speed of a fish along its heading",
+            "0.3 for a fish (App. D.2), 0 otherwise")
+        .Number(
+            "sample_interval", [](S & s) -> auto& { return s.sample_interval; },
+            "s", Range::Closed(0, kMaxDuration),
+            "Time-series interval; 0: min(5 ms, period / 40)")
+        .OptionalNumber(
+            "timestep", [](S & s) -> auto& { return s.timestep; }, "s",
+            {0, 1, true, false}, "A fixed time step instead of the policy's",
+            "the time-step policy (docs/timestep.md)")
+        .OptionalChoice<Integrator>(
+            "integrator", [](S & s) -> auto& { return s.integrator; },
+            IntegratorNames(), "MuJoCo's integrator", "the model's");
+    return k;
+  }();
+  return keys;
+}
+
 GaitRun::GaitRun(Simulation& sim, const RunSettings& settings)
     : sim_(sim), settings_(settings) {
   const std::string& where = sim.source();
-  if (!(settings.duration > 0) || !std::isfinite(settings.duration)) {
-    throw ConfigError(where + ": --duration must be > 0 s, got " +
-                      std::to_string(settings.duration));
-  }
-  if (!(settings.average_from >= 0) ||
-      !(settings.average_from < settings.duration)) {
-    throw ConfigError(where + ": the averaging window starts at " +
-                      std::to_string(settings.average_from) +
-                      " s, not before the end of the run (--duration " +
-                      std::to_string(settings.duration) +
-                      " s); use a longer --duration or an earlier "
-                      "--average-from");
-  }
-  if (settings.timestep && !(*settings.timestep > 0)) {
-    throw ConfigError(where + ": --timestep must be > 0 s, got " +
-                      Seconds(*settings.timestep));
+  RunKeys().Check(settings);
+  if (!(settings.average_from < settings.duration)) {
+    throw ConfigError(
+        "run: key 'average_from': the averaging window "
+        "starts at " +
+        Seconds(settings.average_from) +
+        ", not before the end of the run (key 'duration', " +
+        Seconds(settings.duration) +
+        "); give a longer duration or an earlier average_from");
   }
   if (settings.integrator) sim.set_integrator(*settings.integrator);
   auto servos = sim.plugins().All<GaitServoPlugin>();
@@ -125,6 +150,16 @@ GaitRun::GaitRun(Simulation& sim, const RunSettings& settings)
   sample_interval_ = settings.sample_interval > 0
                          ? settings.sample_interval
                          : std::min(0.005, period / 40);
+  const double rows = settings.duration / sample_interval_;
+  if (settings.record && rows > kMaxSeriesRows) {
+    throw ConfigError("run: key 'sample_interval': a time series of " +
+                      Seconds(settings.duration) + " every " +
+                      Seconds(sample_interval_) + " holds " +
+                      std::to_string(static_cast<long>(std::ceil(rows))) +
+                      " rows, more than " +
+                      std::to_string(static_cast<long>(kMaxSeriesRows)) +
+                      "; give a larger sample_interval or a shorter duration");
+  }
   free_dofs_ = FreeDofs(m, servo_ ? servo_->dofs() : std::vector<int>{});
   max_path_rate_ = servo_ ? MaxPathRate(*servo_) : 0.0;
   check_interval_ = servo_ ? period : 0.1;
@@ -357,8 +392,7 @@ void GaitRun::Start() {
   mjData* d = sim_.data();
   sim_.Reset();
   if (servo_) servo_->SetStateOnPath(sim_.model(), d);
-  double v0 = settings_.initial_speed;
-  if (std::isnan(v0)) v0 = summary_.fish ? 0.3 : 0.0;
+  const double v0 = settings_.initial_speed.value_or(summary_.fish ? 0.3 : 0);
   if (summary_.fish) d->qvel[x_dof_] = v0;
   TimestepChoice c;
   if (settings_.timestep) {
@@ -385,7 +419,7 @@ RunSummary GaitRun::Run(output::ProgressBar* progress) {
         sim_.source() + ": the time step " + Seconds(sim_.timestep()) +
         " is longer than the averaging window [" +
         Seconds(settings_.average_from) + ", " + Seconds(settings_.duration) +
-        "]; give a smaller --timestep or a longer --duration");
+        "]; give a smaller timestep or a longer duration");
   }
   summary_.impulses.clear();
   for (const auto* f : foils_) {

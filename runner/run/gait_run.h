@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "models/generator/morphology.h"
+#include "plugins/config/request_keys.h"
 #include "plugins/gait_servo/gait_servo_plugin.h"
 #include "plugins/host/simulation.h"
 #include "runner/run/timestep_policy.h"
@@ -46,21 +47,32 @@ struct PeriodMean {
 // duration]; 0 goes on (at most to `duration`).
 using SteadyStateHook = std::function<int(const std::vector<PeriodMean>&)>;
 
+// The keys, units and ranges are declared once, in RunKeys().
 struct RunSettings {
   double duration = 30;      // [s] (App. D.2)
   double average_from = 10;  // [s] averages over whole periods in t >= this
-  // Initial forward speed of a fish along its heading [m/s]; NaN: 0.3 (App.
+  // Initial forward speed of a fish along its heading [m/s]; none: 0.3 (App.
   // D.2) for fish, 0 for other models.
-  double initial_speed = kNaN;
+  std::optional<double> initial_speed;
   double sample_interval = 0;  // [s] time series; 0: min(5 ms, period / 40)
   std::map<std::string, std::string> gait;  // --gait overrides
-  std::string gait_origin = "--gait";
+  std::string gait_origin = "gait";
   std::optional<double> timestep;  // override of the policy [s]
   TimestepPolicy timestep_policy;
   std::optional<Integrator> integrator;
   bool record = true;
   SteadyStateHook steady_state;  // empty: the fixed horizon
 };
+
+// The keys of a run's settings, for `finwing run` (ModelRunKeys()) and
+// finwing.run: duration, average_from, initial_speed, sample_interval,
+// timestep, integrator.
+const RequestKeys<RunSettings>& RunKeys();
+
+// The longest run and the most samples of a recorded time series: a day of
+// simulated time, and 2e6 rows (some hundred MB).
+inline constexpr double kMaxDuration = 86400;
+inline constexpr double kMaxSeriesRows = 2e6;
 
 struct FoilImpulse {
   std::string foil;
@@ -114,7 +126,7 @@ struct TimeSeries {
 
 class GaitRun {
  public:
-  // Throws ConfigError if the settings or the gait are bad.
+  // Throws ConfigError if the settings (RunKeys()) or the gait are bad.
   GaitRun(Simulation& sim, const RunSettings& settings);
 
   RunSummary Run(output::ProgressBar* progress = nullptr);

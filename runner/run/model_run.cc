@@ -33,13 +33,28 @@ nlohmann::json SummaryFile(const ModelRunSettings& settings,
 
 }  // namespace
 
+const RequestKeys<ModelRunSettings>& ModelRunKeys() {
+  using S = ModelRunSettings;
+  static const RequestKeys<S> keys = [] {
+    RequestKeys<S> k("run");
+    k.Text(
+         "model", [](S & s) -> auto& { return s.model; }, "MJCF model", true,
+         true)
+        .Include(
+            RunKeys(), [](S & s) -> auto& { return s.run; })
+        .Text(
+            "out", [](S & s) -> auto& { return s.out; },
+            "Output folder for timeseries.csv and summary.json");
+    return k;
+  }();
+  return keys;
+}
+
 RunSummary RunModel(const ModelRunSettings& settings, std::ostream& report) {
+  ModelRunKeys().Check(settings);
   auto sim = Simulation::Load(settings.model);
   RunSettings run_settings = settings.run;
-  run_settings.gait = ParsePairs(settings.gait, "--gait");
-  if (!settings.integrator.empty()) {
-    run_settings.integrator = ParseIntegrator(settings.integrator);
-  }
+  run_settings.gait = ParsePairs(settings.gait, "gait");
   run_settings.record = !settings.out.empty();
   GaitRun run(*sim, run_settings);
   std::optional<assets::OutputFolder> folder;

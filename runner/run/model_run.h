@@ -10,16 +10,18 @@
 
 namespace finwing::run {
 
+// The keys are declared once, in ModelRunKeys().
 struct ModelRunSettings {
   std::string model;              // MJCF file
   std::vector<std::string> gait;  // key=value tokens, after loading the model
-  // Duration, averaging window, initial speed, time-series interval and time
-  // step; its gait, integrator and record are set from the other fields.
+  // Its gait and record are set from the other fields.
   RunSettings run;
-  std::string integrator;  // "rk4" | "euler"; empty: the model's
-  std::string out;         // output folder; empty: no files
-  bool quiet = false;      // no progress bar
+  std::string out;     // output folder; empty: no files
+  bool quiet = false;  // no progress bar
 };
+
+// The keys of `finwing run`: the model, RunKeys() and out.
+const RequestKeys<ModelRunSettings>& ModelRunKeys();
 
 // Loads and runs the model, prints the gait and the summary line to `report`
 // as soon as the run ends, then writes the output folder (if any) and names

@@ -9,6 +9,7 @@
 #include "assets/output_file.h"
 #include "plugins/config/config.h"
 #include "plugins/config/number_text.h"
+#include "runner/run/gait_run.h"
 #include "runner/sweep/grid_runner.h"
 
 namespace finwing::sweep {
@@ -237,14 +238,16 @@ void ReadRunTable(const toml::table& run, const std::string& path, RunPlan& r) {
                       ": expected steady or fixed, got '" + mode + "'");
   }
   r.fixed_horizon = mode == "fixed";
-  r.duration =
-      Number(run, "duration", r.duration, Range::Positive(), path, "run.");
+  // The ranges of `finwing run`'s keys.
+  const auto& keys = run::RunKeys();
+  r.duration = Number(run, "duration", r.duration, keys.Key("duration").range,
+                      path, "run.");
   r.average_from = Number(run, "average_from", r.average_from,
-                          Range::NonNegative(), path, "run.");
-  r.max_time =
-      Number(run, "max_time", r.max_time, Range::Positive(), path, "run.");
-  r.initial_speed =
-      Number(run, "initial_speed", r.initial_speed, Range::Any(), path, "run.");
+                          keys.Key("average_from").range, path, "run.");
+  r.max_time = Number(run, "max_time", r.max_time, keys.Key("duration").range,
+                      path, "run.");
+  r.initial_speed = Number(run, "initial_speed", r.initial_speed,
+                           keys.Key("initial_speed").range, path, "run.");
   if (!(r.average_from < r.duration)) {
     throw ConfigError(
         path + ": key 'run.average_from' (" + FormatNumber(r.average_from) +
@@ -298,15 +301,10 @@ void ReadSolverTable(const toml::table& s, const std::string& path,
       {"integrator", "steps_per_period", "max_timestep", "max_stroke_step",
        "time_constant_fraction", "timestep_divisor", "timestep"},
       path, "solver.");
-  const std::string integrator =
-      String(s, "integrator", "rk4", path, "solver.");
-  if (integrator == "rk4" || integrator == "RK4") {
-    r.integrator = Integrator::kRK4;
-  } else if (integrator == "euler" || integrator == "Euler") {
-    r.integrator = Integrator::kEuler;
-  } else {
-    throw ConfigError(Where(path, *s.get("integrator"), "solver.integrator") +
-                      ": expected rk4 or euler, got '" + integrator + "'");
+  if (s.contains("integrator")) {
+    r.integrator =
+        ParseIntegrator(String(s, "integrator", "", path, "solver."),
+                        Where(path, *s.get("integrator"), "solver.integrator"));
   }
   run::TimestepPolicy& rule = r.timestep_policy;
   rule.min_steps_per_period =

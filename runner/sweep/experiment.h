@@ -24,7 +24,7 @@
 //   initial_speed = 0.3          # [m/s]
 //   [steady]                     # steady_state.h (rtol, speed_atol, ...)
 //   [solver]
-//   integrator = "rk4"           # rk4 | euler
+//   integrator = "RK4"           # RK4 | Euler
 //   steps_per_period = 48        # the time-step policy
 //   max_stroke_step = 0.03       # (runner/run/timestep_policy.h) [rad]
 //   time_constant_fraction = 0.5 # [-]

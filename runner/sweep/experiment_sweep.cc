@@ -61,7 +61,38 @@ nlohmann::json SweepJson(const Experiment& e, const FishModels& models,
 
 }  // namespace
 
+const RequestKeys<SweepSettings>& SweepKeys() {
+  using S = SweepSettings;
+  static const RequestKeys<S> keys = [] {
+    RequestKeys<S> k("sweep");
+    k.Text(
+         "experiment", [](S & s) -> auto& { return s.experiment; },
+         "Experiment file (TOML, docs/sweeps.md)", true, true)
+        .Text(
+            "out", [](S & s) -> auto& { return s.out; },
+            "Output folder (grid.csv, sweep.json, journal.tsv)", true)
+        .Whole(
+            "threads", [](S & s) -> auto& { return s.threads; }, 0, 4096,
+            "Worker threads (0: all cores)")
+        .Parsed<Shard>(
+            "shard", [](S & s) -> auto& { return s.shard; }, ParseShard,
+            [](const Shard& shard) -> std::optional<std::string> {
+              if (shard.whole()) return std::nullopt;
+              return shard.ToString();
+            },
+            "K/N with 1 <= K <= N",
+            "Run shard K of N (job arrays; join with finwing merge)")
+        .Flag(
+            "fixed_horizon", [](S & s) -> auto& { return s.fixed_horizon; },
+            "The dissertation's fixed horizon: 30 s, averages over t >= "
+            "10 s (the experiment's [run] duration and average_from)");
+    return k;
+  }();
+  return keys;
+}
+
 SweepSummary RunExperimentSweep(const SweepSettings& s) {
+  SweepKeys().Check(s);
   MpiSession mpi_session;
   Experiment e = LoadExperiment(s.experiment);
   if (s.fixed_horizon) e.run.fixed_horizon = true;

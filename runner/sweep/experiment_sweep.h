@@ -9,15 +9,17 @@
 
 #include <string>
 
+#include "plugins/config/request_keys.h"
 #include "runner/sweep/grid.h"
 #include "runner/sweep/grid_runner.h"
 
 namespace finwing::sweep {
 
+// The keys are declared once, in SweepKeys().
 struct SweepSettings {
   std::string experiment;  // the experiment file (experiment.h)
   std::string out;         // the output folder
-  int threads = 0;         // worker threads, >= 0 (0: all cores)
+  int threads = 0;         // worker threads (0: all cores)
   Shard shard;             // the part of the grid to run
   // The dissertation's fixed horizon instead of the experiment's [run] mode.
   bool fixed_horizon = false;
@@ -29,6 +31,9 @@ struct SweepSummary {
   GridRunReport run;  // run.root is false on MPI ranks other than 0
   bool mpi = false;   // the workers were MPI ranks, not threads
 };
+
+// The keys of `finwing sweep` and finwing.sweep.
+const RequestKeys<SweepSettings>& SweepKeys();
 
 // Runs (or resumes) the sweep under MPI when launched by mpirun; rank 0
 // writes sweep.json. Throws ConfigError for a bad experiment or a journal

@@ -6,6 +6,7 @@
 #include <optional>
 #include <set>
 #include <sstream>
+#include <utility>
 
 #include "assets/output_file.h"
 #include "models/generator/fish_generator.h"
@@ -118,15 +119,10 @@ void SplitAxes(const Experiment& e, std::vector<int>& gait_axes,
 // [model.set] overrides; none when the model is an MJCF file.
 std::optional<fish::Morphology> BaseMorphology(const Experiment& e) {
   if (!e.model_file.empty()) return std::nullopt;
-  auto preset = fish::Preset(e.preset.empty() ? "text" : e.preset);
-  if (!preset) {
-    throw ConfigError(e.path +
-                      ": key 'model.preset': expected text, "
-                      "appendix, carangiform or anguilliform, got '" +
-                      e.preset + "'");
-  }
+  const fish::Morphology preset = fish::PresetNamed(
+      e.preset.empty() ? "text" : e.preset, e.path + ": key 'model.preset'");
   std::optional<fish::Morphology> base =
-      e.morphology_file.empty() ? *preset
+      e.morphology_file.empty() ? preset
                                 : fish::LoadMorphologyFile(e.morphology_file);
   if (!e.morphology_set.empty()) {
     base =
@@ -186,17 +182,54 @@ void CheckSweepable(Simulation& sim, const std::string& at,
 
 }  // namespace
 
+namespace {
+
+// What a grid point's result columns are made of.
+struct FishPoint {
+  const run::RunSummary& s;
+  double amp;    // the first coordinate's amplitude [rad]; NaN: none
+  double omega;  // [rad/s]
+};
+
+// The result columns of a grid point, by name, in the order of grid.csv.
+using FishField = std::pair<std::string, double (*)(const FishPoint&)>;
+
+const std::vector<FishField>& FishFields() {
+  static const std::vector<FishField> fields = {
+      {"omega_hz", [](const FishPoint& p) { return p.s.omega_hz; }},
+      {"amp_deg", [](const FishPoint& p) { return p.amp * kDeg; }},
+      {"phi0", [](const FishPoint& p) { return p.amp * p.omega; }},
+      {"mean_speed", [](const FishPoint& p) { return p.s.mean_speed; }},
+      {"mean_speed_bl", [](const FishPoint& p) { return p.s.mean_speed_bl; }},
+      {"turn_rate", [](const FishPoint& p) { return p.s.turn_rate; }},
+      {"cost_energy", [](const FishPoint& p) { return p.s.cost_energy; }},
+      {"stroke_length", [](const FishPoint& p) { return p.s.stroke_length; }},
+      {"strouhal", [](const FishPoint& p) { return p.s.strouhal; }},
+      {"strouhal_half_amplitude",
+       [](const FishPoint& p) { return p.s.strouhal_half_amplitude; }},
+      {"mean_power", [](const FishPoint& p) { return p.s.mean_power; }},
+      {"cost_of_transport",
+       [](const FishPoint& p) { return p.s.cost_of_transport; }},
+      {"progress_speed", [](const FishPoint& p) { return p.s.progress_speed; }},
+      {"sim_time", [](const FishPoint& p) { return p.s.sim_time; }},
+      {"average_start", [](const FishPoint& p) { return p.s.average_start; }},
+      {"timestep",
+       [](const FishPoint& p) { return p.s.timesteps.back().choice.timestep; }},
+      {"steps",
+       [](const FishPoint& p) { return static_cast<double>(p.s.steps); }},
+      {"max_tracking_error",
+       [](const FishPoint& p) { return p.s.max_tracking_error; }}};
+  return fields;
+}
+
+}  // namespace
+
 const std::vector<std::string>& FishColumns() {
-  static const std::vector<std::string> columns = {
-      "omega_hz",       "amp_deg",
-      "phi0",           "mean_speed",
-      "mean_speed_bl",  "turn_rate",
-      "cost_energy",    "stroke_length",
-      "strouhal",       "strouhal_half_amplitude",
-      "mean_power",     "cost_of_transport",
-      "progress_speed", "sim_time",
-      "average_start",  "timestep",
-      "steps",          "max_tracking_error"};
+  static const std::vector<std::string> columns = [] {
+    std::vector<std::string> names;
+    for (const auto& [name, value] : FishFields()) names.push_back(name);
+    return names;
+  }();
   return columns;
 }
 
@@ -310,30 +343,29 @@ PointResult RunFishGait(const RunPlan& plan, const mjModel* model,
   PointResult r;
   const run::RunSummary s = steady_run.Run();
   const double amp = gait.amplitude.empty() ? std::nan("") : gait.amplitude[0];
-  r.values = {s.omega_hz,
-              amp * kDeg,
-              amp * gait.omega,
-              s.mean_speed,
-              s.mean_speed_bl,
-              s.turn_rate,
-              s.cost_energy,
-              s.stroke_length,
-              s.strouhal,
-              s.strouhal_half_amplitude,
-              s.mean_power,
-              s.cost_of_transport,
-              s.progress_speed,
-              s.sim_time,
-              s.average_start,
-              s.timesteps.back().choice.timestep,
-              static_cast<double>(s.steps),
-              s.max_tracking_error};
+  const FishPoint point{s, amp, gait.omega};
+  for (const auto& [name, value] : FishFields()) {
+    r.values.push_back(value(point));
+  }
   const mjData* d = sim->data();
   for (int w = 0; w < mjNWARNING; ++w) {
     if (d->warning[w].number > 0) {
       r.status = "diverged";
       r.reason = "MuJoCo warning " + std::to_string(w) +
                  " at t = " + FormatNumber(d->time) + " s";
+      return r;
+    }
+  }
+  // The metrics every run has; a NaN or an infinity there is no result.
+  const std::pair<const char*, double> metrics[] = {
+      {"mean_speed", s.mean_speed},
+      {"turn_rate", s.turn_rate},
+      {"mean_power", s.mean_power},
+      {"max_tracking_error", s.max_tracking_error}};
+  for (const auto& [name, value] : metrics) {
+    if (!std::isfinite(value)) {
+      r.status = "nonphysical";
+      r.reason = std::string(name) + " = " + FormatNumber(value);
       return r;
     }
   }

@@ -14,17 +14,15 @@
 
 namespace finwing::tunnel {
 
-// The CLI's checks keep each setting in the range given.
+// Their ranges are declared with the tunnel's keys (tunnel_sweep.h).
 struct TunnelSettings {
-  int settle_periods = 2;  // [0, 1000] discarded: the twist's transient
-  int periods = 3;         // [1, 1000] averaged; their spread is reported
-  // Steps per flapping period at least, [8, 1000000]: the time-step
-  // policy's minimum (runner/run/timestep_policy.h; dt = T / N also keeps dt
-  // <= the model's timestep, so that N samples of the balance tile each
-  // period exactly).
+  int settle_periods = 2;  // discarded: the twist's transient
+  int periods = 3;         // averaged; their spread is reported
+  // Steps per flapping period at least: the time-step policy's minimum
+  // (runner/run/timestep_policy.h; dt = T / N also keeps dt <= the model's
+  // timestep, so that N samples of the balance tile each period exactly).
   int min_steps = 200;
-  // f = 0 has no period: the same number of windows of this length [s],
-  // > 0.
+  // f = 0 has no period: the same number of windows of this length [s].
   double hold_period = 0.05;
 };
 

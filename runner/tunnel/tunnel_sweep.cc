@@ -1,7 +1,10 @@
 #include "runner/tunnel/tunnel_sweep.h"
 
+#include <algorithm>
+#include <cmath>
 #include <numbers>
 #include <sstream>
+#include <utility>
 
 #include "assets/output_file.h"
 #include "plugins/config/config.h"
@@ -25,6 +28,11 @@ std::string Degrees(double rad) {
   return os.str();
 }
 
+std::string ReynoldsRange() {
+  return "[" + FormatNumber(kMinReynolds) + ", " + FormatNumber(kMaxReynolds) +
+         "]";
+}
+
 std::string Settings(const TunnelSettings& s) {
   return "settle_periods=" + std::to_string(s.settle_periods) +
          " periods=" + std::to_string(s.periods) +
@@ -32,76 +40,116 @@ std::string Settings(const TunnelSettings& s) {
          " hold_period=" + FormatNumber(s.hold_period);
 }
 
-void WriteTunnelCsv(const std::string& path, const sweep::Grid& grid,
-                    const std::map<size_t, sweep::GridRow>& rows) {
+// The result columns of a point, by name, in order.
+using TunnelField = std::pair<std::string, double (*)(const TunnelResult&)>;
+
+const std::vector<TunnelField>& TunnelFields() {
+  static const std::vector<TunnelField> fields = {
+      {"u", [](const TunnelResult& r) { return r.u; }},
+      {"k", [](const TunnelResult& r) { return r.k; }},
+      {"CL", [](const TunnelResult& r) { return r.cl; }},
+      {"CD", [](const TunnelResult& r) { return r.cd; }},
+      {"CL_spread", [](const TunnelResult& r) { return r.cl_spread; }},
+      {"CD_spread", [](const TunnelResult& r) { return r.cd_spread; }},
+      {"lift_n", [](const TunnelResult& r) { return r.lift; }},
+      {"drag_n", [](const TunnelResult& r) { return r.drag; }},
+      {"Cm", [](const TunnelResult& r) { return r.cm; }},
+      {"power_w", [](const TunnelResult& r) { return r.power; }},
+      {"twist_tip_mean_deg",
+       [](const TunnelResult& r) { return r.twist_mean_deg; }},
+      {"twist_tip_amp_deg",
+       [](const TunnelResult& r) { return r.twist_amp_deg; }},
+      {"dt", [](const TunnelResult& r) { return r.dt; }},
+      {"steps",
+       [](const TunnelResult& r) { return static_cast<double>(r.steps); }}};
+  return fields;
+}
+
+// The value of result column `name` in a journal row.
+double Value(const sweep::GridRow& row, const std::string& name) {
   const auto& c = TunnelColumns();
-  std::string text = "alpha_deg,re,u,freq_hz,k,CL,CD,CL_spread,CD_spread";
-  for (size_t i = 6; i < c.size(); ++i) text += "," + c[i];
-  text += ",status,reason\n";
-  for (const auto& [index, row] : rows) {
-    const auto p = grid.Point(index);
-    const auto& v = row.result.values;
-    text += FormatNumber(p[0]) + "," + FormatNumber(p[1]) + "," +
-            FormatNumber(v[0]) + "," + FormatNumber(p[2]);
-    for (size_t i = 1; i < v.size(); ++i) {
-      text += ',';
-      text += FormatNumber(v[i]);
-    }
-    std::string reason = row.result.reason;
-    for (char& ch : reason) {
-      if (ch == ',' || ch == '\n' || ch == '"') ch = ';';
-    }
-    text += "," + row.result.status + "," + reason + "\n";
-  }
-  assets::WriteFileAtomically(path, text);
+  return row.result.values[std::find(c.begin(), c.end(), name) - c.begin()];
 }
 
 }  // namespace
 
 const std::vector<std::string>& TunnelColumns() {
-  static const std::vector<std::string> columns = {"u",
-                                                   "k",
-                                                   "CL",
-                                                   "CD",
-                                                   "CL_spread",
-                                                   "CD_spread",
-                                                   "lift_n",
-                                                   "drag_n",
-                                                   "Cm",
-                                                   "power_w",
-                                                   "twist_tip_mean_deg",
-                                                   "twist_tip_amp_deg",
-                                                   "dt",
-                                                   "steps"};
+  static const std::vector<std::string> columns = [] {
+    std::vector<std::string> names;
+    for (const auto& [name, value] : TunnelFields()) names.push_back(name);
+    return names;
+  }();
   return columns;
 }
 
+const RequestKeys<TunnelOptions>& TunnelKeys() {
+  using O = TunnelOptions;
+  static const RequestKeys<O> keys = [] {
+    RequestKeys<O> k("tunnel");
+    k.Text(
+         "model", [](O & o) -> auto& { return o.model; },
+         "Ornithopter model (MJCF with a finwing.balance)", true, true)
+        .Text(
+            "alpha_deg", [](O & o) -> auto& { return o.alpha_deg; },
+            "Angles of attack [deg]: start:stop:count or a list")
+        .Text(
+            "re", [](O & o) -> auto& { return o.re; },
+            "Reynolds numbers U c / nu (Table 5.2), each in " + ReynoldsRange())
+        .Text(
+            "freq_hz", [](O & o) -> auto& { return o.freq_hz; },
+            "Flapping frequencies [Hz], each in [0, 1000]; 0: held still")
+        .Text(
+            "out", [](O & o) -> auto& { return o.out; }, "Output folder", true)
+        .Whole(
+            "threads", [](O & o) -> auto& { return o.threads; }, 0, 4096,
+            "Worker threads (0: all cores)")
+        .Whole(
+            "settle_periods",
+            [](O & o) -> auto& { return o.settings.settle_periods; }, 0, 1000,
+            "Periods discarded as transient")
+        .Whole(
+            "periods", [](O & o) -> auto& { return o.settings.periods; }, 1,
+            1000, "Periods averaged")
+        .Whole(
+            "steps_per_period",
+            [](O & o) -> auto& { return o.settings.min_steps; }, 8, 1000000,
+            "Time steps per flapping period at least")
+        .Number(
+            "hold_period",
+            [](O & o) -> auto& { return o.settings.hold_period; }, "s",
+            Range::Positive(), "Averaging window length at f = 0");
+    return k;
+  }();
+  return keys;
+}
+
 sweep::Grid TunnelGrid(const TunnelOptions& o, const TunnelModel& model) {
-  sweep::Axis alpha = sweep::ParseAxis("alpha_deg", o.alpha_deg, "--alpha-deg");
+  sweep::Axis alpha =
+      sweep::ParseAxis("alpha_deg", o.alpha_deg, "tunnel: key 'alpha_deg'");
   for (double a : alpha.values) {
     if (a * kDeg < model.alpha_min() - 1e-12 ||
         a * kDeg > model.alpha_max() + 1e-12) {
-      throw ConfigError("--alpha-deg: " + FormatNumber(a) +
+      throw ConfigError("tunnel: key 'alpha_deg': " + FormatNumber(a) +
                         " deg is outside the sting's range [" +
                         Degrees(model.alpha_min()) + ", " +
                         Degrees(model.alpha_max()) + "] deg (" + model.path() +
                         ", balance alpha_range_deg)");
     }
   }
-  sweep::Axis re = sweep::ParseAxis("re", o.re, "--re");
+  sweep::Axis re = sweep::ParseAxis("re", o.re, "tunnel: key 're'");
   for (double r : re.values) {
-    if (!(r > 0)) {
-      throw ConfigError(
-          "--re: a Reynolds number must be positive (U = Re nu "
-          "/ c), got " +
-          FormatNumber(r));
+    if (!(r >= kMinReynolds && r <= kMaxReynolds)) {
+      throw ConfigError("tunnel: key 're': a Reynolds number must be in " +
+                        ReynoldsRange() + " (U = Re nu / c), got " +
+                        FormatNumber(r));
     }
   }
-  sweep::Axis f = sweep::ParseAxis("freq_hz", o.freq_hz, "--freq-hz");
+  sweep::Axis f =
+      sweep::ParseAxis("freq_hz", o.freq_hz, "tunnel: key 'freq_hz'");
   for (double v : f.values) {
     if (v < 0 || v > 1000) {
       throw ConfigError(
-          "--freq-hz: a flapping frequency must be in [0, 1000] "
+          "tunnel: key 'freq_hz': a flapping frequency must be in [0, 1000] "
           "Hz (0: wings held still), got " +
           FormatNumber(v));
     }
@@ -114,23 +162,23 @@ sweep::PointResult TunnelEvaluator::Evaluate(size_t /*index*/,
   const TunnelResult r =
       RunTunnelPoint(model_, p[0] * kDeg, p[1], p[2], settings_);
   sweep::PointResult out;
-  out.values = {r.u,
-                r.k,
-                r.cl,
-                r.cd,
-                r.cl_spread,
-                r.cd_spread,
-                r.lift,
-                r.drag,
-                r.cm,
-                r.power,
-                r.twist_mean_deg,
-                r.twist_amp_deg,
-                r.dt,
-                static_cast<double>(r.steps)};
+  for (const auto& [name, value] : TunnelFields()) {
+    out.values.push_back(value(r));
+  }
   if (!r.warning.empty()) {
     out.status = "diverged";
     out.reason = r.warning;
+    return out;
+  }
+  const auto& columns = TunnelColumns();
+  for (size_t i = 0; i < out.values.size(); ++i) {
+    // The twist is NaN by definition on rigid wings.
+    const bool rigid_twist =
+        std::isnan(out.values[i]) && columns[i].starts_with("twist");
+    if (std::isfinite(out.values[i]) || rigid_twist) continue;
+    out.status = "nonphysical";
+    out.reason = columns[i] + " = " + FormatNumber(out.values[i]);
+    return out;
   }
   return out;
 }
@@ -176,6 +224,35 @@ nlohmann::json Definitions() {
        "(alpha, Re); 3sigma = 3 standard errors"}};
 }
 
+// tunnel.csv: the axes and the results by name, freq_hz beside the speed.
+void WriteTunnelCsv(const std::string& path, const sweep::Grid& grid,
+                    const std::map<size_t, sweep::GridRow>& rows) {
+  std::vector<std::string> columns = {"alpha_deg", "re"};
+  for (const auto& c : TunnelColumns()) {
+    columns.push_back(c);
+    if (c == "u") columns.emplace_back("freq_hz");
+  }
+  std::string text;
+  for (const auto& c : columns) text += c + ",";
+  text += "status,reason\n";
+  for (const auto& [index, row] : rows) {
+    const auto p = grid.Point(index);
+    const std::map<std::string, double> axes = {
+        {"alpha_deg", p[0]}, {"re", p[1]}, {"freq_hz", p[2]}};
+    for (const auto& c : columns) {
+      const auto axis = axes.find(c);
+      text += FormatNumber(axis != axes.end() ? axis->second : Value(row, c));
+      text += ',';
+    }
+    std::string reason = row.result.reason;
+    for (char& ch : reason) {
+      if (ch == ',' || ch == '\n' || ch == '"') ch = ';';
+    }
+    text += row.result.status + "," + reason + "\n";
+  }
+  assets::WriteFileAtomically(path, text);
+}
+
 // The points with status ok, for the fits of (5.1).
 std::vector<TestPoint> OkPoints(const sweep::Grid& grid,
                                 const std::map<size_t, sweep::GridRow>& rows) {
@@ -183,8 +260,8 @@ std::vector<TestPoint> OkPoints(const sweep::Grid& grid,
   for (const auto& [index, row] : rows) {
     if (row.result.status != "ok") continue;
     const auto p = grid.Point(index);
-    const auto& v = row.result.values;
-    points.push_back({p[0], p[1], v[1], v[2], v[3]});
+    points.push_back(
+        {p[0], p[1], Value(row, "k"), Value(row, "CL"), Value(row, "CD")});
   }
   return points;
 }
@@ -229,6 +306,7 @@ void WriteRunJson(const std::string& path, const sweep::Grid& grid,
 }  // namespace
 
 TunnelReport RunTunnel(const TunnelOptions& o) {
+  TunnelKeys().Check(o);
   TunnelModel model(o.model);
   const sweep::Grid grid = TunnelGrid(o, model);
   model.Prepare(grid.axes()[1].values);

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "plugins/config/request_keys.h"
 #include "runner/sweep/grid.h"
 #include "runner/sweep/grid_runner.h"
 #include "runner/tunnel/tunnel_model.h"
@@ -20,23 +21,32 @@
 
 namespace finwing::tunnel {
 
+// The keys, units and ranges are declared once, in TunnelKeys().
 struct TunnelOptions {
   std::string model;
   std::string alpha_deg = "0:50:11";
   std::string re = "6600,13000,21000";  // Table 5.2
   std::string freq_hz = "0,7,12,15";    // Table 5.2 and no flapping
-  std::string out;                      // not empty
-  int threads = 0;                      // >= 0 (0: all cores)
+  std::string out;
+  int threads = 0;
   TunnelSettings settings;
   bool progress = true;
 };
 
+// The keys of `finwing tunnel` and finwing.tunnel.
+const RequestKeys<TunnelOptions>& TunnelKeys();
+
+// The Reynolds numbers a tunnel point takes (U = Re nu / c): from a
+// centimetre foil in slow air to a large wing (Table 5.2 is 6600-21000).
+inline constexpr double kMinReynolds = 100;
+inline constexpr double kMaxReynolds = 1e7;
+
 // Result columns of a point, in order.
 const std::vector<std::string>& TunnelColumns();
 
-// The grid (axes alpha_deg, re, freq_hz) from the option texts, checked
-// against the model: Re > 0, alpha inside the sting's range, 0 <= f <= 1000
-// Hz. Throws ConfigError naming the option.
+// The grid (axes alpha_deg, re, freq_hz) from the keys' texts, checked
+// against the model: Re in [kMinReynolds, kMaxReynolds], alpha inside the
+// sting's range, 0 <= f <= 1000 Hz. Throws ConfigError naming the key.
 sweep::Grid TunnelGrid(const TunnelOptions& o, const TunnelModel& model);
 
 class TunnelEvaluator : public sweep::PointEvaluator {
@@ -57,7 +67,8 @@ struct TunnelReport {
 };
 
 // Runs (or resumes) the campaign and writes every output but the plots.
-// Throws ConfigError for bad input before anything is written.
+// Throws ConfigError for bad input (TunnelKeys()) before anything is
+// written. A point whose result is not finite is marked "nonphysical".
 TunnelReport RunTunnel(const TunnelOptions& o);
 
 }  // namespace finwing::tunnel

@@ -39,9 +39,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   }
   for (const auto& token : tokens) {
     try {
-      finwing::ParseIntegrator(token);
+      finwing::ParseIntegrator(token, "integrator");
     } catch (const finwing::ConfigError& e) {
-      Require(StartsWith(e.what(), "--integrator: "));
+      Require(StartsWith(e.what(), "integrator: "));
     }
   }
   return 0;

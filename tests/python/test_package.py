@@ -107,8 +107,35 @@ def test_ornithopter_takes_the_cli_options() -> None:
         (lambda: finwing.fish("no_such_preset"), "no_such_preset"),
         (lambda: finwing.ornithopter(span=-0.3), "span"),
         (lambda: finwing.ornithopter(span=math.inf), "expected a finite number"),
-        (lambda: finwing.ornithopter(wings=3), "unknown option 'wings'"),
-        (lambda: finwing.ornithopter(elements="four"), "wrong type"),
+        (lambda: finwing.ornithopter(wings=3), "ornithopter: key 'wings': unknown key"),
+        (
+            lambda: finwing.ornithopter(elements="four"),
+            "ornithopter: key 'elements': expected a whole number in [1, 100], got 'four'",
+        ),
+        (
+            lambda: finwing.fish(timestep=0),
+            "fish: key 'timestep': expected a number in (0, 1] s, got 0",
+        ),
+        (lambda: finwing.fish(integrator="bogus"), "expected one of {RK4, Euler}, got 'bogus'"),
+        (
+            lambda: finwing.tunnel(alpha_deg="10", re="6600", freq_hz="7", periods=0),
+            "tunnel: key 'periods': expected a whole number in [1, 1000], got 0",
+        ),
+        (
+            lambda: finwing.tunnel(re="1e-30"),
+            "tunnel: key 're': a Reynolds number must be in [100, 1e+07]",
+        ),
+        (lambda: finwing.tunnel(threads=-1), "tunnel: key 'threads'"),
+        (
+            lambda: finwing.sweep(ROOT / "experiments" / "quick.toml", threads=-1),
+            "sweep: key 'threads'",
+        ),
+        (
+            lambda: finwing.sweep(ROOT / "experiments" / "quick.toml", out=""),
+            "sweep: key 'out': required",
+        ),
+        (lambda: finwing.run("tuna", duration=1e300), "run: key 'duration'"),
+        (lambda: finwing.run("tuna", sample_interval=-1), "run: key 'sample_interval'"),
         (lambda: finwing.run("tuna", {"omega_hz": -3}), "key 'omega_hz'"),
         (lambda: finwing.run("tuna", {"amp_deg": math.nan}), "key 'amp_deg' is nan"),
         (lambda: finwing.run("tuna", {"wiggle": 1}), "wiggle"),

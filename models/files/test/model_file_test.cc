@@ -47,14 +47,25 @@ TEST_F(ModelFileTest, FishThatDoesNotLoadWritesNothing) {
 
 TEST_F(ModelFileTest, OrnithopterAlphaRangeIsMinMax) {
   ornithopter::OrnithopterModelRequest request;
-  request.alpha_range_deg = {-10, 0, 10};
   try {
-    ornithopter::WriteOrnithopterModel(request);
+    ornithopter::OrnithopterModelKeys().Read({{"alpha_range_deg", "-10,0,10"}},
+                                             &request);
     FAIL() << "three values taken";
   } catch (const ConfigError& e) {
-    EXPECT_STREQ(e.what(), "--alpha-range-deg: expected min,max");
+    EXPECT_STREQ(e.what(),
+                 "ornithopter: key 'alpha_range_deg': expected min,max [deg], "
+                 "got '-10,0,10'");
   }
-  request.alpha_range_deg = {-10, 40};
+  request.design.alpha_range_deg = {40, -10};
+  try {
+    ornithopter::WriteOrnithopterModel(request);
+    FAIL() << "min > max taken";
+  } catch (const ConfigError& e) {
+    EXPECT_STREQ(e.what(),
+                 "ornithopter: key 'alpha_range_deg': expected min,max with "
+                 "-90 <= min < max <= 90");
+  }
+  request.design.alpha_range_deg = {-10, 40};
   request.out = dir_ + "/ornithopter.xml";
   const mjcf::WrittenModel model = ornithopter::WriteOrnithopterModel(request);
   EXPECT_EQ(model.report.rfind("wrote " + request.out + " (S = ", 0), 0u)

@@ -213,13 +213,26 @@ TEST(TunnelSweep, BadAxesNameTheOptionBeforeWritingAnything) {
     return std::string();
   };
   o.re = "0,13000";
-  EXPECT_NE(message().find("--re"), std::string::npos);
+  EXPECT_NE(message().find("tunnel: key 're'"), std::string::npos);
   o.re = "13000";
   o.alpha_deg = "0:70:8";
   EXPECT_NE(message().find("outside the sting's range"), std::string::npos);
   o.alpha_deg = "10";
   o.freq_hz = "0,-7";
-  EXPECT_NE(message().find("--freq-hz"), std::string::npos);
+  EXPECT_NE(message().find("tunnel: key 'freq_hz'"), std::string::npos);
+  o.freq_hz = "7";
+  o.settings.periods = 0;
+  EXPECT_NE(message().find("tunnel: key 'periods': expected a whole number in "
+                           "[1, 1000], got 0"),
+            std::string::npos);
+  o.settings.periods = 3;
+  o.threads = -1;
+  EXPECT_NE(message().find("tunnel: key 'threads'"), std::string::npos);
+  o.threads = 0;
+  o.settings.hold_period = std::nan("");
+  EXPECT_NE(message().find("tunnel: key 'hold_period': expected a number in "
+                           "(0, inf) s, got 'nan'"),
+            std::string::npos);
   EXPECT_FALSE(std::filesystem::exists(o.out));
 }
 
