@@ -11,7 +11,7 @@ void AddedMassPlugin::Init(const mjModel* m, Config& config,
   plugins_ = &plugins;
   where_ = config.where();
   rho_ = plugins.medium(where_).density;
-  names_ = config.RequiredList(kFoils);
+  names_ = FoilNames(config, kFoils);
   const std::string form_name =
       config.Choice(kForm, "ellipse", {"ellipse", "flat_plate"});
   form_ = form_name == "flat_plate" ? laws::AddedMassForm::kFlatPlate
@@ -29,6 +29,11 @@ void AddedMassPlugin::Link(PluginSet& plugins) {
     spin_rows_.emplace_back(nv_, 0.0);
   }
   bias_wrenches_.resize(foils_.size());
+}
+
+ExclusiveUses AddedMassPlugin::Exclusive() const {
+  return {FoilObjects(names_), "act on",
+          "its added mass would count twice; list each foil in one instance"};
 }
 
 void AddedMassPlugin::Compute(const mjModel* m, mjData* d, Capability) {

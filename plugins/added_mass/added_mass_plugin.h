@@ -27,6 +27,7 @@ class AddedMassPlugin : public Plugin, public AccelerationForce {
   void Init(const mjModel* m, Config& config,
             const PluginSet& plugins) override;
   void Link(PluginSet& plugins) override;
+  ExclusiveUses Exclusive() const override;
   static std::vector<std::string> Keys() { return {kFoils, kForm}; }
   static constexpr unsigned kCapabilities = kPassive;
   unsigned Capabilities() const override { return kCapabilities; }

@@ -11,7 +11,7 @@ void DownwashPlugin::Init(const mjModel* /*m*/, Config& config,
                           const PluginSet& plugins) {
   plugins_ = &plugins;
   where_ = config.where();
-  names_ = config.RequiredList(kFoils);
+  names_ = FoilNames(config, kFoils);
   const size_t n = names_.size();
   c_gamma_ = config.NumberList(kCGamma, std::vector<double>(n, 1.0), n,
                                Range::NonNegative(), "");
@@ -49,6 +49,12 @@ void DownwashPlugin::Link(PluginSet& plugins) {
     sheds_[i] = receiver_behind;
     receiver_behind = receiver_behind || receives_[i];
   }
+}
+
+ExclusiveUses DownwashPlugin::Exclusive() const {
+  return {FoilObjects(names_), "act on",
+          "each would replace the other's downwash on it; list the foils of "
+          "one wake in one instance"};
 }
 
 void DownwashPlugin::Compute(const mjModel* m, mjData* d,

@@ -37,6 +37,7 @@ class DownwashPlugin : public Plugin {
   void Init(const mjModel* m, Config& config,
             const PluginSet& plugins) override;
   void Link(PluginSet& plugins) override;
+  ExclusiveUses Exclusive() const override;
   static std::vector<std::string> Keys() {
     return {kFoils, kCGamma, kVortexSpan, kForm, kReceivers};
   }

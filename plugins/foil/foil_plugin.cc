@@ -120,6 +120,12 @@ void FoilPlugin::AppendSwitchingValues(std::vector<double>* out) const {
   }
 }
 
+ExclusiveUses FoilPlugin::Exclusive() const {
+  return {{"site '" + site_name_ + "'"},
+          "sit on",
+          "its force would count twice; give each foil a site of its own"};
+}
+
 void FoilPlugin::Describe(std::ostream& os) const {
   os << "  site      = " << site_name_ << " (quarter-chord point)\n"
      << "  law       = " << LawName(section_.law) << "\n"

@@ -71,6 +71,7 @@ class FoilPlugin : public Plugin {
   }
   static constexpr unsigned kCapabilities = kPassive;
   unsigned Capabilities() const override { return kCapabilities; }
+  ExclusiveUses Exclusive() const override;
   int Stage() const override { return 1; }
   void Reset() override;
   void Compute(const mjModel* m, mjData* d, Capability capability) override;

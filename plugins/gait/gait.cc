@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 #include <sstream>
+#include <utility>
 
 namespace finwing::gait {
 namespace {
@@ -212,6 +213,23 @@ std::vector<std::string> GaitKeys() {
   return {kShape,      kOmegaHz, kOmegaRad, kAmpDeg,  kAmp,
           kPhaseDeg,   kWaveDeg, kMeanDeg,  kMean,    kFourierCos,
           kFourierSin, kCrankM,  kCouplerM, kRockerM, kGroundM};
+}
+
+std::map<std::string, std::string> MergeGaitKeys(
+    const std::map<std::string, std::string>& base,
+    const std::map<std::string, std::string>& overrides) {
+  // One quantity, two units.
+  constexpr std::pair<const char*, const char*> kUnits[] = {
+      {kOmegaHz, kOmegaRad}, {kAmpDeg, kAmp}, {kMeanDeg, kMean}};
+  std::map<std::string, std::string> merged = base;
+  for (const auto& [a, b] : kUnits) {
+    if (overrides.count(a) || overrides.count(b)) {
+      merged.erase(a);
+      merged.erase(b);
+    }
+  }
+  for (const auto& [key, value] : overrides) merged[key] = value;
+  return merged;
 }
 
 double Gait::period() const { return kTwoPi / omega; }

@@ -3,6 +3,7 @@
 // on the command line (--gait key=value).
 #pragma once
 
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -43,6 +44,14 @@ inline constexpr const char* kRockerM = "rocker_m";
 inline constexpr const char* kGroundM = "ground_m";
 
 std::vector<std::string> GaitKeys();
+
+// `overrides` (a gait set at run time) over `base` (the model's gait keys).
+// A quantity given in one unit replaces the base's value in either unit:
+// omega_hz over omega_rad_s, amp_deg over amp, mean_deg over mean and the
+// reverse. Both units in `overrides` itself stay for ParseGait to refuse.
+std::map<std::string, std::string> MergeGaitKeys(
+    const std::map<std::string, std::string>& base,
+    const std::map<std::string, std::string>& overrides);
 
 // How the prescribed coordinates are laid out.
 struct GaitLayout {

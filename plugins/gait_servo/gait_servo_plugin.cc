@@ -71,8 +71,8 @@ void GaitServoPlugin::CopySettingsFrom(const Plugin& other) {
 void GaitServoPlugin::SetGait(
     const std::map<std::string, std::string>& overrides,
     const std::string& where) {
-  std::map<std::string, std::string> merged = gait_keys_;
-  for (const auto& [k, v] : overrides) merged[k] = v;
+  std::map<std::string, std::string> merged =
+      gait::MergeGaitKeys(gait_keys_, overrides);
   Config config(where, merged);
   gait::Gait g = gait::ParseGait(config, layout_);
   config.Finish(gait::GaitKeys());

@@ -18,6 +18,14 @@ namespace finwing {
 
 class PluginSet;
 
+// The objects an instance takes for itself: no other instance of its class
+// may name one of them too (plugins/host/plugin_set.cc refuses the model).
+struct ExclusiveUses {
+  std::vector<std::string> objects;  // "foil 'fin1'", "site 'fin1_qc'"
+  std::string verb;                  // "act on", "sit on"
+  std::string if_shared;             // what sharing one would do
+};
+
 // What a plugin computes.
 enum Capability : unsigned {
   kPassive = 1u << 0,   // adds to qfrc_passive (mj_passive)
@@ -37,6 +45,8 @@ class Plugin {
   // Called once every instance is initialised, to find the instances this one
   // works with (the downwash plugin finds its foils).
   virtual void Link(PluginSet& /*plugins*/) {}
+  // What this instance takes for itself; valid after Init.
+  virtual ExclusiveUses Exclusive() const { return {}; }
   virtual unsigned Capabilities() const = 0;
   // Evaluation order of the passive forces: lower first. Flow (downwash) runs
   // before the forces that use it.

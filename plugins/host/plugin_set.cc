@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cstring>
+#include <map>
+#include <utility>
 
 #include "plugins/host/accelerations.h"
 #include "plugins/host/registry.h"
@@ -59,6 +61,25 @@ class MediumInstance : public Plugin {
  private:
   Medium medium_;
 };
+
+// Refuses two instances of one class that take the same object (two added
+// masses over one foil would count it twice).
+void RefuseSharedObjects(const std::string& source,
+                         const std::vector<std::unique_ptr<Plugin>>& plugins) {
+  std::map<std::pair<std::string, std::string>, const Plugin*> owners;
+  for (const auto& p : plugins) {
+    const ExclusiveUses uses = p->Exclusive();
+    for (const auto& object : uses.objects) {
+      const auto [at, added] =
+          owners.try_emplace({p->class_name(), object}, p.get());
+      if (added) continue;
+      throw ConfigError(source + ": " + p->class_name() + " instances '" +
+                        at->second->instance_name() + "' and '" +
+                        p->instance_name() + "' both " + uses.verb + " " +
+                        object + ": " + uses.if_shared);
+    }
+  }
+}
 
 // Out of the hot path: the message is built only when it is needed.
 [[gnu::cold, gnu::noinline]] void RefuseWithoutPassiveStage(
@@ -195,6 +216,7 @@ std::shared_ptr<PluginSet> PluginSet::Build(const mjModel* m) {
         "apply both");
   }
   for (auto& p : set->instances_) p->Link(*set);
+  RefuseSharedObjects(set->source_, set->instances_);
   for (auto& p : set->instances_) {
     if (p->Capabilities() & kPassive) set->passive_.push_back(p.get());
     if (p->Capabilities() & kActuator && set->first_actuator_instance_ < 0) {

@@ -34,7 +34,8 @@ struct HookedScope {
 
 // The message of a model that did not load: finwing's own when one of its
 // plugin instances refused its configuration, a hint to the plugin library
-// when the model names a finwing plugin that is not registered.
+// when the model names a finwing plugin that is not registered (MuJoCo's
+// message names the plugin in other errors too, e.g. an unknown key).
 std::string LoadMessage(const std::string& label, const std::string& error) {
   std::string finwing = TakeLastInitError();
   if (!finwing.empty()) return finwing;
@@ -42,8 +43,11 @@ std::string LoadMessage(const std::string& label, const std::string& error) {
   const auto at = error.find(marker);
   if (at != std::string::npos) {
     const auto start = at + std::strlen("plugin ");
-    const auto end = error.find_first_of(" \n", start);
+    const auto end = error.find_first_not_of(
+        "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_.",
+        start);
     const std::string name = error.substr(start, end - start);
+    if (FindPluginClass(name)) return label + ": " + error;
     return label + ": " + error + "\n'" + name +
            "' is not one of finwing's plugins (" + PluginClassNames() +
            "). The plugin library is " + PluginLibraryPath() + ".";
@@ -78,10 +82,11 @@ std::string DofName(const mjModel* m, int dof) {
 
 std::unique_ptr<Simulation> Simulation::Load(const std::string& path) {
   std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) {
+    throw ConfigError(path + ": cannot read the file: no such file");
+  }
   if (!std::filesystem::is_regular_file(path, ec)) {
-    throw ConfigError(path +
-                      ": cannot read the file (it does not exist or "
-                      "is not a regular file)");
+    throw ConfigError(path + ": cannot read the file: not a regular file");
   }
   return std::make_unique<Simulation>(LoadModel(path, nullptr, path), path);
 }

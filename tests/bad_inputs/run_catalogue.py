@@ -8,6 +8,8 @@ beside it as NAME when the bad input is a file. NAME.expect has lines
     why: what is wrong with the input (required, one line)
     exit: the expected exit code (default 1)
     expect: a text the error message must contain (repeatable)
+    absent: a text the error message must not contain (repeatable), e.g. a
+            misleading hint that once followed the right message
     command: a command line for this case alone (repeatable; replaces the
              command lines of its KIND from commands.txt)
 
@@ -17,9 +19,10 @@ folder and {out} an output path inside a fresh, empty working folder.
 
 For every case and command line the run must: exit with the expected
 non-zero code, not by a signal; print no sanitizer report; print an error
-naming the input file (when the case has one) and containing every `expect`
-text; and leave the working folder empty (no partial output). Every
-subcommand that `finwing --help` lists must be run by at least one case.
+naming the input file (when the case has one), containing every `expect`
+text and no `absent` text; and leave the working folder empty (no partial
+output). Every subcommand that `finwing --help` lists must be run by at
+least one case.
 """
 
 import argparse
@@ -67,7 +70,7 @@ def read_commands(path):
 
 
 def read_case(path):
-    case = {"why": None, "exit": 1, "expect": [], "command": []}
+    case = {"why": None, "exit": 1, "expect": [], "absent": [], "command": []}
     for number, line in enumerate(path.read_text().splitlines(), 1):
         if not line.strip() or line.lstrip().startswith("#"):
             continue
@@ -143,6 +146,10 @@ def run_one(finwing, cases_dir, input_path, command, case):
         text = fill(text, input=str(input_path or ""), cases=str(cases_dir))
         if text not in err:
             problems.append(f"the message lacks '{text}'")
+    for text in case["absent"]:
+        text = fill(text, input=str(input_path or ""), cases=str(cases_dir))
+        if text in err:
+            problems.append(f"the message contains '{text}'")
     if left:
         problems.append(f"left output behind: {', '.join(left)}")
     if problems:
