@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 namespace finwing::assets {
 namespace {
@@ -15,11 +16,26 @@ struct Slice {
   bool hit() const { return lo <= hi; }
 };
 
+// A coordinate past float range (an OBJ's 1e39 reads as inf) would make the
+// span, thickness or quarter-chord point infinite or NaN.
+void CheckFinite(const Mesh& mesh, const std::string& where) {
+  for (size_t i = 0; i < mesh.vertices.size(); ++i) {
+    const Eigen::Vector3d& v = mesh.vertices[i];
+    if (v.allFinite()) continue;
+    std::ostringstream os;
+    os << where << ": vertex " << i << " of " << mesh.vertices.size()
+       << " is at (" << v.x() << ", " << v.y() << ", " << v.z()
+       << "); every coordinate must be a finite number";
+    throw MeshError(os.str());
+  }
+}
+
 }  // namespace
 
 FoilGeometry MeasureFoil(const Mesh& mesh, const MeasureOptions& o,
                          const std::string& where) {
   CheckManifold(mesh, where);
+  CheckFinite(mesh, where);
   const int c = o.chord_axis, s = o.span_axis, n = 3 - c - s;
   if (c < 0 || c > 2 || s < 0 || s > 2 || c == s) {
     throw MeshError(where +

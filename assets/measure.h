@@ -35,8 +35,10 @@ struct FoilGeometry {
   std::vector<Eigen::Vector3d> quarter_chord_line;
 };
 
-// Throws MeshError naming `where` for a mesh that is empty, not a manifold
-// or flat in the chord-span plane, or for axes that are not distinct.
+// Throws MeshError naming `where` for a mesh that is empty, not a manifold,
+// has a vertex off the finite numbers or is flat in the chord-span plane, or
+// for axes that are not distinct. An accepted mesh gives finite,
+// non-negative geometry with mean_chord = S / b and AR = b^2 / S.
 FoilGeometry MeasureFoil(const Mesh& mesh, const MeasureOptions& options,
                          const std::string& where);
 

@@ -14,9 +14,11 @@ finwing_gtest(crank_rocker_test LABEL unit LINK finwing_gait)
 finwing_gtest(mjcf_common_test LABEL unit LINK finwing_models)
 foreach(name foil_model_test buoyancy_model_test host_bad_input_test
     host_threads_test
-    host_numerical_safety_test fuzz_findings_test stepper_test kink_steps_test)
+    host_numerical_safety_test stepper_test kink_steps_test)
   finwing_gtest(${name} LABEL model LINK finwing)
 endforeach()
+finwing_gtest(fuzz_findings_test LABEL model
+  LINK finwing finwing_models finwing_assets)
 # Plain mj_step on finwing's engine plugins against the hooked stepper, the
 # models of added mass and downwash, and the pipeline stages skipped at load.
 foreach(name added_mass_model_test downwash_model_test plain_step_test

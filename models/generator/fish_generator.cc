@@ -50,7 +50,7 @@ void WriteHeader(std::ostream& os, const FishModelOptions& o) {
         "this file.\n     Planar fish (Sec. 3.2): nose at the root body's "
         "origin, body along -x,\n     group coordinates x, y, theta; shape "
         "by the gait servo in body-relative\n     angles (3.7). -->\n";
-  os << "<mujoco model=\"" << o.name << "\">\n"
+  os << "<mujoco model=\"" << mjcf::AttributeText(o.name) << "\">\n"
      << "  <compiler angle=\"radian\" autolimits=\"true\"/>\n"
      << "  <option timestep=\"" << FormatNumber(o.timestep)
      << "\" integrator=\"" << o.integrator

@@ -48,6 +48,37 @@ std::string List(const std::vector<double>& v) {
 
 double Rod(double m, double l) { return m * l * l / 12.0; }
 
+// Lower bounds of a physical fish, below which MuJoCo would refuse the
+// bodies (mass and inertia under mjMINVAL = 1e-15): a link of 1 mm and
+// 1 mg has a rod inertia of 8e-14 kg m^2.
+constexpr double kMinLengthM = 1e-3;
+constexpr double kMinMassKg = 1e-6;
+constexpr double kMinInertiaKgM2 = 1e-12;
+const Range kLengthRange{kMinLengthM, Range::kInf, false, false};
+const Range kMassRange{kMinMassKg, Range::kInf, false, false};
+const Range kInertiaRange{kMinInertiaKgM2, Range::kInf, false, false};
+
+// Every link at least kMinLengthM long; names the fraction that makes it
+// shorter.
+void CheckLinkLengths(const Config& c, const Morphology& m) {
+  const auto check = [&](double length, const char* key,
+                         const std::string& link) {
+    if (length >= kMinLengthM) return;
+    std::ostringstream os;  // six digits: the length is a product
+    os << link << " would be " << length
+       << " m long; every link must be at least " << kMinLengthM << " m";
+    throw ConfigError(c.KeyMessage(key, os.str()));
+  };
+  check(m.body_length(), kBetaB, "the body (l0 beta_b)");
+  for (int i = 0; i < m.links; ++i) {
+    const std::string n = std::to_string(i + 1);
+    check(m.peduncle_length(i), kBeta,
+          "peduncle " + n + " (l0 beta_" + n + " (1 - beta_f," + n + "))");
+    check(m.fin_length(i), kBetaF,
+          "fin " + n + " (l0 beta_" + n + " beta_f," + n + ")");
+  }
+}
+
 }  // namespace
 
 double Morphology::peduncle_length(int i) const {
@@ -95,7 +126,7 @@ int ReadLinks(Config& c) {
 void ReadLengths(Config& c, Morphology& m) {
   const size_t L = m.links;
   const Range unit_open{0.0, 1.0, true, true};
-  m.l0 = c.RequiredNumber(kL0, Range::Positive(), "m");
+  m.l0 = c.RequiredNumber(kL0, kLengthRange, "m");
   m.beta_b = c.RequiredNumber(kBetaB, unit_open, "");
   m.beta = c.NumberList(kBeta, std::vector<double>(L, (1 - m.beta_b) / L), L,
                         unit_open, "");
@@ -111,28 +142,31 @@ void ReadLengths(Config& c, Morphology& m) {
         kBeta,
         "beta_b + sum(beta) must be 1 (3.66), got " + FormatNumber(sum)));
   }
+  CheckLinkLengths(c, m);
 }
 
 // The masses, and the inertias that replace the slender rods (Sec. 4.2.1).
 void ReadMasses(Config& c, Morphology& m) {
   const size_t L = m.links;
-  const Range pos = Range::Positive();
-  m.mass_body = c.RequiredNumber(kMassBody, pos, "kg");
-  m.mass_peduncle = c.NumberList(kMassPeduncle, {}, L, pos, "kg");
-  m.mass_fin = c.NumberList(kMassFin, {}, L, pos, "kg");
+  const Range& mass = kMassRange;
+  const Range& inertia = kInertiaRange;
+  m.mass_body = c.RequiredNumber(kMassBody, mass, "kg");
+  m.mass_peduncle = c.NumberList(kMassPeduncle, {}, L, mass, "kg");
+  m.mass_fin = c.NumberList(kMassFin, {}, L, mass, "kg");
   if (m.mass_peduncle.empty() || m.mass_fin.empty()) {
-    throw ConfigError(
-        c.KeyMessage(m.mass_fin.empty() ? kMassFin : kMassPeduncle,
-                     "missing; expected L masses in (0, inf) kg"));
+    throw ConfigError(c.KeyMessage(
+        m.mass_fin.empty() ? kMassFin : kMassPeduncle,
+        "missing; expected L masses in " + mass.ToString() + " kg"));
   }
   if (c.Has(kInertiaBody)) {
-    m.inertia_body = c.Number(kInertiaBody, 0, pos, "kg m^2");
+    m.inertia_body = c.Number(kInertiaBody, 0, inertia, "kg m^2");
   }
   if (c.Has(kInertiaPeduncle)) {
-    m.inertia_peduncle = c.NumberList(kInertiaPeduncle, {}, L, pos, "kg m^2");
+    m.inertia_peduncle =
+        c.NumberList(kInertiaPeduncle, {}, L, inertia, "kg m^2");
   }
   if (c.Has(kInertiaFin)) {
-    m.inertia_fin = c.NumberList(kInertiaFin, {}, L, pos, "kg m^2");
+    m.inertia_fin = c.NumberList(kInertiaFin, {}, L, inertia, "kg m^2");
   }
 }
 

@@ -162,7 +162,7 @@ void WriteHeader(std::ostream& os, const OrnithopterDesign& d,
      << (d.rigid ? "rigid" : "passive twist") << "), law " << d.law << ", tail "
      << (d.tail ? "on" : "off") << ", drive " << d.drive
      << ". World = tunnel: x downstream, z up. -->\n";
-  os << "<mujoco model=\"" << d.name << "\">\n"
+  os << "<mujoco model=\"" << mjcf::AttributeText(d.name) << "\">\n"
      << "  <compiler angle=\"radian\" autolimits=\"true\"/>\n"
      << "  <!-- Gravity off: the balance is tared with the model in place "
         "(Sec. 5.1.2). -->\n"
