@@ -66,11 +66,15 @@ std::ofstream& OutputFile::stream() {
   return out_;
 }
 
+void OutputFile::Flush() {
+  if (!out_.is_open()) return;
+  out_.flush();
+  if (!out_) throw std::runtime_error(Where() + ": write failed (disk full?)");
+}
+
 void OutputFile::Commit() {
   if (out_.is_open()) {
-    out_.flush();
-    if (!out_)
-      throw std::runtime_error(Where() + ": write failed (disk full?)");
+    Flush();
     out_.close();
   }
   if (std::rename(temp_path_.c_str(), path_.c_str()) != 0) {

@@ -28,6 +28,9 @@ class OutputFile {
   const std::string& temp_path() const { return temp_path_; }
   // A stream onto the temporary (opened on first use).
   std::ofstream& stream();
+  // Flushes the stream, if used; throws std::runtime_error naming the file
+  // when the bytes did not all reach it (a full disk).
+  void Flush();
   // Flushes the stream, if used, and renames the temporary onto path().
   // Throws std::runtime_error.
   void Commit();

@@ -129,7 +129,7 @@ mjcf::WrittenModel WriteFishModel(const FishModelRequest& request) {
         std::make_unique<FishMeshes>(m, options.name, request.out, &options);
   }
   file.stream() << FishMjcf(m, options);
-  file.stream().flush();
+  file.Flush();
   Simulation::Load(file.temp_path());  // meshes resolve next to the file
   file.Commit();
   if (meshes) meshes->Keep();

@@ -26,7 +26,15 @@ using Node =
 // `where` is the key path, for messages.
 Node ToNode(nb::handle value, const std::string& where) {
   if (nb::isinstance<nb::bool_>(value)) return nb::cast<bool>(value);
-  if (nb::isinstance<nb::int_>(value)) return nb::cast<int64_t>(value);
+  if (nb::isinstance<nb::int_>(value)) {
+    // An int past int64 (10**30) is a number too: the spec's ranges refuse
+    // it by key, where a cast would only say std::bad_cast.
+    int64_t i = 0;
+    if (nb::try_cast(value, i)) return i;
+    const double d = PyFloat_AsDouble(value.ptr());
+    if (d == -1.0 && PyErr_Occurred()) throw nb::python_error();
+    return d;
+  }
   if (nb::isinstance<nb::float_>(value)) return nb::cast<double>(value);
   if (nb::isinstance<nb::str>(value)) return nb::cast<std::string>(value);
   if (nb::isinstance<nb::dict>(value)) {

@@ -28,11 +28,13 @@ nlohmann::json ReportJson(const sweep::GridRunReport& run) {
 }
 
 std::string Sweep(const std::string& experiment, const std::string& out,
-                  int threads, bool fixed_horizon, bool progress) {
+                  bool out_is_temporary, int threads, bool fixed_horizon,
+                  bool progress) {
   nb::gil_scoped_release unlocked;
   sweep::SweepSettings settings;
   settings.experiment = experiment;
   settings.out = out;
+  settings.out_is_temporary = out_is_temporary;
   settings.threads = threads;
   settings.fixed_horizon = fixed_horizon;
   settings.progress = progress;
@@ -68,7 +70,8 @@ std::string Tunnel(const std::string& model, const std::string& alpha_deg,
 
 void BindSweeps(nb::module_& m) {
   m.def("sweep", &Sweep, nb::arg("experiment"), nb::arg("out"),
-        nb::arg("threads"), nb::arg("fixed_horizon"), nb::arg("progress"),
+        nb::arg("out_is_temporary"), nb::arg("threads"),
+        nb::arg("fixed_horizon"), nb::arg("progress"),
         "Runs or resumes an experiment's sweep into `out`; a JSON report.");
   m.def("tunnel", &Tunnel, nb::arg("model"), nb::arg("alpha_deg"),
         nb::arg("re"), nb::arg("freq_hz"), nb::arg("out"), nb::arg("threads"),

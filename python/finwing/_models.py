@@ -18,8 +18,11 @@ def models_dir() -> str:
 def model_path(name: str) -> str:
     """The path of a bundled model, by file name with or without ``.xml``.
 
-    Raises ValueError naming the bundled models when there is no such model.
+    Raises ValueError naming the bundled models when there is no such model,
+    or when ``name`` is a path (has a ``/``): a bundled model has a bare name.
     """
+    if "/" in name or os.sep in name:
+        raise ValueError(f"'{name}' is a path, not the name of a bundled model")
     file = name if name.endswith(".xml") else name + ".xml"
     path = MODELS_DIR / file
     if not path.is_file():
@@ -121,12 +124,14 @@ def ornithopter_options() -> list[str]:
 def resolve_model(model: str | os.PathLike[str]) -> tuple[str, bool]:
     """(file path or MJCF text, whether it is text) of a model argument.
 
-    A model is MJCF text (it starts with ``<``), a file, or the name of a
-    bundled model.
+    A model is MJCF text (it starts with ``<``), a file, or the bare name of
+    a bundled model (``"tuna"``). Text that looks like a path (it has a ``/``
+    or ends in ``.xml``) is a file, and the library refuses it when there is
+    no such file.
     """
     text = os.fspath(model)
     if text.lstrip().startswith("<"):
         return text, True
-    if os.path.isfile(text):
+    if os.path.isfile(text) or "/" in text or os.sep in text or text.endswith(".xml"):
         return text, False
     return model_path(text), False

@@ -87,8 +87,8 @@ def sweep(
     ``status``). Raises ValueError for a bad experiment.
     """
     with _folder(out) as folder:
-        _finwing.sweep(os.fspath(experiment), str(folder), threads, fixed_horizon, progress)
-        table = read_table(folder / "grid.csv")
+        _finwing.sweep(os.fspath(experiment), folder, out is None, threads, fixed_horizon, progress)
+        table = read_table(pathlib.Path(folder) / "grid.csv")
     return _frame(table) if as_frame else table
 
 
@@ -139,30 +139,31 @@ def tunnel(
             alpha_deg,
             re,
             freq_hz,
-            str(folder),
+            folder,
             threads,
             settle_periods,
             periods,
             min_steps,
             progress,
         )
-        points = read_table(folder / "tunnel.csv")
-        fits = json.loads((folder / "fits.json").read_text(encoding="utf-8"))
+        points = read_table(pathlib.Path(folder) / "tunnel.csv")
+        fits = json.loads((pathlib.Path(folder) / "fits.json").read_text(encoding="utf-8"))
     return Tunnel(points, fits, json.loads(report))
 
 
 class _folder:
-    """The given output folder, or a temporary one removed on exit."""
+    """The given output folder as given (the library refuses an empty one),
+    or a temporary one removed on exit."""
 
     def __init__(self, out: str | os.PathLike[str] | None) -> None:
         self._out = out
         self._temporary: tempfile.TemporaryDirectory[str] | None = None
 
-    def __enter__(self) -> pathlib.Path:
+    def __enter__(self) -> str:
         if self._out is not None:
-            return pathlib.Path(self._out)
+            return os.fspath(self._out)
         self._temporary = tempfile.TemporaryDirectory(prefix="finwing-")
-        return pathlib.Path(self._temporary.name)
+        return self._temporary.name
 
     def __exit__(self, *exc: object) -> None:
         if self._temporary is not None:

@@ -149,16 +149,47 @@ nlohmann::json StrouhalRange(const std::vector<GaitLaw>& laws) {
   return nullptr;
 }
 
+std::string R2Text(const LineFit& fit) {
+  if (std::isfinite(fit.r2)) {
+    std::ostringstream os;
+    os << fit.r2;
+    return os.str();
+  }
+  if (fit.n < 2) {
+    return "n/a (" + std::to_string(fit.n) +
+           (fit.n == 1 ? " point)" : " points)");
+  }
+  return "n/a (all at one speed)";
+}
+
+std::string AmplitudeLimitsText(const GaitLaw& law, double grid_lo_deg,
+                                double grid_hi_deg) {
+  if (!std::isfinite(law.amp_low_deg) && !std::isfinite(law.amp_high_deg)) {
+    return "amp low/high = n/a (no fit)";
+  }
+  std::ostringstream os;
+  os << "amp low/high = " << law.amp_low_deg << "/" << law.amp_high_deg
+     << " deg";
+  const auto outside = [&](double a) {
+    return std::isfinite(a) && (a < grid_lo_deg || a > grid_hi_deg);
+  };
+  if (outside(law.amp_low_deg) || outside(law.amp_high_deg)) {
+    os << " (extrapolated past the grid's amp_deg " << grid_lo_deg << "-"
+       << grid_hi_deg << ": not gaits the sweep ran)";
+  }
+  return os.str();
+}
+
 void PrintLaws(std::ostream& report, const std::vector<Slice>& slices,
                const std::vector<GaitLaw>& laws) {
   for (const auto& law : laws) {
+    const std::vector<double>& amp_deg = slices[law.slice].surface.x();
     report << "  " << SliceJson(slices[law.slice]).dump() << " gamma "
            << law.gamma << ": n = " << law.phi0.n
-           << ", R^2(phi0) = " << law.phi0.r2
-           << ", R^2(Omega) = " << law.omega.r2
-           << ", amp low/high = " << law.amp_low_deg << "/" << law.amp_high_deg
-           << " deg, St " << law.strouhal_min << "-" << law.strouhal_max
-           << "\n";
+           << ", R^2(phi0) = " << R2Text(law.phi0)
+           << ", R^2(Omega) = " << R2Text(law.omega) << ", "
+           << AmplitudeLimitsText(law, amp_deg.front(), amp_deg.back())
+           << ", St " << law.strouhal_min << "-" << law.strouhal_max << "\n";
   }
 }
 

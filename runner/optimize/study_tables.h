@@ -41,6 +41,12 @@ nlohmann::json LawsJson(const std::vector<Slice>& slices,
                         const std::vector<GaitLaw>& laws);
 // [min, max] of the Strouhal numbers of all laws; null when none has one.
 nlohmann::json StrouhalRange(const std::vector<GaitLaw>& laws);
+// R^2 of a fit, or "n/a (1 point)" where it is undefined.
+std::string R2Text(const LineFit& fit);
+// "amp low/high = A/B deg", flagged when a limit lies outside the grid's
+// stroke amplitudes [lo, hi] deg (the law's limits are extrapolations).
+std::string AmplitudeLimitsText(const GaitLaw& law, double grid_lo_deg,
+                                double grid_hi_deg);
 // One line per law: n, R^2 of both fits, the amplitude limits, St range.
 void PrintLaws(std::ostream& report, const std::vector<Slice>& slices,
                const std::vector<GaitLaw>& laws);

@@ -63,6 +63,7 @@ nlohmann::json SweepJson(const Experiment& e, const FishModels& models,
 
 SweepSummary RunExperimentSweep(const SweepSettings& s) {
   MpiSession mpi_session;
+  RequireOutFolder(s.out);
   Experiment e = LoadExperiment(s.experiment);
   if (s.fixed_horizon) e.run.fixed_horizon = true;
   const FishModels models(e);
@@ -70,6 +71,7 @@ SweepSummary RunExperimentSweep(const SweepSettings& s) {
       output::Sha256Hex(models.Fingerprint() + "\nshard=" + s.shard.ToString());
   GridRunOptions run;
   run.out_dir = s.out;
+  run.out_is_temporary = s.out_is_temporary;
   run.fingerprint = fingerprint;
   run.result_columns = models.columns();
   run.threads = WorkerThreads(s.threads);

@@ -16,9 +16,11 @@ namespace finwing::sweep {
 
 struct SweepSettings {
   std::string experiment;  // the experiment file (experiment.h)
-  std::string out;         // the output folder
-  int threads = 0;         // worker threads, >= 0 (0: all cores)
-  Shard shard;             // the part of the grid to run
+  std::string out;         // the output folder, required
+  // `out` is a temporary folder the caller removes afterwards.
+  bool out_is_temporary = false;
+  int threads = 0;  // worker threads, >= 0 (0: all cores)
+  Shard shard;      // the part of the grid to run
   // The dissertation's fixed horizon instead of the experiment's [run] mode.
   bool fixed_horizon = false;
   bool progress = true;  // the progress bar (on MPI rank 0)

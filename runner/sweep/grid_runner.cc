@@ -279,10 +279,19 @@ void WriteGridCsv(const std::string& path, const Grid& grid,
   assets::WriteFileAtomically(path, text);
 }
 
+void RequireOutFolder(const std::string& out_dir) {
+  if (out_dir.empty()) {
+    throw ConfigError(
+        "key 'out': a folder is required (the journal and the results go "
+        "there)");
+  }
+}
+
 GridRunReport RunGrid(const Grid& grid, const EvaluatorFactory& factory,
                       const GridRunOptions& o) {
   const auto wall0 = Clock::now();
   const MpiContext& mpi = Mpi();
+  RequireOutFolder(o.out_dir);
   GridRunReport report;
   report.root = mpi.root();
   if (mpi.active() && !mpi.root()) {
@@ -307,10 +316,18 @@ GridRunReport RunGrid(const Grid& grid, const EvaluatorFactory& factory,
     progress.Update(static_cast<double>(report.resumed + report.evaluated));
   }
   if (g_interrupted.load()) {
-    throw std::runtime_error(
+    const std::string done =
         "interrupted: " + std::to_string(report.resumed + report.evaluated) +
-        " of " + std::to_string(report.points) + " points are in " + o.out_dir +
-        "/journal.tsv; run the same command again to resume");
+        " of " + std::to_string(report.points) + " points ";
+    if (o.out_is_temporary) {
+      throw std::runtime_error(
+          done +
+          "were finished in a temporary folder, which is removed; give an "
+          "output folder (key 'out') for a run that can be resumed");
+    }
+    throw std::runtime_error(done + "are in " + o.out_dir +
+                             "/journal.tsv; run the same command again to "
+                             "resume");
   }
   Finish(grid, o, journal, report);
   report.wall_seconds =

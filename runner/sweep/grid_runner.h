@@ -75,7 +75,10 @@ class PointEvaluator {
 using EvaluatorFactory = std::function<std::unique_ptr<PointEvaluator>()>;
 
 struct GridRunOptions {
-  std::string out_dir;
+  std::string out_dir;  // required (key 'out')
+  // out_dir is removed after the run (a caller's temporary folder): an
+  // interrupted run cannot be resumed from it.
+  bool out_is_temporary = false;
   // Identifies the experiment and everything that changes results; a
   // journal written under another fingerprint is refused.
   std::string fingerprint;
@@ -98,6 +101,10 @@ struct GridRunReport {
   std::map<std::string, size_t> status_counts;
   bool root = true;  // false on MPI ranks other than 0
 };
+
+// Throws ConfigError "key 'out': a folder is required ..." for an empty one
+// (it would name the current folder).
+void RequireOutFolder(const std::string& out_dir);
 
 // Runs the grid as described above. Throws ConfigError for a journal of
 // another experiment and std::runtime_error for I/O failures.

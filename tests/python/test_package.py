@@ -71,6 +71,15 @@ def test_a_second_copy_of_the_plugin_library_is_refused() -> None:
     assert out.returncode == 1 and "already registered" in out.stderr
 
 
+def test_model_names_are_written_escaped() -> None:
+    # MJCF takes any text as the model's name; MuJoCo reads back what was given.
+    name = 'a"b<c&d'
+    for xml in (finwing.fish(name=name), finwing.ornithopter(name=name)):
+        assert '<mujoco model="a&quot;b&lt;c&amp;d">' in xml
+        model = mujoco.MjModel.from_xml_string(xml)
+        assert model.names.split(b"\0")[0].decode() == name
+
+
 def test_fish_is_the_generators_model() -> None:
     xml = finwing.fish("carangiform", l0=1.2, mass_fin=[0.5, 0.6], gait={"omega_hz": 8})
     text = cli(
@@ -112,11 +121,27 @@ def test_ornithopter_takes_the_cli_options() -> None:
         (lambda: finwing.run("tuna", {"omega_hz": -3}), "key 'omega_hz'"),
         (lambda: finwing.run("tuna", {"amp_deg": math.nan}), "key 'amp_deg' is nan"),
         (lambda: finwing.run("tuna", {"wiggle": 1}), "wiggle"),
-        (lambda: finwing.run("no_such_model.xml"), "no bundled model"),
+        (lambda: finwing.run("no_such_model"), "no bundled model 'no_such_model'"),
+        (
+            lambda: finwing.run("no_such_model.xml"),
+            "no_such_model.xml: cannot read the file: no such file",
+        ),
+        (
+            lambda: finwing.run("/nonexistent/foo.xml"),
+            "/nonexistent/foo.xml: cannot read the file: no such file",
+        ),
+        (
+            lambda: finwing.model_path("/nonexistent/foo.xml"),
+            "is a path, not the name of a bundled model",
+        ),
         (lambda: finwing.run(BAD / "model" / "foil_chord_negative.xml"), "(0, inf) m"),
         (lambda: finwing.run("<mujoco><worldbody/></mujoco>", duration=-1), "duration"),
         (lambda: finwing.compare("no_such_fish"), "no_such_fish"),
         (lambda: finwing.sweep(ROOT / "no_such_experiment.toml"), "no_such_experiment"),
+        (
+            lambda: finwing.sweep(ROOT / "experiments" / "quick.toml", out=""),
+            "key 'out': a folder is required",
+        ),
         (lambda: finwing.tunnel(alpha_deg="10", re="-5", freq_hz="0"), "re"),
     ],
 )
@@ -279,5 +304,8 @@ def test_attach_agrees_with_the_cli(tmp_path: pathlib.Path) -> None:
         finwing.attach(swimmer, {"foils": {"bodies": ["tail"]}})
     with pytest.raises(ValueError, match="foils.cl"):
         finwing.attach(swimmer, {"foils": {"bodies": "all", "cl": math.nan}})
+    for huge in (1e30, 10**30):  # an int past int64 too: the range, not a bad cast
+        with pytest.raises(ValueError, match=r"key 'foils.cl': expected a number in \[0, 100\]"):
+            finwing.attach(swimmer, {"foils": {"bodies": "all", "cl": huge}})
     with pytest.raises(ValueError, match="no such file"):
         finwing.attach(tmp_path / "missing.xml", {})

@@ -10,6 +10,7 @@
 #include "runner/optimize/contour_optimum.h"
 #include "runner/optimize/gait_study.h"
 #include "runner/optimize/linear_fit.h"
+#include "runner/optimize/study_tables.h"
 #include "runner/optimize/surface.h"
 #include "runner/optimize/test/linspace.h"
 
@@ -130,6 +131,25 @@ TEST(FitLine, ExactAndNoisyLines) {
   const auto noisy = FitLine({1, 2, 3, 4}, {1, 3, 2, 4});
   EXPECT_LT(noisy.r2, 0.9);
   EXPECT_TRUE(std::isnan(FitLine({1}, {2}).r2));
+}
+
+// The report says where R^2 is undefined instead of printing nan, and flags
+// amplitude limits of the law (4.10) that lie outside the swept amplitudes.
+TEST(LawReport, UndefinedR2AndExtrapolatedLimitsAreSaidSo) {
+  EXPECT_EQ(R2Text(FitLine({1}, {2})), "n/a (1 point)");
+  EXPECT_EQ(R2Text(FitLine({}, {})), "n/a (0 points)");
+  EXPECT_EQ(R2Text(FitLine({2, 2}, {1, 3})), "n/a (all at one speed)");
+  EXPECT_EQ(R2Text(FitLine({1, 2, 3, 4}, {3, 5, 7, 9})), "1");
+  GaitLaw law;
+  law.amp_low_deg = law.amp_high_deg = std::nan("");
+  EXPECT_EQ(AmplitudeLimitsText(law, 10, 55), "amp low/high = n/a (no fit)");
+  law.amp_low_deg = 20;
+  law.amp_high_deg = 40;
+  EXPECT_EQ(AmplitudeLimitsText(law, 10, 55), "amp low/high = 20/40 deg");
+  law.amp_high_deg = 178;
+  EXPECT_EQ(AmplitudeLimitsText(law, 10, 55),
+            "amp low/high = 20/178 deg (extrapolated past the grid's amp_deg "
+            "10-55: not gaits the sweep ran)");
 }
 
 // --gamma and --speeds: the axis forms, every value checked.

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 
@@ -111,6 +112,59 @@ TEST(GridRunner, ResumesFromATornJournalWithoutLossOrRepeats) {
   EXPECT_EQ(calls.load(), 0);
   fs::remove_all(whole);
   fs::remove_all(cut);
+}
+
+// Raises SIGINT (Ctrl-C) while it evaluates point 2.
+class Interrupting : public PointEvaluator {
+ public:
+  PointResult Evaluate(size_t index, const std::vector<double>&) override {
+    if (index == 2) std::raise(SIGINT);
+    PointResult r;
+    r.values = {0, 0};
+    return r;
+  }
+};
+
+TEST(GridRunner, AnInterruptedRunSaysWhetherItCanBeResumed) {
+  for (const bool temporary : {false, true}) {
+    GridRunOptions o;
+    o.out_dir = Dir(temporary ? "temporary" : "kept");
+    o.out_is_temporary = temporary;
+    o.fingerprint = "fp";
+    o.result_columns = {"f", "g"};
+    o.progress = false;
+    std::string message;
+    try {
+      RunGrid(
+          TestGrid(), [] { return std::make_unique<Interrupting>(); }, o);
+    } catch (const std::runtime_error& e) {
+      message = e.what();
+    }
+    EXPECT_EQ(message.rfind("interrupted: ", 0), 0u) << message;
+    EXPECT_NE(message.find(" of 20 points "), std::string::npos) << message;
+    const std::string resume = "/journal.tsv; run the same command again";
+    const std::string gone =
+        "were finished in a temporary folder, which is removed; give an "
+        "output folder (key 'out') for a run that can be resumed";
+    EXPECT_EQ(message.find(temporary ? resume : gone), std::string::npos)
+        << message;
+    EXPECT_NE(message.find(temporary ? gone : resume), std::string::npos)
+        << message;
+    fs::remove_all(o.out_dir);
+  }
+}
+
+TEST(GridRunner, RefusesAnEmptyOutputFolder) {
+  std::atomic<int> calls{0};
+  try {
+    RunSweep("", 1, &calls);
+    FAIL() << "ran into an empty output folder";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "key 'out': a folder is required (the journal and the results "
+              "go there)");
+  }
+  EXPECT_EQ(calls.load(), 0);
 }
 
 TEST(GridRunner, RefusesTheJournalOfAnotherExperiment) {
