@@ -29,12 +29,14 @@ nlohmann::json ReportJson(const sweep::GridRunReport& run) {
           {"status_counts", run.status_counts}};
 }
 
-// `keys` are sweep::SweepKeys()'s.
+// `keys` are sweep::SweepKeys()'s; `out_is_temporary`: the caller removes
+// the folder afterwards.
 std::string Sweep(const std::map<std::string, std::string>& keys,
-                  bool progress) {
+                  bool out_is_temporary, bool progress) {
   nb::gil_scoped_release unlocked;
   sweep::SweepSettings settings;
   sweep::SweepKeys().Read(keys, &settings);
+  settings.out_is_temporary = out_is_temporary;
   settings.progress = progress;
   const sweep::SweepSummary summary = sweep::RunExperimentSweep(settings);
   nlohmann::json j = ReportJson(summary.run);
@@ -43,10 +45,11 @@ std::string Sweep(const std::map<std::string, std::string>& keys,
 }
 
 std::string Tunnel(const std::map<std::string, std::string>& keys,
-                   bool progress) {
+                   bool out_is_temporary, bool progress) {
   nb::gil_scoped_release unlocked;
   tunnel::TunnelOptions o;
   tunnel::TunnelKeys().Read(keys, &o);
+  o.out_is_temporary = out_is_temporary;
   o.progress = progress;
   const tunnel::TunnelReport report = tunnel::RunTunnel(o);
   nlohmann::json j = ReportJson(report.run);
@@ -57,10 +60,12 @@ std::string Tunnel(const std::map<std::string, std::string>& keys,
 }  // namespace
 
 void BindSweeps(nb::module_& m) {
-  m.def("sweep", &Sweep, nb::arg("keys"), nb::arg("progress"),
+  m.def("sweep", &Sweep, nb::arg("keys"), nb::arg("out_is_temporary"),
+        nb::arg("progress"),
         "Runs or resumes an experiment's sweep (keys: request_keys('sweep')) "
         "into its `out`; a JSON report.");
-  m.def("tunnel", &Tunnel, nb::arg("keys"), nb::arg("progress"),
+  m.def("tunnel", &Tunnel, nb::arg("keys"), nb::arg("out_is_temporary"),
+        nb::arg("progress"),
         "Runs or resumes a wind-tunnel campaign (keys: request_keys('tunnel'))"
         " into its `out`; a JSON report.");
 }

@@ -93,13 +93,13 @@ def sweep(
     with _folder(out) as folder:
         keys = {
             "experiment": os.fspath(experiment),
-            "out": _out_text(out, folder),
+            "out": folder,
             "threads": threads,
             "shard": shard,
             "fixed_horizon": fixed_horizon,
         }
-        _finwing.sweep(key_texts("sweep", keys), progress)
-        table = read_table(folder / "grid.csv")
+        _finwing.sweep(key_texts("sweep", keys), out is None, progress)
+        table = read_table(pathlib.Path(folder) / "grid.csv")
     return _frame(table) if as_frame else table
 
 
@@ -153,37 +153,32 @@ def tunnel(
             "alpha_deg": alpha_deg,
             "re": re,
             "freq_hz": freq_hz,
-            "out": _out_text(out, folder),
+            "out": folder,
             "threads": threads,
             "settle_periods": settle_periods,
             "periods": periods,
             "steps_per_period": steps_per_period,
             "hold_period": hold_period,
         }
-        report = _finwing.tunnel(key_texts("tunnel", keys), progress)
-        points = read_table(folder / "tunnel.csv")
-        fits = json.loads((folder / "fits.json").read_text(encoding="utf-8"))
+        report = _finwing.tunnel(key_texts("tunnel", keys), out is None, progress)
+        points = read_table(pathlib.Path(folder) / "tunnel.csv")
+        fits = json.loads((pathlib.Path(folder) / "fits.json").read_text(encoding="utf-8"))
     return Tunnel(points, fits, json.loads(report))
 
 
-def _out_text(out: str | os.PathLike[str] | None, folder: pathlib.Path) -> str:
-    """The ``out`` key as given (the library refuses an empty one), or the
-    temporary folder."""
-    return str(folder) if out is None else os.fspath(out)
-
-
 class _folder:
-    """The given output folder, or a temporary one removed on exit."""
+    """The given output folder as given (the library refuses an empty one),
+    or a temporary one removed on exit."""
 
     def __init__(self, out: str | os.PathLike[str] | None) -> None:
         self._out = out
         self._temporary: tempfile.TemporaryDirectory[str] | None = None
 
-    def __enter__(self) -> pathlib.Path:
+    def __enter__(self) -> str:
         if self._out is not None:
-            return pathlib.Path(self._out)
+            return os.fspath(self._out)
         self._temporary = tempfile.TemporaryDirectory(prefix="finwing-")
-        return pathlib.Path(self._temporary.name)
+        return self._temporary.name
 
     def __exit__(self, *exc: object) -> None:
         if self._temporary is not None:

@@ -101,6 +101,7 @@ SweepSummary RunExperimentSweep(const SweepSettings& s) {
       output::Sha256Hex(models.Fingerprint() + "\nshard=" + s.shard.ToString());
   GridRunOptions run;
   run.out_dir = s.out;
+  run.out_is_temporary = s.out_is_temporary;
   run.fingerprint = fingerprint;
   run.result_columns = models.columns();
   run.threads = WorkerThreads(s.threads);

@@ -314,6 +314,7 @@ TunnelReport RunTunnel(const TunnelOptions& o) {
       output::Sha256Hex(Plan(model, o.settings, grid));
   sweep::GridRunOptions run;
   run.out_dir = o.out;
+  run.out_is_temporary = o.out_is_temporary;
   run.fingerprint = fingerprint;
   run.result_columns = TunnelColumns();
   run.threads = sweep::WorkerThreads(o.threads);

@@ -28,6 +28,8 @@ struct TunnelOptions {
   std::string re = "6600,13000,21000";  // Table 5.2
   std::string freq_hz = "0,7,12,15";    // Table 5.2 and no flapping
   std::string out;
+  // `out` is a temporary folder the caller removes afterwards.
+  bool out_is_temporary = false;
   int threads = 0;
   TunnelSettings settings;
   bool progress = true;
