@@ -2,12 +2,12 @@
 
 from __future__ import annotations
 
-import math
 import os
 from collections.abc import Mapping
 from typing import Any
 
 from ._library import MODELS_DIR, _finwing
+from ._values import flag, key_values, number, plain, text
 
 
 def models_dir() -> str:
@@ -26,30 +26,6 @@ def model_path(name: str) -> str:
         known = ", ".join(sorted(p.stem for p in MODELS_DIR.glob("*.xml")))
         raise ValueError(f"no bundled model '{name}'; bundled: {known}")
     return str(path)
-
-
-def value_text(key: str, value: Any, where: str, noun: str = "key") -> str:
-    """The command line's text of one value; sequences become comma-separated
-    lists. NaN and infinite numbers are refused here with a message naming
-    the key: the text form would hide them."""
-    items = value if isinstance(value, (list, tuple)) else [value]
-    for item in items:
-        if isinstance(item, float) and not math.isfinite(item):
-            raise ValueError(f"{where}: {noun} '{key}' is {item}; expected a finite number")
-    return ",".join(_text(item) for item in items)
-
-
-def key_values(values: Mapping[str, Any], where: str) -> list[str]:
-    """``key=value`` tokens of a mapping, as the command line takes them."""
-    return [f"{key}={value_text(key, value, where)}" for key, value in values.items()]
-
-
-def _text(value: Any) -> str:
-    if isinstance(value, bool):
-        return "true" if value else "false"
-    if isinstance(value, float):
-        return repr(value)
-    return str(value)
 
 
 def fish(
@@ -82,21 +58,23 @@ def fish(
     primitive geoms (``finwing model fish`` writes meshes beside a file).
     Raises ValueError naming the key for a bad morphology or gait.
     """
+    where = "finwing.fish"
+    arguments = (
+        text("preset", preset, where),
+        key_values(morphology, where),
+        key_values(gait or {}, "finwing.fish gait"),
+        flag("added_mass", added_mass, where),
+        flag("downwash", downwash, where),
+        text("name", name, where),
+        number("timestep", timestep, where),
+        text("integrator", integrator, where),
+    )
     try:
-        return _finwing.fish_mjcf(
-            preset,
-            key_values(morphology, "finwing.fish"),
-            key_values(gait or {}, "finwing.fish gait"),
-            added_mass,
-            downwash,
-            name,
-            timestep,
-            integrator,
-        )
+        return str(_finwing.fish_mjcf(*arguments))
     except ValueError as error:
         # The generator names the command line's options.
-        text = str(error).replace("--set: ", "finwing.fish: ", 1)
-        raise ValueError(text.replace("--gait: ", "finwing.fish gait: ", 1)) from None
+        message = str(error).replace("--set: ", "finwing.fish: ", 1)
+        raise ValueError(message.replace("--gait: ", "finwing.fish gait: ", 1)) from None
 
 
 def ornithopter(**options: Any) -> str:
@@ -109,8 +87,15 @@ def ornithopter(**options: Any) -> str:
     option or a bad value.
     """
     for key, value in options.items():
-        value_text(key, value, "finwing.ornithopter", noun="option")
-    return _finwing.ornithopter_mjcf(dict(options))
+        text(key, value, "finwing.ornithopter", noun="option")  # refuses NaN
+    return str(
+        _finwing.ornithopter_mjcf(
+            {
+                key: plain(key, value, "finwing.ornithopter", noun="option")
+                for key, value in options.items()
+            }
+        )
+    )
 
 
 def ornithopter_options() -> list[str]:

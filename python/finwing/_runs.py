@@ -13,12 +13,13 @@ import numpy as np
 import numpy.typing as npt
 
 from ._library import _finwing
-from ._models import resolve_model, value_text
+from ._models import resolve_model
+from ._values import flag, number, optional_number, text
 
 
 def gait_pairs(gait: Mapping[str, Any] | None, where: str) -> dict[str, str]:
     """Gait keys as the strict parser takes them (``key=value`` pairs)."""
-    return {key: value_text(key, value, where) for key, value in (gait or {}).items()}
+    return {key: text(key, value, where) for key, value in (gait or {}).items()}
 
 
 @dataclass(frozen=True)
@@ -92,13 +93,13 @@ def run(
         is_xml,
         os.fspath(base_dir),
         gait_pairs(gait, "gait"),
-        float(duration),
-        float(average_from),
-        None if initial_speed is None else float(initial_speed),
-        float(sample_interval),
-        None if timestep is None else float(timestep),
-        integrator,
-        progress,
+        number("duration", duration, "finwing.run"),
+        number("average_from", average_from, "finwing.run"),
+        optional_number("initial_speed", initial_speed, "finwing.run"),
+        number("sample_interval", sample_interval, "finwing.run"),
+        optional_number("timestep", timestep, "finwing.run"),
+        text("integrator", integrator, "finwing.run"),
+        flag("progress", progress, "finwing.run"),
     )
     return Run(json.loads(summary), gait_text, tuple(columns), table)
 
@@ -143,17 +144,17 @@ def compare(
     ``acceptance``, ``verdict``, ...) and ``trajectories``, a structured
     array with the fields of ``COMPARE_COLUMNS`` (x, y [m], theta_b [rad]).
     """
-    text, table = _finwing.compare(
+    result_json, table = _finwing.compare(
         os.fspath(fish),
         gait_pairs(gait, "gait"),
-        float(duration),
-        float(average_from),
-        float(initial_speed),
-        None if timestep is None else float(timestep),
-        reference,
-        diagnose,
+        number("duration", duration, "finwing.compare"),
+        number("average_from", average_from, "finwing.compare"),
+        number("initial_speed", initial_speed, "finwing.compare"),
+        optional_number("timestep", timestep, "finwing.compare"),
+        text("reference", reference, "finwing.compare"),
+        flag("diagnose", diagnose, "finwing.compare"),
     )
-    result: dict[str, Any] = json.loads(text)
+    result: dict[str, Any] = json.loads(result_json)
     dtype = np.dtype([(name, np.float64) for name in COMPARE_COLUMNS])
     result["trajectories"] = np.ascontiguousarray(table).view(dtype).reshape(-1)
     return result

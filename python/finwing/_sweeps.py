@@ -17,6 +17,7 @@ import numpy.typing as npt
 
 from ._library import _finwing
 from ._models import resolve_model
+from ._values import flag, integer, text
 
 
 def read_table(path: pathlib.Path) -> npt.NDArray[np.void]:
@@ -87,9 +88,15 @@ def sweep(
     ``status``). Raises ValueError for a bad experiment.
     """
     with _folder(out) as folder:
-        _finwing.sweep(os.fspath(experiment), str(folder), threads, fixed_horizon, progress)
+        _finwing.sweep(
+            os.fspath(experiment),
+            str(folder),
+            integer("threads", threads, "finwing.sweep"),
+            flag("fixed_horizon", fixed_horizon, "finwing.sweep"),
+            flag("progress", progress, "finwing.sweep"),
+        )
         table = read_table(folder / "grid.csv")
-    return _frame(table) if as_frame else table
+    return _frame(table) if flag("as_frame", as_frame, "finwing.sweep") else table
 
 
 @dataclass(frozen=True)
@@ -136,15 +143,15 @@ def tunnel(
             source = str(source_file)
         report = _finwing.tunnel(
             source,
-            alpha_deg,
-            re,
-            freq_hz,
+            text("alpha_deg", alpha_deg, "finwing.tunnel"),
+            text("re", re, "finwing.tunnel"),
+            text("freq_hz", freq_hz, "finwing.tunnel"),
             str(folder),
-            threads,
-            settle_periods,
-            periods,
-            min_steps,
-            progress,
+            integer("threads", threads, "finwing.tunnel"),
+            integer("settle_periods", settle_periods, "finwing.tunnel"),
+            integer("periods", periods, "finwing.tunnel"),
+            integer("min_steps", min_steps, "finwing.tunnel"),
+            flag("progress", progress, "finwing.tunnel"),
         )
         points = read_table(folder / "tunnel.csv")
         fits = json.loads((folder / "fits.json").read_text(encoding="utf-8"))

@@ -137,6 +137,54 @@ def test_bad_actions_raise_value_error() -> None:
         env.step(np.array([15.0, 30.0]))
 
 
+@pytest.mark.parametrize(
+    ("action", "clipped"),
+    [
+        ([41.0, 30, 90], [40.0, 30.0, 90.0]),
+        ([0.1, -5, 200], [0.5, 0.0, 180.0]),
+        (np.array([15.0, 60.0, -181.0]), [15.0, 55.0, -180.0]),
+    ],
+)
+def test_gait_actions_outside_the_box_are_clipped(action: Any, clipped: list[float]) -> None:
+    outside, inside = TunaEnv(), TunaEnv()
+    outside.reset(seed=5)
+    inside.reset(seed=5)
+    for _ in range(3):
+        a, b = outside.step(action), inside.step(np.array(clipped))
+        np.testing.assert_array_equal(a[0], b[0])
+        assert a[1:4] == b[1:4]
+    assert finwing.gait(outside.model, outside.data) == finwing.gait(inside.model, inside.data)
+
+
+def test_torque_actions_outside_the_box_are_clipped() -> None:
+    outside, inside = TunaEnv("torque"), TunaEnv("torque")
+    outside.reset(seed=5)
+    inside.reset(seed=5)
+    a, b = outside.step([100.0, -100.0]), inside.step([20.0, -20.0])  # type: ignore[arg-type]
+    np.testing.assert_array_equal(a[0], b[0])
+
+
+def test_an_unstable_state_ends_the_episode_with_the_reason() -> None:
+    # MuJoCo resets a state it cannot integrate (BADQACC/BADQPOS/BADQVEL);
+    # the step that saw it says so instead of a reward from the reset state.
+    env = TunaEnv(initial_speed=1e6)
+    env.reset(seed=0)
+    for _ in range(100):
+        obs, reward, terminated, truncated, info = env.step(DEFAULT_GAIT)
+        if terminated:
+            break
+        assert abs(reward) < 1e3 * env.initial_speed * env.dt, reward
+    assert terminated and not truncated
+    assert reward == 0.0 and np.all(np.isfinite(obs))
+    assert "the simulation became unstable within the step from t = " in info["diverged"]
+    assert "MuJoCo reset the state" in info["diverged"]
+    with pytest.raises(RuntimeError, match="call reset"):
+        env.step(DEFAULT_GAIT)
+    env.initial_speed = 0.3
+    env.reset(seed=0)
+    assert not env.step(DEFAULT_GAIT)[2]
+
+
 def test_info_holds_the_foil_sensors_and_their_power_balances_the_servo() -> None:
     env = TunaEnv(duration=16.0)
     m, d = env.model, env.data

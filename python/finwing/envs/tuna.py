@@ -28,7 +28,11 @@ energy_weight * T * J_E^2, J_E the T-averaged 2-norm of the shape
 accelerations (4.5). The default weight 1e-8 s^3/rad^2 makes it 7.7 % of the
 progress at the default gait (15 Hz, 30 deg, psi_f = 90 deg).
 
-Episodes end by time only (truncation at ``duration`` seconds). ``reset``
+Episodes end by time (truncation at ``duration`` seconds), or when MuJoCo
+finds the state unstable (its BADQACC, BADQPOS or BADQVEL warning, after
+which it resets the state itself, or non-finite accelerations): that step
+returns ``terminated=True``, a reward of 0 and ``info["diverged"]``, the
+reason; stepping on before ``reset`` raises RuntimeError. ``reset``
 with a seed perturbs the initial forward speed (0.3 m/s, App. D.2) and the
 heading by up to ``reset_noise_scale`` (relative and in rad); the same seed
 gives the same episode. ``reset(options={"gait": (omega_hz,
@@ -56,10 +60,17 @@ from gymnasium import spaces
 from .._library import _finwing
 from .._live import gait, set_gait, start_on_path
 from .._models import model_path
+from .._values import integer, number
 
 GAIT_LOW = np.array([0.5, 0.0, -180.0])
 GAIT_HIGH = np.array([40.0, 55.0, 180.0])
 FOIL_SENSOR = "finwing.foil_sensor"
+# MuJoCo's warnings for a state it had to reset (mj_checkAcc/Pos/Vel).
+UNSTABLE = (
+    mujoco.mjtWarning.mjWARN_BADQACC,
+    mujoco.mjtWarning.mjWARN_BADQPOS,
+    mujoco.mjtWarning.mjWARN_BADQVEL,
+)
 
 Observation = npt.NDArray[np.float64]
 
@@ -108,6 +119,13 @@ class TunaEnv(gymnasium.Env[Observation, npt.NDArray[np.float64]]):
     ) -> None:
         if action not in ("gait", "torque"):
             raise ValueError(f"finwing/Tuna-v0: action = '{action}'; expected 'gait' or 'torque'")
+        where = "finwing/Tuna-v0"
+        duration = number("duration", duration, where)
+        frame_skip = integer("frame_skip", frame_skip, where)
+        energy_weight = number("energy_weight", energy_weight, where)
+        torque_limit = number("torque_limit", torque_limit, where)
+        reset_noise_scale = number("reset_noise_scale", reset_noise_scale, where)
+        initial_speed = number("initial_speed", initial_speed, where)
         _check("duration", duration, duration > 0, "> 0 s")
         _check("energy_weight", energy_weight, energy_weight >= 0, ">= 0 s^3/rad^2")
         _check("torque_limit", torque_limit, torque_limit > 0, "> 0 N m")
@@ -125,11 +143,12 @@ class TunaEnv(gymnasium.Env[Observation, npt.NDArray[np.float64]]):
             else torque_model(path, torque_limit)
         )
         self.data = mujoco.MjData(self.model)
-        self.duration = float(duration)
-        self.frame_skip = int(frame_skip)
-        self.energy_weight = float(energy_weight)
-        self.reset_noise_scale = float(reset_noise_scale)
-        self.initial_speed = float(initial_speed)
+        self.duration = duration
+        self.frame_skip = frame_skip
+        self.energy_weight = energy_weight
+        self.reset_noise_scale = reset_noise_scale
+        self.initial_speed = initial_speed
+        self._diverged = ""  # why the episode ended unstable, until reset
         self.dt = self.model.opt.timestep * self.frame_skip
         m = self.model
         self._x, self._y, self._theta = (m.joint(n).dofadr[0] for n in ("x", "y", "theta"))
@@ -179,6 +198,7 @@ class TunaEnv(gymnasium.Env[Observation, npt.NDArray[np.float64]]):
         m, d = self.model, self.data
         mujoco.mj_resetData(m, d)
         self._gait = None
+        self._diverged = ""
         if self.action_kind == "gait":
             set_gait(m, d, self._model_gait)  # whatever the last episode set
             start = (options or {}).get("gait")
@@ -198,6 +218,8 @@ class TunaEnv(gymnasium.Env[Observation, npt.NDArray[np.float64]]):
         self, action: npt.NDArray[np.float64]
     ) -> tuple[Observation, float, bool, bool, dict[str, Any]]:
         m, d = self.model, self.data
+        if self._diverged:
+            raise RuntimeError(f"finwing/Tuna-v0: {self._diverged}; call reset() first")
         values = self._action_values(action)
         if self.action_kind == "gait":
             self._apply_gait(values)
@@ -208,20 +230,43 @@ class TunaEnv(gymnasium.Env[Observation, npt.NDArray[np.float64]]):
         energy = speed = 0.0
         ped, fin, vx, vy = self._ped, self._fin, self._x, self._y
         qacc, qvel = d.qacc, d.qvel
+        warnings, time_before = [d.warning[w].number for w in UNSTABLE], d.time
         for _ in range(self.frame_skip):
             mujoco.mj_step(m, d)
             a_p = qacc[ped]
             a_f = a_p + qacc[fin]
             energy += dt * (a_p * a_p + a_f * a_f)
             speed += math.hypot(qvel[vx], qvel[vy])
-        # MuJoCo resets a state whose accelerations stop being finite.
-        if d.warning[mujoco.mjtWarning.mjWARN_BADQACC].number > 0 or not math.isfinite(energy):
-            raise RuntimeError(f"finwing/Tuna-v0: the simulation diverged at t = {d.time:.6g} s")
+        diverged = self._instability(warnings, time_before, energy)
+        if diverged:
+            self._diverged = diverged
+            info = self._info(0.0, 0.0)
+            info["diverged"] = diverged
+            return self._observation(), 0.0, True, False, info
         cost = self.energy_weight * energy
         reward = (d.qpos[self._qx] - x0) / self.body_length - cost
         truncated = d.time >= self.duration - 0.5 * dt
         info = self._info(speed / self.frame_skip, cost)
         return self._observation(), float(reward), False, bool(truncated), info
+
+    def _instability(self, warnings_before: list[int], time_before: float, energy: float) -> str:
+        """Why the last steps are not physics ('' if they are): MuJoCo reset
+        an unstable state itself (its reset also clears the counts and the
+        time), or the accelerations are not finite."""
+        d = self.data
+        for warning, before in zip(UNSTABLE, warnings_before, strict=True):
+            count = d.warning[warning].number
+            if count > before or (count > 0 and d.time < time_before):
+                name = warning.name.removeprefix("mjWARN_")
+                return (
+                    "the simulation became unstable within the step from t = "
+                    f"{time_before:.6g} s ({name}: MuJoCo reset the state)"
+                )
+        # MuJoCo checks qpos and qvel before each step; the energy sums the
+        # accelerations of every step.
+        if not math.isfinite(energy):
+            return f"the accelerations are not finite within the step from t = {time_before:.6g} s"
+        return ""
 
     def _action_values(self, action: npt.NDArray[np.float64]) -> tuple[float, ...]:
         size = 3 if self.action_kind == "gait" else 2
