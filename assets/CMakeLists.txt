@@ -5,6 +5,7 @@ find_package(assimp REQUIRED)
 
 add_library(finwing_assets STATIC
   output_file.cc
+  interrupt.cc
   mesh.cc
   mesh_io.cc
   generate.cc

@@ -1,10 +1,9 @@
 #include "render/request.h"
 
 #include <algorithm>
-#include <atomic>
-#include <csignal>
 #include <string>
 
+#include "assets/interrupt.h"
 #include "assets/output_file.h"
 #include "render/error.h"
 #include "render/jobs.h"
@@ -14,30 +13,6 @@
 
 namespace finwing::render {
 namespace {
-
-std::atomic<bool> g_interrupted{false};
-
-extern "C" void OnRenderInterrupt(int) { g_interrupted.store(true); }
-
-// Ctrl-C during a video: stop after the frame in hand, keep what is complete.
-class InterruptScope {
- public:
-  InterruptScope() {
-    g_interrupted.store(false);
-    old_int_ = std::signal(SIGINT, OnRenderInterrupt);
-    old_term_ = std::signal(SIGTERM, OnRenderInterrupt);
-  }
-  ~InterruptScope() {
-    std::signal(SIGINT, old_int_);
-    std::signal(SIGTERM, old_term_);
-  }
-  InterruptScope(const InterruptScope&) = delete;
-  InterruptScope& operator=(const InterruptScope&) = delete;
-
- private:
-  void (*old_int_)(int);
-  void (*old_term_)(int);
-};
 
 VideoJob VideoJobOf(const RenderRequest& r, const CommonJob& common) {
   VideoJob job;
@@ -50,7 +25,7 @@ VideoJob VideoJobOf(const RenderRequest& r, const CommonJob& common) {
   job.segment_frames = r.segment_frames;
   job.stop_after_frames = r.stop_after_frames;
   job.fingerprint = r.fingerprint;
-  job.stop_requested = [] { return g_interrupted.load(); };
+  job.stop_requested = [] { return assets::InterruptRequested(); };
   job.on_frame = r.on_frame;
   return job;
 }
@@ -68,7 +43,8 @@ std::string RenderVideoRequest(const RenderRequest& r,
   }
   const VideoJob job = VideoJobOf(r, common);
   StartedModel p = LoadAndStart(r, r.start + r.duration);
-  InterruptScope interrupt_scope;
+  // Ctrl-C: stop after the frame in hand, keep what is complete.
+  assets::InterruptScope interrupt_scope;
   const VideoStats stats = RenderVideo(*p.sim, job);
   const double total = stats.simulate_seconds + stats.render_seconds;
   const long rendered = stats.frames - stats.resumed_frames;

@@ -1,10 +1,18 @@
 // The finwing program: bad input gives one clear message and a non-zero
-// exit; the bundled fish models are what the generator writes.
+// exit; the bundled fish models are what the generator writes; SIGINT and
+// SIGTERM stop a long run cleanly.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "tests/finwing_process.h"
@@ -80,5 +88,62 @@ TEST(Cli, RunWritesSummaryAndTimeSeries) {
   std::fclose(f);
   EXPECT_EQ(std::string(header).rfind("t,x,y,theta", 0), 0u) << header;
 }
+
+// Starts `finwing run` on 1000 s of the tuna, sends `signal` after 1 s and
+// expects it to exit within 5 s with 128 + signal, one message naming the
+// signal and what it kept, and the time series from t = 0 up to the stop.
+void ExpectRunStopsOn(int signal, const std::string& name) {
+  namespace fs = std::filesystem;
+  const std::string dir = ::testing::TempDir() + "/finwing_run_" + name;
+  const std::string err = dir + ".err";
+  fs::remove_all(dir);
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    std::freopen(err.c_str(), "w", stderr);
+    std::freopen("/dev/null", "w", stdout);
+    execl(FINWING_BIN, "finwing", "run", kTuna.c_str(), "--duration", "1000",
+          "--quiet", "--out", dir.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  std::this_thread::sleep_for(std::chrono::seconds(1));
+  kill(pid, signal);
+  const auto sent = std::chrono::steady_clock::now();
+  int status = 0;
+  while (waitpid(pid, &status, WNOHANG) == 0) {
+    if (std::chrono::steady_clock::now() - sent > std::chrono::seconds(5)) {
+      kill(pid, SIGKILL);
+      waitpid(pid, &status, 0);
+      FAIL() << "no exit within 5 s of " << name;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ASSERT_TRUE(WIFEXITED(status)) << "ended by signal " << WTERMSIG(status);
+  EXPECT_EQ(WEXITSTATUS(status), 128 + signal);
+  std::ifstream err_file(err);
+  std::stringstream message;
+  message << err_file.rdbuf();
+  EXPECT_NE(message.str().find(kTuna + ": " + name + " at t = "),
+            std::string::npos)
+      << message.str();
+  EXPECT_NE(message.str().find("s of 1000 s; kept " + dir +
+                               "/timeseries.csv up to then, no summary.json"),
+            std::string::npos)
+      << message.str();
+  EXPECT_FALSE(fs::exists(dir + "/summary.json"));
+  std::ifstream csv(dir + "/timeseries.csv");
+  std::string line, last;
+  ASSERT_TRUE(std::getline(csv, line));
+  EXPECT_EQ(line.rfind("t,x,y,theta", 0), 0u) << line;
+  ASSERT_TRUE(std::getline(csv, line));
+  EXPECT_EQ(line.rfind("0,", 0), 0u) << line;
+  while (std::getline(csv, line)) last = line;
+  const double t_last = std::stod(last);
+  EXPECT_GT(t_last, 0.0);
+  EXPECT_LT(t_last, 1000.0);
+}
+
+TEST(Cli, RunStopsCleanlyOnSigint) { ExpectRunStopsOn(SIGINT, "SIGINT"); }
+TEST(Cli, RunStopsCleanlyOnSigterm) { ExpectRunStopsOn(SIGTERM, "SIGTERM"); }
 
 }  // namespace

@@ -1,15 +1,19 @@
 // finwing._finwing: the nanobind bindings under the Python package finwing
 // (python/finwing). finwing's errors become Python exceptions carrying
 // finwing's messages: bad input (ConfigError) a ValueError, a failed
-// simulation or I/O a RuntimeError.
+// simulation or I/O a RuntimeError. A call that SIGINT or SIGTERM stopped
+// (assets/interrupt.h) hands the signal on to Python's own handler: SIGINT
+// raises KeyboardInterrupt with finwing's message.
 #include <mujoco/mujoco.h>
 #include <nanobind/nanobind.h>
 #include <nanobind/ndarray.h>
 #include <nanobind/stl/string.h>
 
+#include <csignal>
 #include <memory>
 #include <utility>
 
+#include "assets/interrupt.h"
 #include "plugins/config/config.h"
 #include "plugins/host/registry.h"
 #include "plugins/host/simulation.h"
@@ -32,11 +36,25 @@ nb::object TableArray(std::vector<double> values, size_t columns) {
 
 namespace {
 
+// Called once the call's InterruptScope has put Python's handlers back.
+void HandOnSignal(const assets::Interrupted& e) {
+  std::raise(e.signal());
+  if (PyErr_CheckSignals() == 0) {
+    // A handler that does not raise, or a thread other than the main one.
+    PyErr_SetString(PyExc_RuntimeError, e.what());
+  } else if (PyErr_ExceptionMatches(PyExc_KeyboardInterrupt)) {
+    PyErr_Clear();
+    PyErr_SetString(PyExc_KeyboardInterrupt, e.what());
+  }
+}
+
 void TranslateErrors() {
   nb::register_exception_translator(
       [](const std::exception_ptr& p, void* /*payload*/) {
         try {
           std::rethrow_exception(p);
+        } catch (const assets::Interrupted& e) {
+          HandOnSignal(e);
         } catch (const ConfigError& e) {
           PyErr_SetString(PyExc_ValueError, e.what());
         } catch (const SimulationError& e) {

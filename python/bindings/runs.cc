@@ -1,7 +1,8 @@
 // finwing.run and finwing.compare: one gait run of a model (runner/run) and
 // the plugin model against the analytic one (runner/compare), returned as
 // the JSON of summary.json / compare.json and NumPy tables. The GIL is
-// released while they simulate.
+// released while they simulate; SIGINT and SIGTERM stop them after the step
+// in hand (module.cc hands the signal on to Python).
 #include <nanobind/nanobind.h>
 #include <nanobind/stl/map.h>
 #include <nanobind/stl/optional.h>
@@ -16,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "assets/interrupt.h"
 #include "plugins/host/simulation.h"
 #include "python/bindings/bindings.h"
 #include "runner/compare/compare.h"
@@ -40,6 +42,7 @@ nb::tuple RunModel(const std::string& model, bool xml,
   run::TimeSeries series;
   {
     nb::gil_scoped_release unlocked;
+    assets::InterruptScope interrupt_scope;
     auto sim = xml ? Simulation::FromXml(model, "<string>", base_dir)
                    : Simulation::Load(model);
     run::GaitRun run(*sim, settings);
@@ -63,6 +66,7 @@ nb::tuple Run(const std::string& model, bool xml, const std::string& base_dir,
   run::RunSettings settings;
   settings.gait = gait;
   settings.gait_origin = "gait";
+  settings.interruptible = true;
   settings.duration = duration;
   settings.average_from = average_from;
   settings.initial_speed = initial_speed.value_or(run::kNaN);
@@ -96,6 +100,7 @@ nb::tuple Compare(const std::string& fish, const Pairs& gait, double duration,
   std::vector<double> trajectories;
   {
     nb::gil_scoped_release unlocked;
+    assets::InterruptScope interrupt_scope;
     compare::FishSource source = compare::LoadFish(fish);
     compare::CompareSettings settings;
     settings.gait = gait;
@@ -105,6 +110,7 @@ nb::tuple Compare(const std::string& fish, const Pairs& gait, double duration,
     settings.timestep = timestep;
     settings.reference = reference;
     settings.diagnose = diagnose;
+    settings.interruptible = true;
     const compare::CompareResult r = compare::Compare(source, settings);
     nlohmann::json j = compare::ModelsJson(r);
     j["gait"] = r.gait;

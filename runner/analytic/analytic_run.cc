@@ -86,6 +86,7 @@ AnalyticResult AnalyticFish::Run(const AnalyticSettings& o) const {
   GroupState at_from{}, at_end{};
   size_t next_sample = 0;
   auto observer = [&](const GroupState& x, double t) {
+    if (o.on_observe) o.on_observe(t);
     if (t == r.window.from) at_from = x;
     if (t == r.window.to) at_end = x;
     while (next_sample < o.sample_times.size() &&

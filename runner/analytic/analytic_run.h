@@ -6,6 +6,7 @@
 
 #include <Eigen/Dense>
 #include <array>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -24,6 +25,9 @@ struct AnalyticSettings {
   double atol = 1e-10;         // absolute error tolerance per step [SI]
   // States are recorded at these times (increasing, within [0, duration]).
   std::vector<double> sample_times;
+  // Called at every observation time [s]; it may throw to stop the run (a
+  // signal, assets/interrupt.h).
+  std::function<void(double t)> on_observe;
 };
 
 struct AnalyticSample {

@@ -5,6 +5,7 @@
 #include <exception>
 #include <iostream>
 
+#include "assets/interrupt.h"
 #include "plugins/config/config.h"
 #include "plugins/host/registry.h"
 #include "plugins/host/simulation.h"
@@ -88,6 +89,9 @@ int main(int argc, char** argv) try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
+  } catch (const finwing::assets::Interrupted& e) {
+    std::cerr << "finwing: " << e.what() << "\n";
+    return 128 + e.signal();  // as a shell reports a job a signal ended
   } catch (const finwing::ConfigError& e) {
     std::cerr << "finwing: " << e.what() << "\n";
     return 1;

@@ -5,6 +5,7 @@
 #include <ctime>
 #include <sstream>
 
+#include "assets/interrupt.h"
 #include "assets/output_file.h"
 #include "models/generator/fish_generator.h"
 #include "plugins/added_mass/added_mass_plugin.h"
@@ -50,7 +51,19 @@ run::RunSettings PluginSettings(const CompareSettings& o) {
   r.gait = o.gait;
   r.timestep = o.timestep;
   r.record = true;
+  r.interruptible = o.interruptible;
   return r;
+}
+
+// Stops the analytic model's run at an observation time once a signal has
+// come (CompareSettings::interruptible).
+void StopAnalyticIfInterrupted(double t, double duration) {
+  if (const int signal = assets::InterruptSignal()) {
+    std::ostringstream os;
+    os << "the analytic model: " << assets::SignalName(signal)
+       << " at t = " << t << " s of " << duration << " s";
+    throw assets::Interrupted(os.str(), signal);
+  }
 }
 
 std::vector<double> Times(const run::TimeSeries& s) {
@@ -369,6 +382,11 @@ CompareResult Compare(FishSource& fish, const CompareSettings& o) {
   as.rtol = o.rtol;
   as.atol = o.atol;
   as.sample_times = Times(series);
+  if (o.interruptible) {
+    as.on_observe = [d = o.duration](double t) {
+      StopAnalyticIfInterrupted(t, d);
+    };
+  }
   const double cpu1 = CpuSeconds();
   out.analytic = model.Run(as);
   out.cpu_seconds_analytic = CpuSeconds() - cpu1;

@@ -60,6 +60,10 @@ struct CompareSettings {
   bool diagnose = true;
   // "mujoco-ellipsoid": also run MuJoCo's own fluid model.
   std::string reference;
+  // Both models poll assets::InterruptSignal() and throw
+  // assets::Interrupted once it is set; the caller holds an
+  // assets::InterruptScope.
+  bool interruptible = false;
 };
 
 struct TrajectoryRow {

@@ -5,6 +5,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "assets/interrupt.h"
 #include "assets/output_file.h"
 #include "plugins/config/config.h"
 #include "runner/output/plot.h"
@@ -163,13 +164,26 @@ nlohmann::json ModelsJson(const CompareResult& r) {
 
 CompareResult RunComparison(const ComparisonSettings& settings,
                             std::ostream& report) {
+  // From the start, so that a signal while the fish loads stops the plugin
+  // model at its first step.
+  std::optional<assets::InterruptScope> interrupt_scope(std::in_place);
   FishSource fish = LoadFish(settings.fish);
   CompareSettings models = settings.models;
   models.gait = ParsePairs(settings.gait, "--gait");
   // Removed again if the comparison fails, so no empty folder stays.
   std::optional<assets::OutputFolder> folder;
   if (!settings.out.empty()) folder.emplace(settings.out);
-  CompareResult r = Compare(fish, models);
+  models.interruptible = true;
+  CompareResult r;
+  try {
+    r = Compare(fish, models);
+  } catch (const assets::Interrupted& e) {
+    throw assets::Interrupted(
+        std::string(e.what()) +
+            "; nothing kept (the comparison needs both whole runs)",
+        e.signal());
+  }
+  interrupt_scope.reset();  // the outputs below take no time
   PrintResult(settings, r, report);
   if (!settings.out.empty()) {
     const std::string& out = settings.out;

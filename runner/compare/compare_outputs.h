@@ -26,8 +26,9 @@ struct ComparisonSettings {
 // Loads the fish, compares the models, prints the result to `report` (before
 // the plot is drawn), writes the output folder and names its files. A plot
 // that cannot be drawn is reported on stderr; the other outputs stand.
-// Throws ConfigError for bad settings; a failed command leaves no output
-// folder.
+// SIGINT or SIGTERM stops it after the step in hand and throws
+// assets::Interrupted (nothing is written). Throws ConfigError for bad
+// settings; a failed command leaves no output folder.
 CompareResult RunComparison(const ComparisonSettings& settings,
                             std::ostream& report);
 

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "assets/interrupt.h"
 #include "plugins/foil/foil_plugin.h"
 #include "plugins/foil_sensor/foil_sensor_plugin.h"
 #include "runner/output/progress.h"
@@ -237,6 +238,15 @@ void GaitRun::Sample() {
   }
 }
 
+void GaitRun::StopIfInterrupted() const {
+  const int signal = assets::InterruptSignal();
+  if (signal == 0) return;
+  throw assets::Interrupted(sim_.source() + ": " + assets::SignalName(signal) +
+                                " at t = " + Seconds(sim_.data()->time) +
+                                " of " + Seconds(settings_.duration),
+                            signal);
+}
+
 void GaitRun::Observe() {
   const mjModel* m = sim_.model();
   const mjData* d = sim_.data();
@@ -406,6 +416,7 @@ RunSummary GaitRun::Run(output::ProgressBar* progress) {
          stop_periods == 0) {
     sim_.Step();
     ++steps;
+    if (settings_.interruptible) StopIfInterrupted();
     const double dt = sim_.timestep();
     if (progress && (steps & 255) == 0) progress->Update(d->time);
     if (hooked && d->time >= (period_means_.size() + 1) * period - 1e-9 * dt) {

@@ -60,6 +60,10 @@ struct RunSettings {
   std::optional<Integrator> integrator;
   bool record = true;
   SteadyStateHook steady_state;  // empty: the fixed horizon
+  // Run() polls assets::InterruptSignal() after every step and throws
+  // assets::Interrupted, with the series so far kept, when it is set; the
+  // caller holds an assets::InterruptScope.
+  bool interruptible = false;
 };
 
 struct FoilImpulse {
@@ -131,6 +135,8 @@ class GaitRun {
  private:
   void Observe();
   void Sample();
+  // Throws assets::Interrupted when a signal has come (interruptible).
+  void StopIfInterrupted() const;
   // Closes a full period for the steady-state hook; returns its answer.
   int ClosePeriod();
   // The summary means over the last k periods (steady-state stop).

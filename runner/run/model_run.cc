@@ -2,6 +2,7 @@
 
 #include <optional>
 
+#include "assets/interrupt.h"
 #include "assets/output_file.h"
 #include "plugins/config/config.h"
 #include "runner/output/progress.h"
@@ -31,9 +32,29 @@ nlohmann::json SummaryFile(const ModelRunSettings& settings,
   return j;
 }
 
+// A signal stopped the run: the series so far goes to timeseries.csv (no
+// summary: its averages need the whole window).
+[[noreturn]] void KeepInterrupted(const assets::Interrupted& e,
+                                  const GaitRun& run, const std::string& out,
+                                  std::optional<assets::OutputFolder>& folder) {
+  if (out.empty()) {
+    throw assets::Interrupted(
+        std::string(e.what()) + "; nothing kept (no output folder)",
+        e.signal());
+  }
+  WriteTimeSeriesCsv(run.series(), out + "/timeseries.csv");
+  folder->Keep();
+  throw assets::Interrupted(std::string(e.what()) + "; kept " + out +
+                                "/timeseries.csv up to then, no summary.json",
+                            e.signal());
+}
+
 }  // namespace
 
 RunSummary RunModel(const ModelRunSettings& settings, std::ostream& report) {
+  // From the start, so that a signal while the model loads stops the run at
+  // its first step.
+  std::optional<assets::InterruptScope> interrupt_scope(std::in_place);
   auto sim = Simulation::Load(settings.model);
   RunSettings run_settings = settings.run;
   run_settings.gait = ParsePairs(settings.gait, "--gait");
@@ -41,12 +62,21 @@ RunSummary RunModel(const ModelRunSettings& settings, std::ostream& report) {
     run_settings.integrator = ParseIntegrator(settings.integrator);
   }
   run_settings.record = !settings.out.empty();
+  run_settings.interruptible = true;
   GaitRun run(*sim, run_settings);
   std::optional<assets::OutputFolder> folder;
   if (!settings.out.empty()) folder.emplace(settings.out);
-  output::ProgressBar progress("run", run_settings.duration, "sim s",
-                               !settings.quiet);
-  RunSummary summary = run.Run(&progress);
+  RunSummary summary;
+  {
+    output::ProgressBar progress("run", run_settings.duration, "sim s",
+                                 !settings.quiet);
+    try {
+      summary = run.Run(&progress);
+    } catch (const assets::Interrupted& e) {
+      KeepInterrupted(e, run, settings.out, folder);
+    }
+  }
+  interrupt_scope.reset();  // the outputs below take no time
   const std::string gait =
       run.servo() ? run.servo()->gait().ToString(run.servo()->layout())
                   : "(no gait servo)";

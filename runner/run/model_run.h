@@ -23,8 +23,11 @@ struct ModelRunSettings {
 
 // Loads and runs the model, prints the gait and the summary line to `report`
 // as soon as the run ends, then writes the output folder (if any) and names
-// its files. Throws ConfigError for bad settings, SimulationError when the
-// simulation fails; a failed command leaves no output folder.
+// its files. SIGINT or SIGTERM stops the run after the step in hand: it
+// keeps the time series so far in the output folder (if any) and throws
+// assets::Interrupted saying so. Throws ConfigError for bad settings,
+// SimulationError when the simulation fails; a failed command leaves no
+// output folder.
 RunSummary RunModel(const ModelRunSettings& settings, std::ostream& report);
 
 }  // namespace finwing::run

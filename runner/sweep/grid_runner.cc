@@ -4,7 +4,6 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <csignal>
 #include <cstdlib>
 #include <exception>
 #include <mutex>
@@ -12,6 +11,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "assets/interrupt.h"
 #include "assets/output_file.h"
 #include "plugins/config/config.h"
 #include "plugins/config/number_text.h"
@@ -31,28 +31,6 @@ constexpr int kTagResult = 1;
 constexpr int kTagWork = 2;
 constexpr int kTagStop = 3;
 constexpr int kTagError = 4;
-
-std::atomic<bool> g_interrupted{false};
-
-extern "C" void OnInterrupt(int) { g_interrupted.store(true); }
-
-// Ctrl-C: finish the points in flight, keep the journal, stop cleanly.
-class InterruptScope {
- public:
-  InterruptScope() {
-    g_interrupted.store(false);
-    old_int_ = std::signal(SIGINT, OnInterrupt);
-    old_term_ = std::signal(SIGTERM, OnInterrupt);
-  }
-  ~InterruptScope() {
-    std::signal(SIGINT, old_int_);
-    std::signal(SIGTERM, old_term_);
-  }
-
- private:
-  void (*old_int_)(int);
-  void (*old_term_)(int);
-};
 
 std::string CsvField(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
@@ -122,7 +100,7 @@ void RunThreads(const Grid& grid, const EvaluatorFactory& factory,
   std::atomic<bool> stop{false};
   auto last_sync = Clock::now();
   auto work = [&](PointEvaluator& evaluator) {
-    while (!stop.load() && !g_interrupted.load()) {
+    while (!stop.load() && !assets::InterruptRequested()) {
       const size_t k = next.fetch_add(1);
       if (k >= todo.size()) return;
       const size_t index = todo[k];
@@ -199,7 +177,7 @@ void RunMpiMaster(const GridRunOptions& o, Journal& journal,
         }
       }
     }
-    if (error.empty() && !g_interrupted.load() && next < todo.size()) {
+    if (error.empty() && !assets::InterruptRequested() && next < todo.size()) {
       mpi.Send(from, kTagWork, std::to_string(todo[next++]));
     } else {
       mpi.Send(from, kTagStop, "");
@@ -295,7 +273,8 @@ GridRunReport RunGrid(const Grid& grid, const EvaluatorFactory& factory,
   Journal journal(o.out_dir + "/journal.tsv", o.fingerprint, o.result_columns);
   const auto todo = Todo(grid, o.shard, journal.rows(), report.points);
   report.resumed = report.points - todo.size();
-  InterruptScope interrupt_scope;
+  // Ctrl-C: finish the points in flight, keep the journal, stop cleanly.
+  assets::InterruptScope interrupt_scope;
   {
     output::ProgressBar progress(o.label, static_cast<double>(report.points),
                                  "points", o.progress);
@@ -306,11 +285,13 @@ GridRunReport RunGrid(const Grid& grid, const EvaluatorFactory& factory,
     }
     progress.Update(static_cast<double>(report.resumed + report.evaluated));
   }
-  if (g_interrupted.load()) {
-    throw std::runtime_error(
-        "interrupted: " + std::to_string(report.resumed + report.evaluated) +
-        " of " + std::to_string(report.points) + " points are in " + o.out_dir +
-        "/journal.tsv; run the same command again to resume");
+  if (const int signal = assets::InterruptSignal()) {
+    throw assets::Interrupted(
+        "interrupted by " + assets::SignalName(signal) + ": " +
+            std::to_string(report.resumed + report.evaluated) + " of " +
+            std::to_string(report.points) + " points are in " + o.out_dir +
+            "/journal.tsv; run the same command again to resume",
+        signal);
   }
   Finish(grid, o, journal, report);
   report.wall_seconds =
