@@ -1,14 +1,18 @@
 // finwing.attach: `finwing attach` on a model file, with the spec given as
 // a TOML file or as a Python dict, converted here into the same TOML table
-// the file would give (runner/attach/attach_spec.h).
+// the file would give (runner/attach/attach_spec.h). Given a path, the new
+// MJCF is also written there as `finwing attach --out` writes it: whole or
+// not at all (assets/output_file.h).
 #include <nanobind/nanobind.h>
 #include <nanobind/stl/string.h>
 
 #include <toml++/toml.h>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <variant>
 
+#include "assets/output_file.h"
 #include "plugins/config/config.h"
 #include "python/bindings/bindings.h"
 #include "runner/attach/attach.h"
@@ -52,26 +56,43 @@ Node ToNode(nb::handle value, const std::string& where) {
                     "; expected a dict, list, bool, int, float or str");
 }
 
-std::string AttachWithDict(const std::string& model, const nb::dict& spec) {
+// The new MJCF, also written to `out` unless it is empty.
+std::string AttachAndWrite(const std::string& model,
+                           const attach::AttachSpec& spec,
+                           const std::string& out) {
+  std::optional<assets::OutputFile> file;
+  if (!out.empty()) file.emplace(out, "out");  // an unwritable path fails now
+  std::string xml = attach::Attach(model, spec).xml;
+  if (file) file->WriteAndCommit(xml);
+  return xml;
+}
+
+std::string AttachWithDict(const std::string& model, const nb::dict& spec,
+                           const std::string& out) {
   const toml::table table = std::get<toml::table>(ToNode(spec, "spec"));
   const attach::AttachSpec parsed =
       attach::ParseAttachSpec(table, "finwing.attach spec");
   nb::gil_scoped_release unlocked;
-  return attach::Attach(model, parsed).xml;
+  return AttachAndWrite(model, parsed, out);
 }
 
-std::string AttachWithFile(const std::string& model, const std::string& spec) {
+std::string AttachWithFile(const std::string& model, const std::string& spec,
+                           const std::string& out) {
   nb::gil_scoped_release unlocked;
-  return attach::Attach(model, attach::ReadAttachSpec(spec)).xml;
+  return AttachAndWrite(model, attach::ReadAttachSpec(spec), out);
 }
 
 }  // namespace
 
 void BindAttach(nb::module_& m) {
   m.def("attach_dict", &AttachWithDict, nb::arg("model"), nb::arg("spec"),
-        "finwing attach on a model file with a spec dict: the new MJCF.");
+        nb::arg("out"),
+        "finwing attach on a model file with a spec dict: the new MJCF, also "
+        "written to `out` unless it is empty.");
   m.def("attach_file", &AttachWithFile, nb::arg("model"), nb::arg("spec"),
-        "finwing attach on a model file with a TOML spec file: the new MJCF.");
+        nb::arg("out"),
+        "finwing attach on a model file with a TOML spec file: the new MJCF, "
+        "also written to `out` unless it is empty.");
 }
 
 }  // namespace finwing::python

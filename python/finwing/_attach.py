@@ -3,11 +3,11 @@
 from __future__ import annotations
 
 import os
-import pathlib
 from collections.abc import Mapping
 from typing import Any
 
 from ._library import _finwing
+from ._values import tree
 
 
 def attach(
@@ -26,7 +26,8 @@ def attach(
             chords and axes given or measured from the geoms), ``gait`` (the
             gait servo on chosen joints), ``downwash``, ``added_mass`` and
             ``buoyancy``.
-        out: also write the result to this file.
+        out: also write the result to this file, atomically: a failed
+            write leaves the file as it was.
 
     Returns the new MJCF text, which loads in any MuJoCo program with
     finwing's plugin library (``import finwing`` loads it). Raises
@@ -37,10 +38,7 @@ def attach(
     path = os.fspath(model)
     if not os.path.isfile(path):
         raise ValueError(f"finwing.attach: model '{path}': no such file")
+    out_path = "" if out is None else os.fspath(out)
     if isinstance(spec, Mapping):
-        xml = _finwing.attach_dict(path, dict(spec))
-    else:
-        xml = _finwing.attach_file(path, os.fspath(spec))
-    if out is not None:
-        pathlib.Path(out).write_text(xml, encoding="utf-8")
-    return xml
+        return str(_finwing.attach_dict(path, tree(spec, "spec", "finwing.attach"), out_path))
+    return str(_finwing.attach_file(path, os.fspath(spec), out_path))

@@ -281,3 +281,27 @@ def test_attach_agrees_with_the_cli(tmp_path: pathlib.Path) -> None:
         finwing.attach(swimmer, {"foils": {"bodies": "all", "cl": math.nan}})
     with pytest.raises(ValueError, match="no such file"):
         finwing.attach(tmp_path / "missing.xml", {})
+
+
+def test_attach_writes_out_whole_or_not_at_all(tmp_path: pathlib.Path) -> None:
+    # A file-size limit of 1 KiB fails the write as a full disk does; the
+    # good file that was there stays, and no temporary is left beside it.
+    swimmer = pathlib.Path(gymnasium.__file__).parent / "envs/mujoco/assets/swimmer.xml"
+    out = tmp_path / "model.xml"
+    out.write_text("<mujoco/>\n")
+    spec = {"forward": [1, 0, 0], "foils": {"bodies": "all", "cl": 1.0, "cd": 2.0}}
+    script = f"""
+import resource, signal, finwing
+signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+resource.setrlimit(resource.RLIMIT_FSIZE, (1024, resource.RLIM_INFINITY))
+try:
+    finwing.attach({str(swimmer)!r}, {spec!r}, out={str(out)!r})
+except RuntimeError as error:
+    print(error)
+"""
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True)
+    assert done.stdout == f"out {out}: write failed (disk full?)\n", done.stderr
+    assert out.read_text() == "<mujoco/>\n"
+    assert [p.name for p in tmp_path.iterdir()] == ["model.xml"]
+    xml = finwing.attach(swimmer, spec, out=out)
+    assert len(xml) > 1024 and out.read_text() == xml
