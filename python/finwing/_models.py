@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import math
 import os
 from collections.abc import Mapping
 from typing import Any
@@ -10,6 +9,7 @@ from typing import Any
 from ._library import MODELS_DIR, _finwing
 from ._requests import documented as _documented
 from ._requests import key_texts as _key_texts
+from ._values import key_values
 
 
 def models_dir() -> str:
@@ -31,30 +31,6 @@ def model_path(name: str) -> str:
         known = ", ".join(sorted(p.stem for p in MODELS_DIR.glob("*.xml")))
         raise ValueError(f"no bundled model '{name}'; bundled: {known}")
     return str(path)
-
-
-def value_text(key: str, value: Any, where: str, noun: str = "key") -> str:
-    """The command line's text of one value; sequences become comma-separated
-    lists. NaN and infinite numbers are refused here with a message naming
-    the key: the text form would hide them."""
-    items = value if isinstance(value, (list, tuple)) else [value]
-    for item in items:
-        if isinstance(item, float) and not math.isfinite(item):
-            raise ValueError(f"{where}: {noun} '{key}' is {item}; expected a finite number")
-    return ",".join(_text(item) for item in items)
-
-
-def key_values(values: Mapping[str, Any], where: str) -> list[str]:
-    """``key=value`` tokens of a mapping, as the command line takes them."""
-    return [f"{key}={value_text(key, value, where)}" for key, value in values.items()]
-
-
-def _text(value: Any) -> str:
-    if isinstance(value, bool):
-        return "true" if value else "false"
-    if isinstance(value, float):
-        return repr(value)
-    return str(value)
 
 
 @_documented("fish", skip=("out", "meshes", "morphology"))

@@ -15,6 +15,7 @@ from collections.abc import Callable, Mapping
 from typing import Any, TypeVar
 
 from ._library import _finwing
+from ._values import text
 
 F = TypeVar("F", bound=Callable[..., Any])
 
@@ -30,10 +31,8 @@ def request_keys(name: str) -> list[dict[str, Any]]:
 
 def key_texts(request: str, values: Mapping[str, Any]) -> dict[str, str]:
     """The library's text of each value given (None: the default)."""
-    from ._models import value_text
-
     return {
-        key: value_text(key, value, request) for key, value in values.items() if value is not None
+        key: text(key, value, request) for key, value in values.items() if value is not None
     }
 
 

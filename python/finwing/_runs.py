@@ -13,13 +13,14 @@ import numpy as np
 import numpy.typing as npt
 
 from ._library import _finwing
-from ._models import resolve_model, value_text
+from ._models import resolve_model
 from ._requests import documented, key_texts
+from ._values import flag, text
 
 
 def gait_pairs(gait: Mapping[str, Any] | None, where: str) -> dict[str, str]:
     """Gait keys as the strict parser takes them (``key=value`` pairs)."""
-    return {key: value_text(key, value, where) for key, value in (gait or {}).items()}
+    return {key: text(key, value, where) for key, value in (gait or {}).items()}
 
 
 @dataclass(frozen=True)
@@ -95,7 +96,7 @@ def run(
         os.fspath(base_dir),
         gait_pairs(gait, "gait"),
         key_texts("run", keys),
-        progress,
+        flag("progress", progress, "run"),
     )
     return Run(json.loads(summary), gait_text, tuple(columns), table)
 
@@ -140,17 +141,17 @@ def compare(
     ``acceptance``, ``verdict``, ...) and ``trajectories``, a structured
     array with the fields of ``COMPARE_COLUMNS`` (x, y [m], theta_b [rad]).
     """
-    text, table = _finwing.compare(
+    result_json, table = _finwing.compare(
         os.fspath(fish),
         gait_pairs(gait, "gait"),
-        float(duration),
-        float(average_from),
-        float(initial_speed),
-        None if timestep is None else float(timestep),
-        reference,
-        diagnose,
+        number("duration", duration, "finwing.compare"),
+        number("average_from", average_from, "finwing.compare"),
+        number("initial_speed", initial_speed, "finwing.compare"),
+        optional_number("timestep", timestep, "finwing.compare"),
+        text("reference", reference, "finwing.compare"),
+        flag("diagnose", diagnose, "finwing.compare"),
     )
-    result: dict[str, Any] = json.loads(text)
+    result: dict[str, Any] = json.loads(result_json)
     dtype = np.dtype([(name, np.float64) for name in COMPARE_COLUMNS])
     result["trajectories"] = np.ascontiguousarray(table).view(dtype).reshape(-1)
     return result

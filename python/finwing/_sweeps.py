@@ -18,6 +18,7 @@ import numpy.typing as npt
 from ._library import _finwing
 from ._models import resolve_model
 from ._requests import documented, key_texts
+from ._values import flag
 
 
 def read_table(path: pathlib.Path) -> npt.NDArray[np.void]:
@@ -98,9 +99,9 @@ def sweep(
             "shard": shard,
             "fixed_horizon": fixed_horizon,
         }
-        _finwing.sweep(key_texts("sweep", keys), out is None, progress)
+        _finwing.sweep(key_texts("sweep", keys), out is None, flag("progress", progress, "sweep"))
         table = read_table(pathlib.Path(folder) / "grid.csv")
-    return _frame(table) if as_frame else table
+    return _frame(table) if flag("as_frame", as_frame, "sweep") else table
 
 
 @dataclass(frozen=True)
@@ -160,7 +161,7 @@ def tunnel(
             "steps_per_period": steps_per_period,
             "hold_period": hold_period,
         }
-        report = _finwing.tunnel(key_texts("tunnel", keys), out is None, progress)
+        report = _finwing.tunnel(key_texts("tunnel", keys), out is None, flag("progress", progress, "tunnel"))
         points = read_table(pathlib.Path(folder) / "tunnel.csv")
         fits = json.loads((pathlib.Path(folder) / "fits.json").read_text(encoding="utf-8"))
     return Tunnel(points, fits, json.loads(report))
