@@ -31,9 +31,7 @@ def request_keys(name: str) -> list[dict[str, Any]]:
 
 def key_texts(request: str, values: Mapping[str, Any]) -> dict[str, str]:
     """The library's text of each value given (None: the default)."""
-    return {
-        key: text(key, value, request) for key, value in values.items() if value is not None
-    }
+    return {key: text(key, value, request) for key, value in values.items() if value is not None}
 
 
 def documented(request: str, *, skip: tuple[str, ...] = ()) -> Callable[[F], F]:

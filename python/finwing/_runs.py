@@ -15,7 +15,7 @@ import numpy.typing as npt
 from ._library import _finwing
 from ._models import resolve_model
 from ._requests import documented, key_texts
-from ._values import flag, text
+from ._values import flag, number, optional_number, text
 
 
 def gait_pairs(gait: Mapping[str, Any] | None, where: str) -> dict[str, str]:

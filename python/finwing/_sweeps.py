@@ -161,7 +161,9 @@ def tunnel(
             "steps_per_period": steps_per_period,
             "hold_period": hold_period,
         }
-        report = _finwing.tunnel(key_texts("tunnel", keys), out is None, flag("progress", progress, "tunnel"))
+        report = _finwing.tunnel(
+            key_texts("tunnel", keys), out is None, flag("progress", progress, "tunnel")
+        )
         points = read_table(pathlib.Path(folder) / "tunnel.csv")
         fits = json.loads((pathlib.Path(folder) / "fits.json").read_text(encoding="utf-8"))
     return Tunnel(points, fits, json.loads(report))

@@ -109,7 +109,7 @@ def test_tunnel_and_sweep(tmp_path: pathlib.Path) -> None:
         "threads": np.int64(1),
         "settle_periods": np.int64(1),
         "periods": np.int64(1),
-        "min_steps": np.int64(100),
+        "steps_per_period": np.int64(100),
         "progress": np.False_,
     }
     by_numpy = finwing.tunnel(**numpy_args)  # type: ignore[arg-type]
@@ -120,7 +120,7 @@ def test_tunnel_and_sweep(tmp_path: pathlib.Path) -> None:
         threads=1,
         settle_periods=1,
         periods=1,
-        min_steps=100,
+        steps_per_period=100,
     )
     for column in ("alpha_deg", "re", "freq_hz", "CL", "CD"):
         np.testing.assert_array_equal(by_numpy.points[column], by_plain.points[column])
@@ -178,29 +178,29 @@ def test_tuna_env_settings() -> None:
             "a string or a list of them",
         ),
         (
-            lambda: finwing.run("tuna", duration="3"),  # type: ignore[arg-type]
-            TypeError,
-            "finwing.run: key 'duration' has a value of type str; expected a number",
+            lambda: finwing.run("tuna", duration="3 s"),  # type: ignore[arg-type]
+            ValueError,
+            "run: key 'duration': expected a number in (0, 86400] s, got '3 s'",
         ),
         (
             lambda: finwing.run("tuna", duration=True),
-            TypeError,
-            "finwing.run: key 'duration' has a value of type bool; expected a number",
+            ValueError,
+            "run: key 'duration': expected a number in (0, 86400] s, got 'true'",
         ),
         (
             lambda: finwing.run("tuna", {"omega_hz": np.float64("nan")}),
             ValueError,
-            "gait: key 'omega_hz' is nan; expected a finite number",
+            "gait: key 'omega_hz': expected a number in (0, 1000] Hz, got 'nan'",
         ),
         (
             lambda: finwing.fish(beta=np.ones((2, 2))),
             TypeError,
-            "finwing.fish: key 'beta' is a 2-d array; expected a number or a 1-d list",
+            "fish: key 'beta' is a 2-d array; expected a number or a 1-d list",
         ),
         (
-            lambda: finwing.tunnel(threads=np.float64(2)),  # type: ignore[arg-type]
-            TypeError,
-            "finwing.tunnel: key 'threads' has a value of type float64; expected an integer",
+            lambda: finwing.tunnel(threads=np.float64(2.5)),  # type: ignore[arg-type]
+            ValueError,
+            "tunnel: key 'threads': expected a whole number in [0, 4096], got '2.5'",
         ),
         (
             lambda: finwing.compare(diagnose=1),  # type: ignore[arg-type]
@@ -210,7 +210,7 @@ def test_tuna_env_settings() -> None:
         (
             lambda: finwing.ornithopter(span=np.float32("inf")),
             ValueError,
-            "finwing.ornithopter: option 'span' is inf; expected a finite number",
+            "ornithopter: key 'span': expected a number in (0, inf) m, got 'inf'",
         ),
     ],
 )

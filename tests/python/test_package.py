@@ -111,11 +111,17 @@ def test_ornithopter_takes_the_cli_options() -> None:
     ("call", "message"),
     [
         (lambda: finwing.fish(l0=-1.0), "key 'l0'"),
-        (lambda: finwing.fish(beta_f=float("nan")), "key 'beta_f' is nan"),
+        (
+            lambda: finwing.fish(beta_f=float("nan")),
+            "fish: key 'beta_f': expected numbers in (0, 1), got 'nan'",
+        ),
         (lambda: finwing.fish(no_such_key=1), "unknown key"),
         (lambda: finwing.fish("no_such_preset"), "no_such_preset"),
         (lambda: finwing.ornithopter(span=-0.3), "span"),
-        (lambda: finwing.ornithopter(span=math.inf), "expected a finite number"),
+        (
+            lambda: finwing.ornithopter(span=math.inf),
+            "key 'span': expected a number in (0, inf) m, got 'inf'",
+        ),
         (lambda: finwing.ornithopter(wings=3), "ornithopter: key 'wings': unknown key"),
         (
             lambda: finwing.ornithopter(elements="four"),
@@ -146,7 +152,10 @@ def test_ornithopter_takes_the_cli_options() -> None:
         (lambda: finwing.run("tuna", duration=1e300), "run: key 'duration'"),
         (lambda: finwing.run("tuna", sample_interval=-1), "run: key 'sample_interval'"),
         (lambda: finwing.run("tuna", {"omega_hz": -3}), "key 'omega_hz'"),
-        (lambda: finwing.run("tuna", {"amp_deg": math.nan}), "key 'amp_deg' is nan"),
+        (
+            lambda: finwing.run("tuna", {"amp_deg": math.nan}),
+            "gait: key 'amp_deg': expected numbers in [0, 180] deg, got 'nan'",
+        ),
         (lambda: finwing.run("tuna", {"wiggle": 1}), "wiggle"),
         (lambda: finwing.run("no_such_model"), "no bundled model 'no_such_model'"),
         (
