@@ -17,6 +17,7 @@ add_library(finwing SHARED
   host/medium.cc
   host/registry.cc
   host/plugin_set.cc
+  host/instance_handles.cc
   host/body_wrenches.cc
   host/accelerations.cc
   host/mujoco_errors.cc

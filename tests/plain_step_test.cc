@@ -11,6 +11,7 @@
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <vector>
 
 #include "plugins/gait_servo/gait_servo_plugin.h"
 #include "plugins/host/accelerations.h"
@@ -219,6 +220,40 @@ TEST(PlainStepServo, TorquesAreActuatorForcesAndTheShapeFollowsItsPath) {
   sim->Forward();
   EXPECT_DOUBLE_EQ(d->sensordata[m->sensor_adr[sensor]],
                    d->actuator_force[servo.actuators()[1]]);
+}
+
+// The live gait is plugin_state: mj_resetData gives the run of a new mjData,
+// mj_setState of a saved state its continuation; Simulation::Reset keeps the
+// gait a run set.
+TEST(PluginState, ResetAndSetStateGiveTheRunsOfTheState) {
+  auto sim = Simulation::Load(kTuna);
+  mjModel* m = sim->mutable_model();
+  mjData* d = sim->data();
+  GaitServoPlugin& servo = *sim->plugins().All<GaitServoPlugin>()[0];
+  const double model_period = servo.gait().period();
+  mjData* fresh = mj_makeData(m);
+  servo.SetGait({{"omega_hz", "5"}}, "test");
+  EXPECT_DOUBLE_EQ(servo.gait().period(), 0.2);
+  sim->Reset();
+  EXPECT_DOUBLE_EQ(servo.gait().period(), 0.2);
+  for (int i = 0; i < 50; ++i) mj_step(m, d);
+  mj_resetData(m, d);
+  EXPECT_EQ(servo.gait().period(), model_period);
+  for (int i = 0; i < 200; ++i) {
+    mj_step(m, d);
+    mj_step(m, fresh);
+  }
+  EXPECT_EQ(MaxStateDifference(m, d, fresh), 0.0);
+
+  servo.SetGait({{"omega_hz", "6"}}, "test");
+  const int spec = mjSTATE_FULLPHYSICS;
+  std::vector<mjtNum> saved(mj_stateSize(m, spec));
+  mj_getState(m, d, saved.data(), spec);
+  for (int i = 0; i < 200; ++i) mj_step(m, d);
+  mj_setState(m, fresh, saved.data(), spec);
+  for (int i = 0; i < 200; ++i) mj_step(m, fresh);
+  EXPECT_EQ(MaxStateDifference(m, d, fresh), 0.0);
+  mj_deleteData(fresh);
 }
 
 }  // namespace

@@ -25,11 +25,19 @@ Eigen::Vector3d SiteToWorld(const mjData* d, int site, const mjtNum* v) {
                          r[6] * v[0] + r[7] * v[1] + r[8] * v[2]);
 }
 
+// sensordata[0..2] -= R^T v, R the site's orientation.
+void SubtractInSiteFrame(const mjData* d, int site, const Eigen::Vector3d& v,
+                         mjtNum* sensordata) {
+  const mjtNum* r = d->site_xmat + 9 * site;
+  for (int k = 0; k < 3; ++k) {
+    sensordata[k] -= r[k] * v[0] + r[3 + k] * v[1] + r[6 + k] * v[2];
+  }
+}
+
 }  // namespace
 
 void BalancePlugin::Init(const mjModel* m, Config& config,
-                         const PluginSet& plugins) {
-  plugins_ = &plugins;
+                         const PluginSet& /*plugins*/) {
   where_ = config.where();
   model_ = m;
   site_name_ = config.RequiredString(kSite);
@@ -46,8 +54,19 @@ void BalancePlugin::Init(const mjModel* m, Config& config,
                    "joints between them), not the world body itself"));
   }
   for (int s = 0; s < m->nsensor; ++s) {
-    if (m->sensor_objtype[s] != mjOBJ_SITE || m->sensor_objid[s] != site_) {
+    if (m->sensor_objtype[s] != mjOBJ_SITE || m->sensor_objid[s] != site_ ||
+        (m->sensor_type[s] != mjSENS_FORCE &&
+         m->sensor_type[s] != mjSENS_TORQUE)) {
       continue;
+    }
+    // The correction follows MuJoCo's reading; a clipped or delayed reading
+    // would not be the one it corrects.
+    if (m->sensor_cutoff[s] > 0 || m->sensor_historyadr[s] >= 0) {
+      const char* name = mj_id2name(m, mjOBJ_SENSOR, s);
+      throw ConfigError(config.KeyMessage(
+          kSite, "sensor '" + std::string(name ? name : "unnamed") +
+                     "' on the site has a cutoff, delay or history; the "
+                     "balance corrects the plain reading, so give it none"));
     }
     if (m->sensor_type[s] == mjSENS_FORCE) force_adr_ = m->sensor_adr[s];
     if (m->sensor_type[s] == mjSENS_TORQUE) torque_adr_ = m->sensor_adr[s];
@@ -77,8 +96,6 @@ void BalancePlugin::Init(const mjModel* m, Config& config,
   alpha_max_ = range[1] * kDeg;
   if (config.Has(kFoils)) foil_names_ = config.RequiredList(kFoils);
   config.Finish(Keys());
-  written_.assign(6 * m->nbody, 0.0);
-  scratch_.assign(6 * m->nbody, 0.0);
 }
 
 void BalancePlugin::Link(PluginSet& plugins) {
@@ -95,33 +112,24 @@ void BalancePlugin::Link(PluginSet& plugins) {
   }
 }
 
-void BalancePlugin::Reset() {
-  // mj_resetData has cleared xfrc_applied.
-  std::fill(written_.begin(), written_.end(), 0.0);
-}
-
-void BalancePlugin::Compute(const mjModel* m, mjData* d, Capability) {
-  std::vector<mjtNum>& now = scratch_;
-  std::fill(now.begin(), now.end(), 0.0);
+void BalancePlugin::Compute(const mjModel* /*m*/, mjData* d, Capability) {
+  // cfrc_int of the sting lacks minus the foils' wrench (the foils' loads are
+  // in qfrc_passive, not cfrc_ext): force and moment about the site [world].
+  const Eigen::Vector3d p_site(d->site_xpos[3 * site_],
+                               d->site_xpos[3 * site_ + 1],
+                               d->site_xpos[3 * site_ + 2]);
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
   for (const FoilPlugin* foil : foils_) {
     const FoilPlugin::State& s = foil->state();
-    const int b = foil->body();
-    const Eigen::Vector3d force = s.lift + s.drag;
-    const Eigen::Vector3d& p = s.p_qc;
-    plugins_->wrenches().Add(m, d, b, -force, -s.damping_moment, p);
-    // xfrc_applied holds the moment about the body's centre of mass.
-    const Eigen::Vector3d com(d->xipos[3 * b], d->xipos[3 * b + 1],
-                              d->xipos[3 * b + 2]);
-    const Eigen::Vector3d moment = s.damping_moment + (p - com).cross(force);
-    for (int k = 0; k < 3; ++k) {
-      now[6 * b + k] += force[k];
-      now[6 * b + 3 + k] += moment[k];
-    }
+    const Eigen::Vector3d f = s.lift + s.drag;
+    force += f;
+    moment += s.damping_moment + (s.p_qc - p_site).cross(f);
   }
-  for (size_t i = 0; i < now.size(); ++i) {
-    d->xfrc_applied[i] += now[i] - written_[i];
+  SubtractInSiteFrame(d, site_, force, d->sensordata + force_adr_);
+  if (torque_adr_ >= 0) {
+    SubtractInSiteFrame(d, site_, moment, d->sensordata + torque_adr_);
   }
-  written_.swap(now);
 }
 
 Eigen::Vector3d BalancePlugin::LoadForce(const mjData* d) const {

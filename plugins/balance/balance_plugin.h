@@ -10,13 +10,14 @@
 // (xfrc_applied and contacts) only, so a load in qfrc_passive never reaches
 // them: the part of a wing's lift carried by the flapping hinge's constraint,
 // and all of the load on a body welded to the sting (the tail), would be
-// missing from the reading. After the foils (stage 2), this plugin moves
-// each listed foil's wrench from qfrc_passive to xfrc_applied of the foil's
-// body. The dynamics are unchanged (MuJoCo maps xfrc_applied through the
-// same Jacobian), and the sensors then report the full interaction
-// force of the strut on the sting, as the Mini40 does. The plugin owns what
-// it writes into xfrc_applied: it replaces its previous contribution at
-// every evaluation and leaves the user's part alone.
+// missing from the reading. cfrc_int of the sting is the sum over its subtree
+// of the bodies' inertial forces minus their external forces; the balance, a
+// sensor plugin evaluated after MuJoCo's own sensors, subtracts from the
+// readings of the force and torque sensors on its site what cfrc_ext lacks:
+// every listed foil's wrench, moved to the site and rotated into its frame.
+// The sensors then report the full interaction force of the strut on the
+// sting, as the Mini40 does. The dynamics are those of the foils' forces in
+// qfrc_passive; the balance writes nothing else and keeps no state.
 //
 // The other keys describe the test, for `finwing tunnel`: the reference area
 // and chord of the coefficients and the sting's range of angles of attack.
@@ -56,11 +57,10 @@ class BalancePlugin : public Plugin {
   static std::vector<std::string> Keys() {
     return {kSite, kFoils, kModelBody, kArea, kChord, kAlphaRangeDeg};
   }
-  static constexpr unsigned kCapabilities = kPassive;
+  static constexpr unsigned kCapabilities = kSensor;
   unsigned Capabilities() const override { return kCapabilities; }
-  // After the foils (stage 1) have written their loads.
-  int Stage() const override { return 2; }
-  void Reset() override;
+  // Adds the foils' loads of this forward pass to the site's force and
+  // torque readings.
   void Compute(const mjModel* m, mjData* d, Capability capability) override;
   void Describe(std::ostream& os) const override;
 
@@ -88,10 +88,6 @@ class BalancePlugin : public Plugin {
   double area_ = 0, chord_ = 0;
   double alpha_min_ = 0, alpha_max_ = 0;
   const mjModel* model_ = nullptr;
-  const PluginSet* plugins_ = nullptr;
-  // What this plugin added to xfrc_applied, per body (6 per body).
-  std::vector<mjtNum> written_;
-  std::vector<mjtNum> scratch_;
 };
 
 }  // namespace finwing

@@ -36,7 +36,6 @@ void FoilPlugin::Init(const mjModel* m, Config& config,
         kSite, "site '" + site_name_ + "' is on the world body"));
   }
   section_.rho = medium.density;
-  v_inf_ = medium.velocity;
   section_.chord = config.RequiredNumber(kChord, Range::Positive(), "m");
   section_.span = config.Number(kSpan, 1.0, Range::Positive(), "m");
   const std::string law =
@@ -81,6 +80,7 @@ void FoilPlugin::UpdateKinematics(const mjModel* m, const mjData* d,
                                   uint64_t evaluation) {
   if (kinematics_evaluation_ == evaluation) return;
   kinematics_evaluation_ = evaluation;
+  v_inf_ = plugins_->medium_velocity();
   UpdateFrame(m, d);
   PointVelocity(m, d, body_, state_.p_qc, &state_.v_qc, &state_.omega);
   state_.v_mid = state_.v_qc + state_.omega.cross(state_.p_mid - state_.p_qc);

@@ -102,7 +102,7 @@ class FoilPlugin : public Plugin {
   int site_ = -1;
   int body_ = -1;
   std::string site_name_;
-  Eigen::Vector3d v_inf_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d v_inf_ = Eigen::Vector3d::Zero();  // of this evaluation
   const PluginSet* plugins_ = nullptr;
   uint64_t kinematics_evaluation_ = 0;
   State state_;

@@ -2,12 +2,62 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <mutex>
+#include <stdexcept>
 
+#include "plugins/config/number_text.h"
 #include "plugins/host/actuated_joints.h"
 #include "plugins/host/plugin_set.h"
 
 namespace finwing {
+namespace {
+
+// Every gait set at run time in this process, by its number: a 52-bit hash
+// of its keys (an integer a double holds exactly, never 0, the model's
+// gait), so that a number in plugin_state names the same gait in every
+// mjData and in every process that has set that gait.
+class GaitBook {
+ public:
+  static GaitBook& Get() {
+    static auto* book = new GaitBook();
+    return *book;
+  }
+  double Number(const std::map<std::string, std::string>& keys) {
+    uint64_t hash = 14695981039346656037ull;  // FNV-1a
+    for (const auto& [k, v] : keys) {
+      for (const std::string& text :
+           {k, std::string("="), v, std::string(";")}) {
+        for (const char c : text) {
+          hash = (hash ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+        }
+      }
+    }
+    const double number = static_cast<double>((hash >> 12) | 1);
+    std::lock_guard lock(mutex_);
+    const auto [it, added] = gaits_.emplace(number, keys);
+    if (!added && it->second != keys) {
+      throw std::logic_error("two gaits share the number " +
+                             FormatNumber(number));
+    }
+    return number;
+  }
+  // The keys of gait `number`; false when no gait of the process has it.
+  bool Keys(double number, std::map<std::string, std::string>* keys) {
+    std::lock_guard lock(mutex_);
+    const auto it = gaits_.find(number);
+    if (it == gaits_.end()) return false;
+    *keys = it->second;
+    return true;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::map<double, std::map<std::string, std::string>> gaits_;
+};
+
+}  // namespace
 
 std::vector<std::string> GaitServoPlugin::Keys() {
   std::vector<std::string> keys = {kMapping, kCorrectionRate};
@@ -53,43 +103,86 @@ void GaitServoPlugin::Init(const mjModel* m, Config& config,
     }
     layout_.pairs = joints_.size() % 2 == 0;
   }
-  gait_keys_ = config.Values(gait::GaitKeys());
-  gait_ = gait::ParseGait(config, layout_);
-  SetWaveforms();
+  ParsedGait& model_gait = parsed_[0];
+  model_gait.keys = config.Values(gait::GaitKeys());
+  model_gait.gait = gait::ParseGait(config, layout_);
+  model_gait.waveforms = model_gait.gait.Waveforms();
   config.Finish(Keys());
   torques_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(joints_.size()));
 }
 
-void GaitServoPlugin::CopySettingsFrom(const Plugin& other) {
-  const auto& o = static_cast<const GaitServoPlugin&>(other);
-  gait_ = o.gait_;
-  gait_keys_ = o.gait_keys_;
-  SetWaveforms();
-  correction_rate_ = o.correction_rate_;
+void GaitServoPlugin::Reset() {
+  number_ = 0;
+  if (mjtNum* s = state()) s[0] = 0;
+}
+
+const GaitServoPlugin::ParsedGait& GaitServoPlugin::Parsed(
+    double number) const {
+  auto it = parsed_.find(number);
+  if (it != parsed_.end()) return it->second;
+  std::map<std::string, std::string> keys;
+  if (!GaitBook::Get().Keys(number, &keys)) {
+    const bool whole =
+        std::fabs(number) < 0x1p53 && number == std::trunc(number);
+    throw ConfigError(where_ + ": plugin_state holds gait number " +
+                      (whole ? std::to_string(static_cast<int64_t>(number))
+                             : FormatNumber(number)) +
+                      ", which no gait of this process has (0 is the "
+                      "model's gait; set a gait in this process before a "
+                      "state that names it)");
+  }
+  Config config(where_ + ": gait number " + FormatNumber(number), keys);
+  ParsedGait g{gait::ParseGait(config, layout_), keys, {}};
+  config.Finish(gait::GaitKeys());
+  g.waveforms = g.gait.Waveforms();
+  return parsed_.emplace(number, std::move(g)).first->second;
+}
+
+const GaitServoPlugin::ParsedGait& GaitServoPlugin::Live() const {
+  const mjtNum* s = state();
+  const double number = s ? s[0] : number_;
+  if (number != live_number_) {
+    live_ = &Parsed(number);
+    live_number_ = number;
+    paths_time_ = std::numeric_limits<double>::quiet_NaN();  // paths_ stale
+  }
+  return *live_;
 }
 
 void GaitServoPlugin::SetGait(
     const std::map<std::string, std::string>& overrides,
     const std::string& where) {
-  std::map<std::string, std::string> merged = gait_keys_;
+  std::map<std::string, std::string> merged = Live().keys;
   for (const auto& [k, v] : overrides) merged[k] = v;
-  Config config(where, merged);
-  gait::Gait g = gait::ParseGait(config, layout_);
-  config.Finish(gait::GaitKeys());
-  gait_ = std::move(g);
-  gait_keys_ = std::move(merged);
-  SetWaveforms();
+  Activate(std::move(merged), where);
 }
 
-void GaitServoPlugin::SetWaveforms() {
-  waveforms_ = gait_.Waveforms();
-  paths_time_ = std::numeric_limits<double>::quiet_NaN();  // paths_ stale
+void GaitServoPlugin::ReplaceGait(
+    const std::map<std::string, std::string>& keys, const std::string& where) {
+  Activate(keys, where);
+}
+
+void GaitServoPlugin::Activate(std::map<std::string, std::string> keys,
+                               const std::string& where) {
+  Config config(where, keys);
+  gait::Gait g = gait::ParseGait(config, layout_);
+  config.Finish(gait::GaitKeys());
+  const double number =
+      keys == parsed_.at(0).keys ? 0 : GaitBook::Get().Number(keys);
+  if (!parsed_.count(number)) {
+    auto waveforms = g.Waveforms();
+    parsed_.emplace(number,
+                    ParsedGait{std::move(g), keys, std::move(waveforms)});
+  }
+  number_ = number;
+  if (mjtNum* s = state()) s[0] = number;
 }
 
 std::vector<gait::PathSample> GaitServoPlugin::CoordinatePaths(double t) const {
+  const auto& waveforms = Live().waveforms;
   std::vector<gait::PathSample> out;
-  out.reserve(waveforms_.size());
-  for (const auto& w : waveforms_) out.push_back(w->At(t));
+  out.reserve(waveforms.size());
+  for (const auto& w : waveforms) out.push_back(w->At(t));
   return out;
 }
 
@@ -101,8 +194,9 @@ std::vector<gait::PathSample> GaitServoPlugin::JointPaths(double t) const {
 
 void GaitServoPlugin::FillJointPaths(double t,
                                      std::vector<gait::PathSample>* p) const {
-  p->resize(waveforms_.size());
-  for (size_t k = 0; k < waveforms_.size(); ++k) (*p)[k] = waveforms_[k]->At(t);
+  const auto& waveforms = Live().waveforms;
+  p->resize(waveforms.size());
+  for (size_t k = 0; k < waveforms.size(); ++k) (*p)[k] = waveforms[k]->At(t);
   if (!body_relative_) return;
   // Joint k of the chain: phi_k - phi_(k-1), linear, so rates and
   // accelerations map the same way.
@@ -123,7 +217,13 @@ void GaitServoPlugin::SetStateOnPath(const mjModel* m, mjData* d) const {
 
 void GaitServoPlugin::CommandedAccelerations(const mjModel* m, const mjData* d,
                                              Eigen::VectorXd* a_cmd) const {
-  // RK4's two middle stages share a time; the paths are a function of it.
+  // RK4's two middle stages share a time; the paths are a function of it
+  // (and of the live gait: Live marks them stale when it changes).
+  try {
+    Live();
+  } catch (const ConfigError& e) {
+    mju_error("%s", e.what());
+  }
   if (!(d->time == paths_time_)) {
     FillJointPaths(d->time, &paths_);
     paths_time_ = d->time;
@@ -156,8 +256,8 @@ void GaitServoPlugin::Describe(std::ostream& os) const {
   os << "\n  mapping         = "
      << (body_relative_ ? "body_relative (3.2)" : "joint") << "\n"
      << "  correction_rate = " << correction_rate_ << " 1/s\n"
-     << "  gait            = " << gait_.ToString(layout_) << "\n"
-     << "  period          = " << gait_.period() << " s\n";
+     << "  gait            = " << gait().ToString(layout_) << "\n"
+     << "  period          = " << gait().period() << " s\n";
 }
 
 }  // namespace finwing

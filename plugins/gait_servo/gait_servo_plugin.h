@@ -47,6 +47,11 @@ class GaitServoPlugin : public Plugin, public PrescribedDofs {
   // The gait keys of plugins/gait/gait.h follow.
   static std::vector<std::string> Keys();
   static constexpr unsigned kCapabilities = kActuator;
+  // plugin_state holds the number of the live gait: 0 the model's, else a
+  // 52-bit hash of the keys of a gait set by SetGait or ReplaceGait in this
+  // process. mj_resetData sets 0, mj_getState/mj_setState and mj_copyData
+  // carry it.
+  static constexpr int kStateSize = 1;
 
   void Init(const mjModel* m, Config& config,
             const PluginSet& plugins) override;
@@ -54,7 +59,8 @@ class GaitServoPlugin : public Plugin, public PrescribedDofs {
   // Writes the forces of the last solve into actuator_force.
   void Compute(const mjModel* m, mjData* d, Capability capability) override;
   void Describe(std::ostream& os) const override;
-  void CopySettingsFrom(const Plugin& other) override;
+  // Back to the model's gait.
+  void Reset() override;
 
   // PrescribedDofs.
   const std::vector<int>& dofs() const override { return dofs_; }
@@ -65,15 +71,20 @@ class GaitServoPlugin : public Plugin, public PrescribedDofs {
     torques_ = tau;
   }
 
-  // Replace the gait; `overrides` (key=value) are merged over the model's
-  // gait keys and parsed strictly, `where` naming their origin in messages
-  // (e.g. "--gait"). Throws ConfigError.
+  // Replace the gait of this mjData until mj_resetData; `overrides`
+  // (key=value) are merged over the live gait's keys and parsed strictly,
+  // `where` naming their origin in messages (e.g. "--gait"). Throws
+  // ConfigError.
   void SetGait(const std::map<std::string, std::string>& overrides,
                const std::string& where);
-  const gait::Gait& gait() const { return gait_; }
+  // The same with exactly the gait keys `keys`, merged over nothing.
+  void ReplaceGait(const std::map<std::string, std::string>& keys,
+                   const std::string& where);
+  // The live gait (the one plugin_state names) and its keys.
+  const gait::Gait& gait() const { return Live().gait; }
   const gait::GaitLayout& layout() const { return layout_; }
   const std::map<std::string, std::string>& gait_keys() const {
-    return gait_keys_;
+    return Live().keys;
   }
 
   // Paths of the prescribed coordinates as configured (body-relative angles
@@ -97,17 +108,31 @@ class GaitServoPlugin : public Plugin, public PrescribedDofs {
   bool body_relative_ = false;
   double correction_rate_ = 0;
   gait::GaitLayout layout_;
-  gait::Gait gait_;
-  std::map<std::string, std::string> gait_keys_;
-  std::vector<std::unique_ptr<gait::Waveform>> waveforms_;
-  // waveforms_ from gait_, and the cached paths_ marked stale.
-  void SetWaveforms();
+  struct ParsedGait {
+    gait::Gait gait;
+    std::map<std::string, std::string> keys;
+    std::vector<std::unique_ptr<gait::Waveform>> waveforms;
+  };
+  // The gaits this instance has parsed, by number (0 the model's).
+  mutable std::map<double, ParsedGait> parsed_;
+  // The gait numbered `number`, parsed on first use. Throws ConfigError for
+  // a number no gait has.
+  const ParsedGait& Parsed(double number) const;
+  // The gait plugin_state names (the last one set without an mjData).
+  const ParsedGait& Live() const;
+  // Makes `keys` (strict) the live gait.
+  void Activate(std::map<std::string, std::string> keys,
+                const std::string& where);
   // JointPaths into `p` (resized; no allocation once it has the size).
   void FillJointPaths(double t, std::vector<gait::PathSample>* p) const;
 
   std::string where_;
   const PluginSet* plugins_ = nullptr;
-  mutable std::vector<gait::PathSample> paths_;  // CommandedAccelerations
+  double number_ = 0;  // the live gait without an mjData
+  mutable const ParsedGait* live_ = nullptr;
+  mutable double live_number_ = -1;
+  // CommandedAccelerations' paths, of the gait live_number_ at paths_time_.
+  mutable std::vector<gait::PathSample> paths_;
   mutable double paths_time_ = std::numeric_limits<double>::quiet_NaN();
   Eigen::VectorXd torques_;
 };

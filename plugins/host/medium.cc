@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "plugins/config/number_text.h"
+
 namespace finwing {
 
 Medium Medium::FromConfig(Config& config) {
@@ -28,6 +30,40 @@ void Medium::Describe(std::ostream& os) const {
     os << viscosity << " m^2/s\n";
   }
   if (allow_mujoco_fluid) os << "  MuJoCo's own fluid model also on\n";
+}
+
+void MediumPlugin::Reset() {
+  if (mjtNum* s = state()) {
+    for (int k = 0; k < 3; ++k) s[k] = medium_.velocity[k];
+  }
+}
+
+Eigen::Vector3d MediumPlugin::velocity() const {
+  const mjtNum* s = state();
+  return s ? Eigen::Vector3d(s[0], s[1], s[2]) : medium_.velocity;
+}
+
+void MediumPlugin::SetVelocity(const Eigen::Vector3d& v_inf) {
+  if (!v_inf.allFinite()) {
+    throw ConfigError(where_ + ": key '" + Medium::kVelocity +
+                      "': expected finite numbers [m/s], got " +
+                      FormatNumber(v_inf.x()) + "," + FormatNumber(v_inf.y()) +
+                      "," + FormatNumber(v_inf.z()));
+  }
+  mjtNum* s = state();
+  if (!s) {
+    throw ConfigError(where_ + ": the medium has no mjData to set");
+  }
+  for (int k = 0; k < 3; ++k) s[k] = v_inf[k];
+}
+
+void MediumPlugin::Describe(std::ostream& os) const {
+  medium_.Describe(os);
+  const Eigen::Vector3d v = velocity();
+  if (v != medium_.velocity) {
+    os << "  velocity set at run time: " << v[0] << ", " << v[1] << ", " << v[2]
+       << " m/s\n";
+  }
 }
 
 }  // namespace finwing

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "plugins/config/config.h"
+#include "plugins/host/plugin.h"
 
 namespace finwing {
 
@@ -32,6 +33,35 @@ struct Medium {
   }
   static Medium FromConfig(Config& config);
   void Describe(std::ostream& os) const;
+};
+
+// The finwing.medium instance of one mjData. The free-stream velocity the
+// forces use lives in its plugin_state (3 values, v_inf x, y, z), so that a
+// velocity set at run time (SetVelocity, `finwing tunnel` per Reynolds
+// number) is part of the state MuJoCo saves and copies, and mj_resetData
+// puts the model's velocity back.
+class MediumPlugin : public Plugin {
+ public:
+  static constexpr int kStateSize = 3;
+  MediumPlugin(const Medium& medium, std::string where)
+      : medium_(medium), where_(std::move(where)) {}
+  void Init(const mjModel*, Config&, const PluginSet&) override {}
+  unsigned Capabilities() const override { return 0; }
+  void Compute(const mjModel*, mjData*, Capability) override {}
+  void Reset() override;
+  // The model's medium and the live velocity.
+  void Describe(std::ostream& os) const override;
+
+  const Medium& model_medium() const { return medium_; }
+  // v_inf [m/s] of this mjData: the model's until SetVelocity.
+  Eigen::Vector3d velocity() const;
+  // Throws ConfigError, naming key 'velocity', for a component that is not
+  // finite.
+  void SetVelocity(const Eigen::Vector3d& v_inf);
+
+ private:
+  Medium medium_;
+  std::string where_;
 };
 
 }  // namespace finwing

@@ -41,9 +41,12 @@ class Plugin {
   // Evaluation order of the passive forces: lower first. Flow (downwash) runs
   // before the forces that use it.
   virtual int Stage() const { return 0; }
+  // mj_resetData: puts the model's values into state() (a gait set at run
+  // time goes back to the model's) and forgets any cached evaluation.
   virtual void Reset() {}
   // Takes over the settings another instance of the same class changed at
-  // run time (a gait set by SetGait), when MuJoCo copies an mjData.
+  // run time outside state() (the vibration's inputs), when MuJoCo copies an
+  // mjData.
   virtual void CopySettingsFrom(const Plugin& /*other*/) {}
   virtual void Compute(const mjModel* m, mjData* d, Capability capability) = 0;
   // The resolved parameters with their units, one per line (finwing validate).
@@ -65,10 +68,19 @@ class Plugin {
     instance_id_ = instance_id;
   }
 
+  // The instance's values in mjData.plugin_state (PluginClass::state_size of
+  // them), where MuJoCo's state functions reach them: mj_getState and
+  // mj_setState (mjSTATE_PLUGIN, part of mjSTATE_FULLPHYSICS), mj_copyData
+  // and mj_resetData (through Reset). nullptr for a class without state and
+  // for a set built without mjData.
+  mjtNum* state() const { return state_; }
+  void BindState(mjtNum* state) { state_ = state; }
+
  private:
   std::string class_name_;
   std::string instance_name_;
   int instance_id_ = -1;
+  mjtNum* state_ = nullptr;
 };
 
 }  // namespace finwing

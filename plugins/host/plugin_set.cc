@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "plugins/host/accelerations.h"
+#include "plugins/host/instance_handles.h"
 #include "plugins/host/registry.h"
 #include "plugins/host/stages.h"
 
@@ -12,18 +13,6 @@ namespace {
 
 thread_local std::string tls_source;
 thread_local std::string tls_last_init_error;
-
-// What d->plugin_data[i] holds for a finwing instance.
-struct Handle {
-  std::shared_ptr<PluginSet> set;
-  Plugin* plugin = nullptr;
-};
-
-Handle* HandleOf(const mjData* d, int instance) {
-  // MuJoCo keeps each instance's data as a uintptr_t.
-  // NOLINTNEXTLINE(performance-no-int-to-ptr)
-  return reinterpret_cast<Handle*>(d->plugin_data[instance]);
-}
 
 int FirstFinwingInstance(const mjModel* m) {
   for (int i = 0; i < m->nplugin; ++i) {
@@ -46,19 +35,6 @@ Config InstanceConfig(const mjModel* m, int instance, const PluginClass& cls,
   }
   return Config(where, std::move(values));
 }
-
-// The medium instance: its Describe prints the medium.
-class MediumInstance : public Plugin {
- public:
-  explicit MediumInstance(const Medium& medium) : medium_(medium) {}
-  void Init(const mjModel*, Config&, const PluginSet&) override {}
-  unsigned Capabilities() const override { return 0; }
-  void Compute(const mjModel*, mjData*, Capability) override {}
-  void Describe(std::ostream& os) const override { medium_.Describe(os); }
-
- private:
-  Medium medium_;
-};
 
 // Out of the hot path: the message is built only when it is needed.
 [[gnu::cold, gnu::noinline]] void RefuseWithoutPassiveStage(
@@ -87,12 +63,18 @@ int PluginSet::InitInstance(const mjModel* m, mjData* d, int instance) {
   try {
     const int first = FirstFinwingInstance(m);
     std::shared_ptr<PluginSet> set =
-        instance == first ? Build(m) : HandleOf(d, first)->set;
-    auto* handle = new Handle{set, nullptr};
+        instance == first ? Build(m) : FindInstanceHandle(d, first)->set;
+    auto handle = std::make_unique<InstanceHandle>(InstanceHandle{set});
     for (const auto& p : set->instances_) {
-      if (p->instance_id() == instance) handle->plugin = p.get();
+      if (p->instance_id() != instance) continue;
+      handle->plugin = p.get();
+      if (m->plugin_statenum[instance] > 0) {
+        p->BindState(d->plugin_state + m->plugin_stateadr[instance]);
+      }
     }
-    d->plugin_data[instance] = reinterpret_cast<uintptr_t>(handle);
+    // Not read back (instance_handles.h); MuJoCo wants it non-zero.
+    d->plugin_data[instance] = static_cast<uintptr_t>(instance) + 1;
+    AddInstanceHandle(m, d, instance, std::move(handle));
     return 0;
   } catch (const std::exception& e) {
     tls_last_init_error = e.what();
@@ -102,21 +84,21 @@ int PluginSet::InitInstance(const mjModel* m, mjData* d, int instance) {
 }
 
 void PluginSet::DestroyInstance(mjData* d, int instance) {
-  delete HandleOf(d, instance);
+  RemoveInstanceHandle(d, instance);
   d->plugin_data[instance] = 0;
 }
 
 void PluginSet::CopyInstance(mjData* dest, const mjModel* /*m*/,
                              const mjData* src, int instance) {
-  const Handle* from = HandleOf(src, instance);
-  Handle* to = HandleOf(dest, instance);
+  const InstanceHandle* from = FindInstanceHandle(src, instance);
+  const InstanceHandle* to = FindInstanceHandle(dest, instance);
   if (from && to && from->plugin && to->plugin) {
     to->plugin->CopySettingsFrom(*from->plugin);
   }
 }
 
-void PluginSet::ResetInstance(void* plugin_data) {
-  auto* handle = static_cast<Handle*>(plugin_data);
+void PluginSet::ResetInstance(const mjtNum* state, int instance) {
+  const InstanceHandle* handle = FindInstanceHandleByState(state, instance);
   if (handle && handle->plugin) handle->plugin->Reset();
 }
 
@@ -124,7 +106,7 @@ void PluginSet::ComputeInstance(const mjModel* m, mjData* d, int instance,
                                 int capability) {
   // MuJoCo calls every instance; one does the work. The work is out of line,
   // so that the other calls cost a few instructions.
-  const Handle* handle = HandleOf(d, instance);
+  const InstanceHandle* handle = FindInstanceHandle(d, instance);
   if (!handle) return;
   PluginSet& set = *handle->set;
   // MuJoCo asks for one capability per call.
@@ -153,7 +135,7 @@ void PluginSet::ComputeActuator(const mjModel* m, mjData* d, int instance,
 PluginSet* PluginSet::Of(const mjModel* m, const mjData* d) {
   const int first = FirstFinwingInstance(m);
   if (first < 0) return nullptr;
-  const Handle* handle = HandleOf(d, first);
+  const InstanceHandle* handle = FindInstanceHandle(d, first);
   return handle ? handle->set.get() : nullptr;
 }
 
@@ -174,8 +156,9 @@ std::shared_ptr<PluginSet> PluginSet::Build(const mjModel* m) {
     }
     Config config = InstanceConfig(m, i, *cls, where);
     set->medium_ = Medium::FromConfig(config);
-    auto instance = std::make_unique<MediumInstance>(*set->medium_);
+    auto instance = std::make_unique<MediumPlugin>(*set->medium_, where);
     instance->SetNames(cls->name, InstanceName(m, i), i);
+    set->medium_plugin_ = instance.get();
     set->instances_.push_back(std::move(instance));
   }
   if (set->first_instance_ >= 0 && !RunsPassiveStage(m)) {
@@ -233,6 +216,15 @@ const Medium& PluginSet::medium(const std::string& user) const {
   return *medium_;
 }
 
+Eigen::Vector3d PluginSet::medium_velocity() const {
+  return medium_plugin_ ? medium_plugin_->velocity() : Eigen::Vector3d::Zero();
+}
+
+MediumPlugin& PluginSet::medium_plugin(const std::string& user) const {
+  medium(user);
+  return *medium_plugin_;
+}
+
 Plugin* PluginSet::FindAny(const std::string& instance) const {
   for (const auto& p : instances_) {
     if (p->instance_name() == instance) return p.get();
@@ -246,10 +238,6 @@ void PluginSet::ComputePassive(const mjModel* m, mjData* d) {
   for (Plugin* p : passive_) p->Compute(m, d, kPassive);
   wrenches_.ApplyTo(m, d, d->qfrc_passive);
   if (!solver_->InActuationStage(m)) solver_->Solve(m, d);
-}
-
-void PluginSet::Reset() {
-  for (auto& p : instances_) p->Reset();
 }
 
 void PluginSet::SwitchingValues(std::vector<double>* out) const {

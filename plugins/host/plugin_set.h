@@ -54,7 +54,7 @@ class PluginSet {
   static void DestroyInstance(mjData* d, int instance);
   static void CopyInstance(mjData* dest, const mjModel* m, const mjData* src,
                            int instance);
-  static void ResetInstance(void* plugin_data);
+  static void ResetInstance(const mjtNum* state, int instance);
   static void ComputeInstance(const mjModel* m, mjData* d, int instance,
                               int capability);
 
@@ -67,8 +67,15 @@ class PluginSet {
 
   const std::string& source() const { return source_; }
   bool has_medium() const { return medium_.has_value(); }
-  // The medium; throws ConfigError naming `user` when the model has none.
+  // The model's medium; throws ConfigError naming `user` when the model has
+  // none.
   const Medium& medium(const std::string& user) const;
+  // The medium instance of this mjData, whose velocity may be set at run
+  // time; throws ConfigError naming `user` when the model has none.
+  MediumPlugin& medium_plugin(const std::string& user) const;
+  // The free-stream velocity v_inf [m/s] the forces use now (zero without a
+  // medium).
+  Eigen::Vector3d medium_velocity() const;
 
   const std::vector<std::unique_ptr<Plugin>>& instances() const {
     return instances_;
@@ -93,7 +100,6 @@ class PluginSet {
   [[gnu::noinline]] void ComputePassive(const mjModel* m, mjData* d);
   [[gnu::noinline]] void ComputeActuator(const mjModel* m, mjData* d,
                                          int instance, Plugin& plugin);
-  void Reset();
   // Every instance's switching values of the last evaluation, in instance
   // order (Plugin::AppendSwitchingValues); `out` is cleared first.
   void SwitchingValues(std::vector<double>* out) const;
@@ -125,6 +131,7 @@ class PluginSet {
 
   std::string source_;
   std::optional<Medium> medium_;
+  MediumPlugin* medium_plugin_ = nullptr;
   std::vector<std::unique_ptr<Plugin>> instances_;
   std::vector<Plugin*> passive_;      // in stage order
   int first_instance_ = -1;           // lowest index of a finwing instance

@@ -34,14 +34,16 @@ void Destroy(mjData* d, int instance) {
 void Copy(mjData* dest, const mjModel* m, const mjData* src, int instance) {
   PluginSet::CopyInstance(dest, m, src, instance);
 }
-void Reset(const mjModel* /*m*/, mjtNum* /*state*/, void* data,
-           int /*instance*/) {
-  PluginSet::ResetInstance(data);
+void Reset(const mjModel* /*m*/, mjtNum* state, void* /*data*/, int instance) {
+  PluginSet::ResetInstance(state, instance);
 }
 void Compute(const mjModel* m, mjData* d, int instance, int capability) {
   PluginSet::ComputeInstance(m, d, instance, capability);
 }
-int NoState(const mjModel* /*m*/, int /*instance*/) { return 0; }
+int StateSize(const mjModel* m, int instance) {
+  const PluginClass* cls = FindPluginClass(m->plugin[instance]);
+  return cls ? cls->state_size : 0;
+}
 int SensorDim(const mjModel* m, int instance, int /*sensor_id*/) {
   const PluginClass* cls = FindPluginClass(m->plugin[instance]);
   return cls ? cls->sensor_dim : 0;
@@ -72,7 +74,7 @@ void RegisterPluginClass(PluginClass plugin_class) {
     p.needstage = mjSTAGE_ACC;
     p.nsensordata = &SensorDim;
   }
-  p.nstate = &NoState;
+  p.nstate = &StateSize;
   p.init = &Init;
   p.destroy = &Destroy;
   p.copy = &Copy;

@@ -21,18 +21,23 @@ struct PluginClass {
   unsigned capabilities = 0;      // Capability bits
   PluginFactory factory;
   int sensor_dim = 0;  // kSensor: the values of each of its plugin sensors
-  int slot = -1;       // MuJoCo's registry slot
+  // The values of each instance in mjData.plugin_state (Plugin::state()).
+  int state_size = 0;
+  int slot = -1;  // MuJoCo's registry slot
 };
 
 // Registers a class with MuJoCo and with finwing. Throws std::logic_error
 // when MuJoCo refuses it (a name taken by another plugin).
 void RegisterPluginClass(PluginClass plugin_class);
 
+// T::kStateSize, when T declares one, is its state_size.
 template <class T>
 void RegisterPluginClass(const std::string& name, int sensor_dim = 0) {
+  int state_size = 0;
+  if constexpr (requires { T::kStateSize; }) state_size = T::kStateSize;
   RegisterPluginClass(PluginClass{name, T::Keys(), T::kCapabilities,
                                   [] { return std::make_unique<T>(); },
-                                  sensor_dim});
+                                  sensor_dim, state_size});
 }
 
 // The finwing class registered at MuJoCo's slot `slot`; nullptr for other

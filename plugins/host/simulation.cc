@@ -142,6 +142,11 @@ Simulation::Simulation(mjModel* owned_model, const std::string& source)
     }
   }
   plugins_ = PluginSet::Of(m_, d_);
+  for (int i = 0; i < m_->nplugin; ++i) {
+    if (m_->plugin_statenum[i] > 0 && !FindPluginClass(m_->plugin[i])) {
+      plugin_state_advances_ = true;
+    }
+  }
   if (!plugins_) {
     ScopedModelSource scope(source);
     no_plugins_ = PluginSet::Build(m_);
@@ -409,7 +414,17 @@ void Simulation::CheckWarnings(const char* stage) {
 }
 
 void Simulation::Reset() {
+  // mj_resetData puts finwing's plugin_state (the live gait, the medium's
+  // velocity) back to the model's; a run keeps what its settings set.
+  std::vector<mjtNum> settings(d_->plugin_state,
+                               d_->plugin_state + m_->npluginstate);
   mj_resetData(m_, d_);
+  for (int i = 0; i < m_->nplugin; ++i) {
+    if (!FindPluginClass(m_->plugin[i])) continue;
+    const int adr = m_->plugin_stateadr[i];
+    std::copy_n(settings.begin() + adr, m_->plugin_statenum[i],
+                d_->plugin_state + adr);
+  }
   std::fill(std::begin(warnings_seen_), std::end(warnings_seen_), 0);
 }
 

@@ -100,7 +100,10 @@ class Simulation {
   // One time step with the chosen integrator. Throws SimulationError when the
   // state stops being finite or MuJoCo raises a warning (mjData.warning).
   void Step();
-  // mj_resetData plus the plugins' reset (clears the warnings too).
+  // A fresh run with the settings made at run time: mj_resetData (which
+  // calls the plugins' Reset), keeping the finwing instances' plugin_state
+  // (the gait of GaitServoPlugin::SetGait, the medium's velocity); clears
+  // the warnings too.
   void Reset();
 
   // Whether an RK4 step across a kink of a force law (a switching value of
@@ -149,6 +152,9 @@ class Simulation {
   std::function<void()> observer_;
   bool locate_kinks_ = true;
   long split_steps_ = 0;
+  // Some other library's plugin keeps a state that a step advances (finwing's
+  // plugin_state holds settings only), which a step taken again cannot undo.
+  bool plugin_state_advances_ = false;
   // Kink location scratch: switching values at the start of a part, at the
   // step's end and at a part's end, the values whose kink is behind, the
   // start state (qpos, qvel, act) of a part and its rates (qacc, act_dot).

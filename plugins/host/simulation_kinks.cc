@@ -80,9 +80,9 @@ void Simulation::LoadStepStart() {
 
 void Simulation::StepLocatingKinks() {
   plugins_->SwitchingValues(&switching_start_);
-  // History buffers and plugin states advance in a step and cannot be taken
-  // back with the state.
-  if (switching_start_.empty() || m_->nhistory > 0 || m_->npluginstate > 0) {
+  // History buffers and other libraries' plugin states advance in a step and
+  // cannot be taken back with the state.
+  if (switching_start_.empty() || m_->nhistory > 0 || plugin_state_advances_) {
     StepRK4();
     return;
   }

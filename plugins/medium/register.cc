@@ -1,5 +1,6 @@
 // Registers MuJoCo plugin "finwing.medium", the fluid around the model
-// (plugins/host/medium.h): pure configuration, read by the other plugins.
+// (plugins/host/medium.h): its configuration, read by the other plugins,
+// and the live free-stream velocity in plugin_state.
 #include <mujoco/mjplugin.h>
 
 #include "plugins/host/medium.h"
@@ -7,5 +8,10 @@
 
 mjPLUGIN_LIB_INIT(finwing_medium) {
   finwing::RegisterPluginClass(
-      finwing::PluginClass{"finwing.medium", finwing::Medium::Keys(), 0, {}});
+      finwing::PluginClass{"finwing.medium",
+                           finwing::Medium::Keys(),
+                           0,
+                           {},
+                           0,
+                           finwing::MediumPlugin::kStateSize});
 }

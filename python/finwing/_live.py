@@ -32,10 +32,12 @@ def set_gait(
     """Sets gait keys of the model's ``finwing.gait_servo`` on ``data``.
 
     The keys (``omega_hz``, ``amp_deg``, ``phase_deg``, ...) are merged over
-    the servo's current gait on ``data`` and parsed strictly; the gait stays
-    until it is set again (``mj_resetData`` keeps it; ``gait()`` before a
-    change gives the keys to restore). ``instance`` names the servo when the
-    model has several.
+    the servo's current gait on ``data`` and parsed strictly. The live gait
+    is part of ``data``'s state (``plugin_state``): ``mj_resetData`` puts
+    the model's gait back, ``mj_getState``/``mj_setState`` with
+    ``mjSTATE_FULLPHYSICS``, ``mj_copyData`` and ``copy.deepcopy`` carry it
+    (docs/plugins.md). ``instance`` names the servo when the model has
+    several.
     Raises ValueError for a bad key or value.
     """
     _finwing.servo_set_gait(*_addresses(model, data), gait_pairs(gait, "gait"), instance)
