@@ -124,44 +124,44 @@
       <joint name="x" type="slide" axis="1 0 0"/>
       <joint name="y" type="slide" axis="0 1 0"/>
       <joint name="theta" type="hinge" axis="0 0 1"/>
-      <inertial pos="-0.1 0 0" mass="1.5" diaginertia="0.0025000000000000005 0.0025000000000000005 0.005000000000000001"/>
+      <inertial pos="-0.1 0 0" mass="1.5" diaginertia="0.005000000000000001 0.005000000000000001 0.005000000000000001"/>
       <geom type="mesh" mesh="body_mesh" rgba="0.35 0.45 0.6 1"/>
       <site name="nose" pos="0 0 0"/>
       <site name="body_qc" pos="-0.05 0 0"/>
       <body name="ped1" pos="-0.2 0 0">
         <joint name="ped1"/>
-        <inertial pos="-0.05 0 0" mass="0.9" diaginertia="0.00037500000000000006 0.00037500000000000006 0.0007500000000000001"/>
+        <inertial pos="-0.05 0 0" mass="0.9" diaginertia="0.0007500000000000001 0.0007500000000000001 0.0007500000000000001"/>
         <geom type="capsule" fromto="0 0 0 -0.1 0 0" size="0.02" rgba="0.4 0.5 0.65 1"/>
         <body name="fin1" pos="-0.1 0 0">
           <joint name="fin1"/>
-          <inertial pos="-0.05 0 0" mass="0.9" diaginertia="0.00037500000000000006 0.00037500000000000006 0.0007500000000000001"/>
+          <inertial pos="-0.05 0 0" mass="0.9" diaginertia="0.0007500000000000001 0.0007500000000000001 0.0007500000000000001"/>
           <geom type="box" pos="-0.05 0 0" size="0.05 0.004 0.06" rgba="0.85 0.55 0.2 1"/>
           <site name="fin1_qc" pos="-0.025 0 0"/>
           <body name="ped2" pos="-0.1 0 0">
             <joint name="ped2"/>
-            <inertial pos="-0.05 0 0" mass="0.8" diaginertia="0.00033333333333333343 0.00033333333333333343 0.0006666666666666669"/>
+            <inertial pos="-0.05 0 0" mass="0.8" diaginertia="0.0006666666666666669 0.0006666666666666669 0.0006666666666666669"/>
             <geom type="capsule" fromto="0 0 0 -0.1 0 0" size="0.02" rgba="0.4 0.5 0.65 1"/>
             <body name="fin2" pos="-0.1 0 0">
               <joint name="fin2"/>
-              <inertial pos="-0.05 0 0" mass="0.8" diaginertia="0.00033333333333333343 0.00033333333333333343 0.0006666666666666669"/>
+              <inertial pos="-0.05 0 0" mass="0.8" diaginertia="0.0006666666666666669 0.0006666666666666669 0.0006666666666666669"/>
               <geom type="box" pos="-0.05 0 0" size="0.05 0.004 0.06" rgba="0.85 0.55 0.2 1"/>
               <site name="fin2_qc" pos="-0.025 0 0"/>
               <body name="ped3" pos="-0.1 0 0">
                 <joint name="ped3"/>
-                <inertial pos="-0.05 0 0" mass="0.7" diaginertia="0.00029166666666666664 0.00029166666666666664 0.0005833333333333333"/>
+                <inertial pos="-0.05 0 0" mass="0.7" diaginertia="0.0005833333333333333 0.0005833333333333333 0.0005833333333333333"/>
                 <geom type="capsule" fromto="0 0 0 -0.1 0 0" size="0.02" rgba="0.4 0.5 0.65 1"/>
                 <body name="fin3" pos="-0.1 0 0">
                   <joint name="fin3"/>
-                  <inertial pos="-0.05 0 0" mass="0.7" diaginertia="0.00029166666666666664 0.00029166666666666664 0.0005833333333333333"/>
+                  <inertial pos="-0.05 0 0" mass="0.7" diaginertia="0.0005833333333333333 0.0005833333333333333 0.0005833333333333333"/>
                   <geom type="box" pos="-0.05 0 0" size="0.05 0.004 0.06" rgba="0.85 0.55 0.2 1"/>
                   <site name="fin3_qc" pos="-0.025 0 0"/>
                   <body name="ped4" pos="-0.1 0 0">
                     <joint name="ped4"/>
-                    <inertial pos="-0.05 0 0" mass="0.6" diaginertia="0.00025 0.00025 5e-04"/>
+                    <inertial pos="-0.05 0 0" mass="0.6" diaginertia="5e-04 5e-04 5e-04"/>
                     <geom type="capsule" fromto="0 0 0 -0.1 0 0" size="0.02" rgba="0.4 0.5 0.65 1"/>
                     <body name="fin4" pos="-0.1 0 0">
                       <joint name="fin4"/>
-                      <inertial pos="-0.05 0 0" mass="0.6" diaginertia="0.00025 0.00025 5e-04"/>
+                      <inertial pos="-0.05 0 0" mass="0.6" diaginertia="5e-04 5e-04 5e-04"/>
                       <geom type="mesh" mesh="fin_mesh" rgba="0.85 0.55 0.2 1"/>
                       <site name="fin4_qc" pos="-0.025 0 0"/>
                       <site name="tail" pos="-0.1 0 0"/>

@@ -102,26 +102,26 @@
       <joint name="x" type="slide" axis="1 0 0"/>
       <joint name="y" type="slide" axis="0 1 0"/>
       <joint name="theta" type="hinge" axis="0 0 1"/>
-      <inertial pos="-0.3 0 0" mass="4.5" diaginertia="0.06749999999999999 0.06749999999999999 0.13499999999999998"/>
+      <inertial pos="-0.3 0 0" mass="4.5" diaginertia="0.13499999999999998 0.13499999999999998 0.13499999999999998"/>
       <geom type="mesh" mesh="body_mesh" rgba="0.35 0.45 0.6 1"/>
       <site name="nose" pos="0 0 0"/>
       <site name="body_qc" pos="-0.15 0 0"/>
       <body name="ped1" pos="-0.6 0 0">
         <joint name="ped1"/>
-        <inertial pos="-0.05 0 0" mass="0.75" diaginertia="0.00031250000000000006 0.00031250000000000006 0.0006250000000000001"/>
+        <inertial pos="-0.05 0 0" mass="0.75" diaginertia="0.0006250000000000001 0.0006250000000000001 0.0006250000000000001"/>
         <geom type="capsule" fromto="0 0 0 -0.1 0 0" size="0.02" rgba="0.4 0.5 0.65 1"/>
         <body name="fin1" pos="-0.1 0 0">
           <joint name="fin1"/>
-          <inertial pos="-0.05 0 0" mass="0.75" diaginertia="0.00031250000000000006 0.00031250000000000006 0.0006250000000000001"/>
+          <inertial pos="-0.05 0 0" mass="0.75" diaginertia="0.0006250000000000001 0.0006250000000000001 0.0006250000000000001"/>
           <geom type="box" pos="-0.05 0 0" size="0.05 0.004 0.06" rgba="0.85 0.55 0.2 1"/>
           <site name="fin1_qc" pos="-0.025 0 0"/>
           <body name="ped2" pos="-0.1 0 0">
             <joint name="ped2"/>
-            <inertial pos="-0.05 0 0" mass="0.5" diaginertia="0.00020833333333333337 0.00020833333333333337 0.00041666666666666675"/>
+            <inertial pos="-0.05 0 0" mass="0.5" diaginertia="0.00041666666666666675 0.00041666666666666675 0.00041666666666666675"/>
             <geom type="capsule" fromto="0 0 0 -0.1 0 0" size="0.02" rgba="0.4 0.5 0.65 1"/>
             <body name="fin2" pos="-0.1 0 0">
               <joint name="fin2"/>
-              <inertial pos="-0.05 0 0" mass="0.75" diaginertia="0.00031250000000000006 0.00031250000000000006 0.0006250000000000001"/>
+              <inertial pos="-0.05 0 0" mass="0.75" diaginertia="0.0006250000000000001 0.0006250000000000001 0.0006250000000000001"/>
               <geom type="mesh" mesh="fin_mesh" rgba="0.85 0.55 0.2 1"/>
               <site name="fin2_qc" pos="-0.025 0 0"/>
               <site name="tail" pos="-0.1 0 0"/>

@@ -91,17 +91,17 @@
       <joint name="x" type="slide" axis="1 0 0"/>
       <joint name="y" type="slide" axis="0 1 0"/>
       <joint name="theta" type="hinge" axis="0 0 1"/>
-      <inertial pos="-0.22499999999999998 0 0" mass="5" diaginertia="0.0422 0.0422 0.0844"/>
+      <inertial pos="-0.22499999999999998 0 0" mass="5" diaginertia="0.0844 0.0844 0.0844"/>
       <geom type="mesh" mesh="body_mesh" rgba="0.35 0.45 0.6 1"/>
       <site name="nose" pos="0 0 0"/>
       <site name="body_qc" pos="-0.11249999999999999 0 0"/>
       <body name="ped1" pos="-0.44999999999999996 0 0">
         <joint name="ped1"/>
-        <inertial pos="-0.07500000000000001 0 0" mass="0.75" diaginertia="7e-04 7e-04 0.0014"/>
+        <inertial pos="-0.07500000000000001 0 0" mass="0.75" diaginertia="0.0014 0.0014 0.0014"/>
         <geom type="capsule" fromto="0 0 0 -0.15000000000000002 0 0" size="0.015" rgba="0.4 0.5 0.65 1"/>
         <body name="fin1" pos="-0.15000000000000002 0 0">
           <joint name="fin1"/>
-          <inertial pos="-0.07500000000000001 0 0" mass="1" diaginertia="7e-04 7e-04 0.0014"/>
+          <inertial pos="-0.07500000000000001 0 0" mass="1" diaginertia="0.0014 0.0014 0.0014"/>
           <geom type="mesh" mesh="fin_mesh" rgba="0.85 0.55 0.2 1"/>
           <site name="fin1_qc" pos="-0.037500000000000006 0 0"/>
           <site name="tail" pos="-0.15000000000000002 0 0"/>

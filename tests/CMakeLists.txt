@@ -44,7 +44,7 @@ add_test(NAME BundledModelsAreGenerated
 # not carry; the C++ tests run the same plugin code under the sanitizers.
 if(NOT FINWING_SANITIZE)
   foreach(name mujoco_bindings mjcf_well_formed foil_sensor attach_swimmers
-      package tuna_env state)
+      package tuna_env state saved_xml)
     add_test(NAME python.${name}
       COMMAND ${FINWING_PYTHON} -m pytest -q -p no:cacheprovider
         ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${name}.py)

@@ -33,12 +33,16 @@ std::string List(const std::vector<double>& v) {
 }
 
 // A planar link of length l extending along -x of its frame, centre of mass
-// at its midpoint; I about z, half of it about x and y (a thin plate).
+// at its midpoint; I about z and about x and y alike. The fish moves in its
+// plane, where only I_zz acts; equal values satisfy A + B >= C with a margin
+// that MuJoCo's 6-digit XML writer keeps, so a saved model reloads (half of
+// I about x and y, a thin plate's, would be A + B = C exactly, which the
+// writer's rounding breaks).
 void Link(std::ostream& os, const std::string& indent, double l, double mass,
           double inertia) {
+  const std::string i = FormatNumber(inertia);
   os << indent << "<inertial pos=\"" << FormatNumber(-l / 2) << " 0 0\" mass=\""
-     << FormatNumber(mass) << "\" diaginertia=\"" << FormatNumber(inertia / 2)
-     << " " << FormatNumber(inertia / 2) << " " << FormatNumber(inertia)
+     << FormatNumber(mass) << "\" diaginertia=\"" << i << " " << i << " " << i
      << "\"/>\n";
 }
 

@@ -1,6 +1,8 @@
 #include "models/generator/ornithopter_generator.h"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <numbers>
 #include <sstream>
 
@@ -12,12 +14,32 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-// A thin plate of mass m, chord c (x) and width w (y) about its centre.
+// `v` > 0 at the 6 significant digits MuJoCo's XML writer keeps, rounded up
+// or down: a value it then writes unchanged.
+double SixDigits(double v, bool up) {
+  int exponent = static_cast<int>(std::floor(std::log10(v))) - 5;
+  if (std::lround(v / std::pow(10.0, exponent)) >= 1000000) ++exponent;
+  const auto value = [exponent](long digits) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%lde%d", digits, exponent);
+    return std::strtod(text, nullptr);
+  };
+  long digits = std::lround(v / std::pow(10.0, exponent));
+  if (up && value(digits) < v) ++digits;
+  if (!up && value(digits) > v) --digits;
+  return value(digits);
+}
+
+// A thin plate of mass m, chord c (x) and width w (y) about its centre,
+// A = m (w^2 + t^2) / 12, B = m (c^2 + t^2) / 12, C = m (c^2 + w^2) / 12.
+// A + B exceeds C by only m t^2 / 6, less than MuJoCo's 6-digit XML writer
+// rounds away; at 6 digits, A and B rounded up and C down, the saved model
+// (mj_saveLastXML, MjSpec.to_xml) reloads with the same inertia.
 std::string PlateInertia(double m, double c, double w) {
   const double t = 1e-4;  // membrane thickness, keeps the inertia positive
-  return FormatNumber(m * (w * w + t * t) / 12) + " " +
-         FormatNumber(m * (c * c + t * t) / 12) + " " +
-         FormatNumber(m * (c * c + w * w) / 12);
+  return FormatNumber(SixDigits(m * (w * w + t * t) / 12, true)) + " " +
+         FormatNumber(SixDigits(m * (c * c + t * t) / 12, true)) + " " +
+         FormatNumber(SixDigits(m * (c * c + w * w) / 12, false));
 }
 
 mjcf::ConfigPairs FoilData(const OrnithopterDesign& d, const std::string& site,
