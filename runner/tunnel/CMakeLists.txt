@@ -2,7 +2,6 @@
 # (5.1) and trim (`finwing trim`: trim_answer.h), on the grid runner of
 # runner/sweep.
 add_library(finwing_tunnel STATIC
-  mjcf_text.cc
   tunnel_model.cc
   tunnel_run.cc
   linear_model.cc

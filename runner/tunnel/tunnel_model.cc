@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include "assets/output_file.h"
-#include "models/generator/mjcf_common.h"
 #include "plugins/balance/balance_plugin.h"
 #include "plugins/config/number_text.h"
 #include "plugins/gait/gait.h"
@@ -11,7 +10,6 @@
 #include "plugins/host/simulation.h"
 #include "runner/output/provenance.h"
 #include "runner/sweep/grid_runner.h"
-#include "runner/tunnel/mjcf_text.h"
 
 namespace finwing::tunnel {
 namespace {
@@ -21,11 +19,6 @@ bool InSubtree(const mjModel* m, int body, int root) {
     if (b == root) return true;
   }
   return false;
-}
-
-mjModel* Compile(const std::string& xml, const std::string& label) {
-  auto sim = Simulation::FromXml(xml, label);
-  return mj_copyModel(nullptr, sim->model());
 }
 
 std::string List(const std::vector<double>& v) {
@@ -38,8 +31,7 @@ std::string List(const std::vector<double>& v) {
 
 TunnelModel::TunnelModel(const std::string& path) : path_(path) {
   auto sim = Simulation::Load(path);
-  xml_ = assets::ReadFile(path);
-  sha256_ = output::Sha256Hex(xml_);
+  sha256_ = output::Sha256Hex(assets::ReadFile(path));
   const auto balances = sim->plugins().All<BalancePlugin>();
   if (balances.size() != 1) {
     throw ConfigError(path +
@@ -76,7 +68,6 @@ TunnelModel::TunnelModel(const std::string& path) : path_(path) {
   // The held wings rest at the time-mean of their path (the Fourier mean,
   // exact by the rectangle rule over one period).
   const GaitServoPlugin& servo = *servos[0];
-  servo_instance_ = servo.instance_name();
   constexpr int kSamples = 4096;
   const double period = servo.gait().period();
   std::vector<double> mean(servo.joint_ids().size(), 0.0);
@@ -86,50 +77,13 @@ TunnelModel::TunnelModel(const std::string& path) : path_(path) {
   }
   for (double& v : mean) v /= kSamples;
   rest_ = mean.front();
-  auto data = InstanceConfig(xml_, mjcf::kGaitServo, servo_instance_, path);
-  for (const auto& key : gait::GaitKeys()) data.erase(key);
-  data[gait::kShape] = "sine";
-  data[gait::kOmegaHz] = "1";
-  data[gait::kAmp] = "0";
-  data[gait::kMean] = List(mean);
-  servo_config_ = data;
+  held_gait_ = {{gait::kShape, "sine"},
+                {gait::kOmegaHz, "1"},
+                {gait::kAmp, "0"},
+                {gait::kMean, List(mean)}};
+  model_ = mj_copyModel(nullptr, m);
 }
 
-TunnelModel::~TunnelModel() {
-  for (auto& [re, m] : flapping_) mj_deleteModel(m);
-  for (auto& [re, m] : held_) mj_deleteModel(m);
-}
-
-void TunnelModel::Prepare(const std::vector<double>& re_values) {
-  for (double re : re_values) {
-    if (flapping_.count(re)) continue;
-    auto medium = InstanceConfig(xml_, mjcf::kMedium, "", path_);
-    medium["velocity"] = FormatNumber(Speed(re)) + ",0,0";
-    const std::string xml =
-        WithInstanceConfig(xml_, mjcf::kMedium, "", medium, path_);
-    const std::string label = path_ + " (Re = " + FormatNumber(re) + ")";
-    flapping_[re] = Compile(xml, label);
-    held_[re] =
-        Compile(WithInstanceConfig(xml, mjcf::kGaitServo, servo_instance_,
-                                   servo_config_, path_),
-                label + ", held");
-  }
-}
-
-const mjModel* TunnelModel::Find(const std::map<double, mjModel*>& models,
-                                 double re) const {
-  const auto it = models.find(re);
-  if (it == models.end()) {
-    throw std::logic_error("TunnelModel: Re " + FormatNumber(re) +
-                           " was not prepared");
-  }
-  return it->second;
-}
-
-const mjModel* TunnelModel::Flapping(double re) const {
-  return Find(flapping_, re);
-}
-
-const mjModel* TunnelModel::Held(double re) const { return Find(held_, re); }
+TunnelModel::~TunnelModel() { mj_deleteModel(model_); }
 
 }  // namespace finwing::tunnel

@@ -1,17 +1,17 @@
-// A model file prepared for the wind tunnel: checked once (a balance plugin,
-// one gait servo, a medium with a viscosity), then compiled once per
-// Reynolds number with the free stream U = Re nu / c (Table 5.2), in two
-// variants: flapping (the model's gait, frequency set per point) and held
-// (f = 0: the wings at rest at the time-mean of their flapping path). The
-// compiled models are shared read-only by the worker threads.
+// A model file prepared for the wind tunnel: checked and compiled once (a
+// balance plugin, one gait servo, a medium with a viscosity). Each test
+// point runs on a copy of the one compiled model, which the worker threads
+// share read-only; the point sets on its own mjData the free stream
+// U = Re nu / c of its Reynolds number (Table 5.2), as the medium's
+// run-time velocity, and its gait: the model's at the point's frequency
+// (flapping), or the wings held at rest at the time-mean of their flapping
+// path (f = 0).
 #pragma once
 
 #include <mujoco/mujoco.h>
 
 #include <map>
-#include <memory>
 #include <string>
-#include <vector>
 
 namespace finwing::tunnel {
 
@@ -24,11 +24,12 @@ class TunnelModel {
   TunnelModel(const TunnelModel&) = delete;
   TunnelModel& operator=(const TunnelModel&) = delete;
 
-  // Compiles the variants for each Reynolds number (each > 0).
-  void Prepare(const std::vector<double>& re_values);
-  // The compiled variant for `re` (one of the prepared values).
-  const mjModel* Flapping(double re) const;
-  const mjModel* Held(double re) const;
+  // The compiled model, at the model's medium and gait.
+  const mjModel* model() const { return model_; }
+  // The gait keys of the held wings (GaitServoPlugin::ReplaceGait).
+  const std::map<std::string, std::string>& held_gait() const {
+    return held_gait_;
+  }
 
   const std::string& path() const { return path_; }
   const std::string& sha256() const { return sha256_; }
@@ -44,14 +45,11 @@ class TunnelModel {
   double Speed(double re) const { return re * viscosity_ / chord_; }
 
  private:
-  const mjModel* Find(const std::map<double, mjModel*>& models,
-                      double re) const;
-  std::string path_, xml_, sha256_;
+  std::string path_, sha256_;
   double area_ = 0, chord_ = 0, density_ = 0, viscosity_ = 0;
   double alpha_min_ = 0, alpha_max_ = 0, mass_ = 0, rest_ = 0;
-  std::string servo_instance_;                       // the gait servo's name
-  std::map<std::string, std::string> servo_config_;  // its keys, held wings
-  std::map<double, mjModel*> flapping_, held_;
+  std::map<std::string, std::string> held_gait_;
+  mjModel* model_ = nullptr;
 };
 
 }  // namespace finwing::tunnel

@@ -63,8 +63,10 @@ int TipTwist(const mjModel* m) {
 TunnelResult RunTunnelPoint(const TunnelModel& model, double alpha, double re,
                             double freq_hz, const TunnelSettings& settings) {
   const bool flapping = freq_hz > 0;
-  auto sim = Simulation::FromModel(
-      flapping ? model.Flapping(re) : model.Held(re), model.path());
+  auto sim = Simulation::FromModel(model.model(), model.path());
+  sim->plugins()
+      .medium_plugin(model.path())
+      .SetVelocity(Eigen::Vector3d(model.Speed(re), 0, 0));
   BalancePlugin* balance = sim->plugins().All<BalancePlugin>()[0];
   GaitServoPlugin* servo = sim->plugins().All<GaitServoPlugin>()[0];
   mjModel* m = sim->mutable_model();
@@ -75,6 +77,8 @@ TunnelResult RunTunnelPoint(const TunnelModel& model, double alpha, double re,
   if (flapping) {
     servo->SetGait({{gait::kOmegaHz, FormatNumber(freq_hz)}}, "--freq-hz");
     period = servo->gait().period();
+  } else {
+    servo->ReplaceGait(model.held_gait(), model.path() + ": held wings");
   }
   mjData* d = sim->data();
   servo->SetStateOnPath(m, d);

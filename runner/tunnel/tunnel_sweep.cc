@@ -231,7 +231,6 @@ void WriteRunJson(const std::string& path, const sweep::Grid& grid,
 TunnelReport RunTunnel(const TunnelOptions& o) {
   TunnelModel model(o.model);
   const sweep::Grid grid = TunnelGrid(o, model);
-  model.Prepare(grid.axes()[1].values);
   const std::string fingerprint =
       output::Sha256Hex(Plan(model, o.settings, grid));
   sweep::GridRunOptions run;

@@ -148,7 +148,6 @@ TEST(Tunnel, RigidFlappingWingMatchesBladeElementQuadrature) {
   for (const std::string law : {"dickinson", "flat_plate", "allen"}) {
     const OrnithopterDesign d = RigidNoTail(law);
     tunnel::TunnelModel model(WriteModel(d, "rigid_" + law + ".xml"));
-    model.Prepare({d.re});
     for (const auto& [alpha_deg, f] :
          {std::pair{10.0, 12.0}, {30.0, 7.0}, {0.0, 15.0}}) {
       const auto sim = tunnel::RunTunnelPoint(model, alpha_deg * kDeg, d.re, f,
@@ -170,7 +169,6 @@ TEST(Tunnel, HeldRigidWingIsTheLawIntegratedOverThePlanform) {
   for (const std::string law : {"dickinson", "flat_plate"}) {
     const OrnithopterDesign d = RigidNoTail(law);
     tunnel::TunnelModel model(WriteModel(d, "held_" + law + ".xml"));
-    model.Prepare({d.re});
     for (int k = 0; k <= 5; ++k) {
       const double alpha_deg = 10.0 * k;
       const auto sim = tunnel::RunTunnelPoint(model, alpha_deg * kDeg, d.re,
@@ -188,14 +186,12 @@ TEST(Twist, LiftTwistsTheWingNoseDown) {
   // trailing edge rises (washout), lowering the local angle of attack.
   OrnithopterDesign d;
   tunnel::TunnelModel model(WriteModel(d, "flexible.xml"));
-  model.Prepare({21000});
   const auto r = tunnel::RunTunnelPoint(model, 20 * kDeg, 21000, 0.0,
                                         tunnel::TunnelSettings{});
   EXPECT_LT(r.twist_mean_deg, -0.1);
   OrnithopterDesign rigid = d;
   rigid.rigid = true;
   tunnel::TunnelModel stiff(WriteModel(rigid, "rigid_tail.xml"));
-  stiff.Prepare({21000});
   const auto s = tunnel::RunTunnelPoint(stiff, 20 * kDeg, 21000, 0.0,
                                         tunnel::TunnelSettings{});
   EXPECT_LT(r.cl, s.cl);

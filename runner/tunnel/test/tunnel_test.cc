@@ -1,5 +1,6 @@
 // The wind tunnel: trends of Sec. 5.2 on the bundled ornithopter,
-// the linear model (5.1) fits, trim, the MJCF text surgery, and resume.
+// the linear model (5.1) fits, trim, the medium's run-time velocity, and
+// resume.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,8 +10,8 @@
 #include "assets/output_file.h"
 #include "models/generator/ornithopter_generator.h"
 #include "plugins/config/config.h"
+#include "plugins/host/simulation.h"
 #include "runner/tunnel/linear_model.h"
-#include "runner/tunnel/mjcf_text.h"
 #include "runner/tunnel/trim.h"
 #include "runner/tunnel/tunnel_model.h"
 #include "runner/tunnel/tunnel_run.h"
@@ -33,7 +34,6 @@ TEST(TunnelTrends, LiftGrowsAndDragFallsWithReducedFrequencyAt10Deg) {
   // Sec. 5.2: flapping is a lift enhancement and makes thrust, at every Re.
   TunnelModel model(kModel);
   const std::vector<double> res = {6600, 13000, 21000};
-  model.Prepare(res);
   std::vector<TestPoint> points;
   for (double re : res) {
     std::vector<TunnelResult> by_f;
@@ -120,53 +120,46 @@ TEST(Trim, FindsTheLevelFlightOfKnownCoefficients) {
             std::string::npos);
 }
 
-TEST(MjcfText, ReplacesOneInstanceConfigurationAndKeepsTheRest) {
-  const std::string xml =
-      "<mujoco>\n"
-      "  <!-- <extension><plugin plugin=\"finwing.medium\"> -->\n"
-      "  <extension>\n"
-      "    <plugin plugin=\"finwing.medium\">\n"
-      "      <instance name=\"water\">\n"
-      "        <config key=\"density\" value=\"1\"/>\n"
-      "        <config key=\"velocity\" value=\"0,0,0\"/>\n"
-      "      </instance>\n"
-      "    </plugin>\n"
-      "    <plugin plugin=\"finwing.foil\">\n"
-      "      <instance name=\"a\">\n"
-      "        <config value=\"a&amp;b\" key=\"site\"/>\n"
-      "      </instance>\n"
-      "      <instance name=\"b\"/>\n"
-      "    </plugin>\n"
-      "  </extension>\n"
-      "  <asset><texture name=\"t\"/></asset>\n"
-      "</mujoco>\n";
-  EXPECT_EQ(InstanceConfig(xml, "finwing.foil", "a", "x").at("site"), "a&b");
-  EXPECT_TRUE(InstanceConfig(xml, "finwing.foil", "b", "x").empty());
-  // An empty instance name: the plugin's only instance.
-  auto medium = InstanceConfig(xml, "finwing.medium", "", "x");
-  EXPECT_EQ(medium.size(), 2u);
-  EXPECT_EQ(medium.at("density"), "1");
-  medium["velocity"] = "3,0,0";
-  const std::string out =
-      WithInstanceConfig(xml, "finwing.medium", "", medium, "x");
-  EXPECT_NE(out.find("      <instance name=\"water\">\n"
-                     "        <config key=\"density\" value=\"1\"/>\n"
-                     "        <config key=\"velocity\" value=\"3,0,0\"/>\n"
-                     "      </instance>\n"),
-            std::string::npos)
-      << out;
-  EXPECT_EQ(out.substr(out.find("    <plugin plugin=\"finwing.foil\">")),
-            xml.substr(xml.find("    <plugin plugin=\"finwing.foil\">")));
-  EXPECT_EQ(out.substr(0, out.find("  <extension>")),
-            xml.substr(0, xml.find("  <extension>")));
-  // A self-closing instance gets its configuration.
-  const std::string b =
-      WithInstanceConfig(xml, "finwing.foil", "b", {{"site", "s"}}, "x");
-  EXPECT_EQ(InstanceConfig(b, "finwing.foil", "b", "x").at("site"), "s");
-  EXPECT_THROW(InstanceConfig(xml, "finwing.foil", "", "x"), ConfigError);
-  EXPECT_THROW(InstanceConfig(xml, "finwing.foil", "nothing", "x"),
-               ConfigError);
-  EXPECT_THROW(InstanceConfig(xml, "finwing.downwash", "", "x"), ConfigError);
+// The tunnel sets U on one compiled model: a run at a velocity set at run
+// time is, bit for bit, the run of the model compiled with that velocity,
+// and mj_resetData puts the model's velocity back.
+TEST(MediumVelocity, SetAtRunTimeIsTheCompiledVelocity) {
+  std::string xml = assets::ReadFile(kModel);
+  const std::string model_velocity = "key=\"velocity\" value=\"3,0,0\"";
+  ASSERT_NE(xml.find(model_velocity), std::string::npos);
+  const auto set = Simulation::Load(kModel);
+  xml.replace(xml.find(model_velocity), model_velocity.size(),
+              "key=\"velocity\" value=\"4.25,0,-0.5\"");
+  const auto compiled = Simulation::FromXml(xml, "4.25 m/s");
+  MediumPlugin& medium = set->plugins().medium_plugin("test");
+  EXPECT_EQ(medium.velocity(), Eigen::Vector3d(3, 0, 0));
+  medium.SetVelocity(Eigen::Vector3d(4.25, 0, -0.5));
+  EXPECT_EQ(set->plugins().medium_velocity(), Eigen::Vector3d(4.25, 0, -0.5));
+  for (int i = 0; i < 300; ++i) {
+    set->Step();
+    compiled->Step();
+  }
+  const mjModel* m = set->model();
+  for (int i = 0; i < m->nq; ++i) {
+    EXPECT_EQ(set->data()->qpos[i], compiled->data()->qpos[i]) << i;
+  }
+  for (int i = 0; i < m->nsensordata; ++i) {
+    EXPECT_EQ(set->data()->sensordata[i], compiled->data()->sensordata[i]);
+  }
+  // Simulation::Reset keeps the velocity a run set; mj_resetData does not.
+  set->Reset();
+  EXPECT_EQ(medium.velocity(), Eigen::Vector3d(4.25, 0, -0.5));
+  mj_resetData(m, set->data());
+  EXPECT_EQ(medium.velocity(), Eigen::Vector3d(3, 0, 0));
+  try {
+    medium.SetVelocity(Eigen::Vector3d(std::nan(""), 0, 0));
+    FAIL() << "accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              kModel +
+                  ": finwing.medium instance 'medium': key 'velocity': "
+                  "expected finite numbers [m/s], got nan,0,0");
+  }
 }
 
 TEST(TunnelSweep, ResumesAndRewritesTheSameTable) {
