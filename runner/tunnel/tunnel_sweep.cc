@@ -309,7 +309,6 @@ TunnelReport RunTunnel(const TunnelOptions& o) {
   TunnelKeys().Check(o);
   TunnelModel model(o.model);
   const sweep::Grid grid = TunnelGrid(o, model);
-  model.Prepare(grid.axes()[1].values);
   const std::string fingerprint =
       output::Sha256Hex(Plan(model, o.settings, grid));
   sweep::GridRunOptions run;
