@@ -25,23 +25,23 @@ const RequestKeys<Demo>& DemoKeys() {
   static const RequestKeys<Demo> keys = [] {
     RequestKeys<Demo> k("demo");
     k.Text(
-         "model", [](Demo & d) -> auto& { return d.model; }, "Model file", true,
-         true)
+         "model", [](Demo& d) -> std::string& { return d.model; }, "Model file",
+         true, true)
         .Number(
-            "window", [](Demo & d) -> auto& { return d.window; }, "s",
+            "window", [](Demo& d) -> double& { return d.window; }, "s",
             Range::Positive(), "Averaging window")
         .OptionalNumber(
-            "timestep", [](Demo & d) -> auto& { return d.timestep; }, "s",
+            "timestep",
+            [](Demo& d) -> std::optional<double>& { return d.timestep; }, "s",
             Range::Positive(), "Time step", "the policy's")
         .Whole(
-            "periods", [](Demo & d) -> auto& { return d.periods; }, 1, 1000,
+            "periods", [](Demo& d) -> int& { return d.periods; }, 1, 1000,
             "Periods averaged")
         .Choice(
-            "integrator", [](Demo & d) -> auto& { return d.integrator; },
+            "integrator", [](Demo& d) -> std::string& { return d.integrator; },
             {"rk4", "euler"}, "Integrator")
         .Flag(
-            "fixed", [](Demo & d) -> auto& { return d.fixed; },
-            "Fixed horizon");
+            "fixed", [](Demo& d) -> bool& { return d.fixed; }, "Fixed horizon");
     return k;
   }();
   return keys;

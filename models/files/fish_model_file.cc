@@ -120,35 +120,36 @@ const RequestKeys<FishModelRequest>& FishModelKeys() {
     }
     RequestKeys<R> k("fish");
     k.Choice(
-         "preset", [](R & r) -> auto& { return r.preset; }, PresetNames(),
+         "preset", [](R& r) -> std::string& { return r.preset; }, PresetNames(),
          "Morphology preset (docs/models.md); the default name")
         .Text(
-            "morphology", [](R & r) -> auto& { return r.morphology_file; },
+            "morphology",
+            [](R& r) -> std::string& { return r.morphology_file; },
             "TOML morphology file instead of the preset (docs/models.md)")
         .Flag(
-            "added_mass", [](R & r) -> auto& { return r.added_mass; },
+            "added_mass", [](R& r) -> bool& { return r.added_mass; },
             "The AM switch (App. D.1)")
         .Flag(
-            "downwash", [](R & r) -> auto& { return r.downwash; },
+            "downwash", [](R& r) -> bool& { return r.downwash; },
             "The DW switch (App. D.1)")
         .Flag(
-            "foil_sensors", [](R & r) -> auto& { return r.foil_sensors; },
+            "foil_sensors", [](R& r) -> bool& { return r.foil_sensors; },
             "A finwing.foil_sensor per foil (docs/plugins.md)")
         .Text(
-            "name", [](R & r) -> auto& { return r.name; },
+            "name", [](R& r) -> std::string& { return r.name; },
             "Model name; none: the preset's")
         .Number(
-            "timestep", [](R & r) -> auto& { return r.timestep; }, "s",
+            "timestep", [](R& r) -> double& { return r.timestep; }, "s",
             {0, 1, true, false}, "The model's <option timestep>")
         .Choice(
-            "integrator", [](R & r) -> auto& { return r.integrator; },
+            "integrator", [](R& r) -> std::string& { return r.integrator; },
             integrators, "The model's <option integrator>")
         .Flag(
-            "meshes", [](R & r) -> auto& { return r.meshes; },
+            "meshes", [](R& r) -> bool& { return r.meshes; },
             "Generated visual meshes in meshes/ beside the file (primitive "
             "geoms without)")
         .Text(
-            "out", [](R & r) -> auto& { return r.out; },
+            "out", [](R& r) -> std::string& { return r.out; },
             "Output file; none or '-': stdout");
     return k;
   }();

@@ -35,10 +35,10 @@ const RequestKeys<OrnithopterModelRequest>& OrnithopterModelKeys() {
   using R = OrnithopterModelRequest;
   static const RequestKeys<R> keys = [] {
     RequestKeys<R> k("ornithopter");
-    k.Include(
-         OrnithopterDesignKeys(), [](R & r) -> auto& { return r.design; })
+    k.Include(OrnithopterDesignKeys(),
+              [](R& r) -> OrnithopterDesign& { return r.design; })
         .Text(
-            "out", [](R & r) -> auto& { return r.out; },
+            "out", [](R& r) -> std::string& { return r.out; },
             "Output file; none or '-': stdout");
     return k;
   }();

@@ -85,27 +85,31 @@ const RequestKeys<RunSettings>& RunKeys() {
   static const RequestKeys<S> keys = [] {
     RequestKeys<S> k("run");
     k.Number(
-         "duration", [](S & s) -> auto& { return s.duration; }, "s",
+         "duration", [](S& s) -> double& { return s.duration; }, "s",
          {0, kMaxDuration, true, false}, "Simulated time")
         .Number(
-            "average_from", [](S & s) -> auto& { return s.average_from; }, "s",
+            "average_from", [](S& s) -> double& { return s.average_from; }, "s",
             Range::Closed(0, kMaxDuration),
             "The averages are over the whole gait periods in t >= this")
         .OptionalNumber(
-            "initial_speed", [](S & s) -> auto& { return s.initial_speed; },
+            "initial_speed",
+            [](S& s) -> std::optional<double>& { return s.initial_speed; },
             "m/s", Range::Closed(-100, 100),
             "Initial forward speed of a fish along its heading",
             "0.3 for a fish (App. D.2), 0 otherwise")
         .Number(
-            "sample_interval", [](S & s) -> auto& { return s.sample_interval; },
-            "s", Range::Closed(0, kMaxDuration),
+            "sample_interval",
+            [](S& s) -> double& { return s.sample_interval; }, "s",
+            Range::Closed(0, kMaxDuration),
             "Time-series interval; 0: min(5 ms, period / 40)")
         .OptionalNumber(
-            "timestep", [](S & s) -> auto& { return s.timestep; }, "s",
+            "timestep",
+            [](S& s) -> std::optional<double>& { return s.timestep; }, "s",
             {0, 1, true, false}, "A fixed time step instead of the policy's",
             "the time-step policy (docs/timestep.md)")
         .OptionalChoice<Integrator>(
-            "integrator", [](S & s) -> auto& { return s.integrator; },
+            "integrator",
+            [](S& s) -> std::optional<Integrator>& { return s.integrator; },
             IntegratorNames(), "MuJoCo's integrator", "the model's");
     return k;
   }();

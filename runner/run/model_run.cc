@@ -56,12 +56,11 @@ const RequestKeys<ModelRunSettings>& ModelRunKeys() {
   static const RequestKeys<S> keys = [] {
     RequestKeys<S> k("run");
     k.Text(
-         "model", [](S & s) -> auto& { return s.model; }, "MJCF model", true,
-         true)
-        .Include(
-            RunKeys(), [](S & s) -> auto& { return s.run; })
+         "model", [](S& s) -> std::string& { return s.model; }, "MJCF model",
+         true, true)
+        .Include(RunKeys(), [](S& s) -> RunSettings& { return s.run; })
         .Text(
-            "out", [](S & s) -> auto& { return s.out; },
+            "out", [](S& s) -> std::string& { return s.out; },
             "Output folder for timeseries.csv and summary.json");
     return k;
   }();

@@ -66,16 +66,16 @@ const RequestKeys<SweepSettings>& SweepKeys() {
   static const RequestKeys<S> keys = [] {
     RequestKeys<S> k("sweep");
     k.Text(
-         "experiment", [](S & s) -> auto& { return s.experiment; },
+         "experiment", [](S& s) -> std::string& { return s.experiment; },
          "Experiment file (TOML, docs/sweeps.md)", true, true)
         .Text(
-            "out", [](S & s) -> auto& { return s.out; },
+            "out", [](S& s) -> std::string& { return s.out; },
             "Output folder (grid.csv, sweep.json, journal.tsv)", true)
         .Whole(
-            "threads", [](S & s) -> auto& { return s.threads; }, 0, 4096,
+            "threads", [](S& s) -> int& { return s.threads; }, 0, 4096,
             "Worker threads (0: all cores)")
         .Parsed<Shard>(
-            "shard", [](S & s) -> auto& { return s.shard; }, ParseShard,
+            "shard", [](S& s) -> Shard& { return s.shard; }, ParseShard,
             [](const Shard& shard) -> std::optional<std::string> {
               if (shard.whole()) return std::nullopt;
               return shard.ToString();
@@ -83,7 +83,7 @@ const RequestKeys<SweepSettings>& SweepKeys() {
             "K/N with 1 <= K <= N",
             "Run shard K of N (job arrays; join with finwing merge)")
         .Flag(
-            "fixed_horizon", [](S & s) -> auto& { return s.fixed_horizon; },
+            "fixed_horizon", [](S& s) -> bool& { return s.fixed_horizon; },
             "The dissertation's fixed horizon: 30 s, averages over t >= "
             "10 s (the experiment's [run] duration and average_from)");
     return k;

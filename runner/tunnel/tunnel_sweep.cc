@@ -87,36 +87,37 @@ const RequestKeys<TunnelOptions>& TunnelKeys() {
   static const RequestKeys<O> keys = [] {
     RequestKeys<O> k("tunnel");
     k.Text(
-         "model", [](O & o) -> auto& { return o.model; },
+         "model", [](O& o) -> std::string& { return o.model; },
          "Ornithopter model (MJCF with a finwing.balance)", true, true)
         .Text(
-            "alpha_deg", [](O & o) -> auto& { return o.alpha_deg; },
+            "alpha_deg", [](O& o) -> std::string& { return o.alpha_deg; },
             "Angles of attack [deg]: start:stop:count or a list")
         .Text(
-            "re", [](O & o) -> auto& { return o.re; },
+            "re", [](O& o) -> std::string& { return o.re; },
             "Reynolds numbers U c / nu (Table 5.2), each in " + ReynoldsRange())
         .Text(
-            "freq_hz", [](O & o) -> auto& { return o.freq_hz; },
+            "freq_hz", [](O& o) -> std::string& { return o.freq_hz; },
             "Flapping frequencies [Hz], each in [0, 1000]; 0: held still")
         .Text(
-            "out", [](O & o) -> auto& { return o.out; }, "Output folder", true)
+            "out", [](O& o) -> std::string& { return o.out; }, "Output folder",
+            true)
         .Whole(
-            "threads", [](O & o) -> auto& { return o.threads; }, 0, 4096,
+            "threads", [](O& o) -> int& { return o.threads; }, 0, 4096,
             "Worker threads (0: all cores)")
         .Whole(
             "settle_periods",
-            [](O & o) -> auto& { return o.settings.settle_periods; }, 0, 1000,
+            [](O& o) -> int& { return o.settings.settle_periods; }, 0, 1000,
             "Periods discarded as transient")
         .Whole(
-            "periods", [](O & o) -> auto& { return o.settings.periods; }, 1,
-            1000, "Periods averaged")
+            "periods", [](O& o) -> int& { return o.settings.periods; }, 1, 1000,
+            "Periods averaged")
         .Whole(
             "steps_per_period",
-            [](O & o) -> auto& { return o.settings.min_steps; }, 8, 1000000,
+            [](O& o) -> int& { return o.settings.min_steps; }, 8, 1000000,
             "Time steps per flapping period at least")
         .Number(
             "hold_period",
-            [](O & o) -> auto& { return o.settings.hold_period; }, "s",
+            [](O& o) -> double& { return o.settings.hold_period; }, "s",
             Range::Positive(), "Averaging window length at f = 0");
     return k;
   }();

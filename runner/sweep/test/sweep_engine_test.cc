@@ -140,7 +140,7 @@ TEST(GridRunner, AnInterruptedRunSaysWhetherItCanBeResumed) {
     } catch (const std::runtime_error& e) {
       message = e.what();
     }
-    EXPECT_EQ(message.rfind("interrupted: ", 0), 0u) << message;
+    EXPECT_EQ(message.rfind("interrupted by SIGINT: ", 0), 0u) << message;
     EXPECT_NE(message.find(" of 20 points "), std::string::npos) << message;
     const std::string resume = "/journal.tsv; run the same command again";
     const std::string gone =
