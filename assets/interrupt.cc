@@ -1,6 +1,6 @@
 #include "assets/interrupt.h"
 
-#include <signal.h>
+#include <csignal>
 
 #include <atomic>
 #include <mutex>

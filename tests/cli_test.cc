@@ -103,8 +103,10 @@ void ExpectRunStopsOn(int signal, const std::string& name) {
   const pid_t pid = fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
-    std::freopen(err.c_str(), "w", stderr);
-    std::freopen("/dev/null", "w", stdout);
+    if (!std::freopen(err.c_str(), "w", stderr) ||
+        !std::freopen("/dev/null", "w", stdout)) {
+      _exit(126);
+    }
     execl(FINWING_BIN, "finwing", "run", kTuna.c_str(), "--duration", "1000",
           "--quiet", "--out", dir.c_str(), static_cast<char*>(nullptr));
     _exit(127);

@@ -67,11 +67,11 @@ class RequestKeys {
     for (const auto& d : decls_) {
       if (d.name == name) return d;
     }
-    throw std::out_of_range(request_ + ": no key '" + name + "'");
+    throw std::out_of_range{request_ + ": no key '" + name + "'"};
   }
 
   RequestKeys& Number(std::string name, Field<double> field, std::string unit,
-                      Range range, std::string help) {
+                      const Range& range, std::string help) {
     KeyDecl d = Decl(std::move(name), KeyKind::kNumber, std::move(help));
     d.unit = std::move(unit);
     d.range = range;
@@ -87,8 +87,8 @@ class RequestKeys {
   // policy").
   RequestKeys& OptionalNumber(std::string name,
                               Field<std::optional<double>> field,
-                              std::string unit, Range range, std::string help,
-                              std::string unset) {
+                              std::string unit, const Range& range,
+                              std::string help, std::string unset) {
     KeyDecl d = Decl(std::move(name), KeyKind::kNumber, std::move(help));
     d.unit = std::move(unit);
     d.range = range;
@@ -109,7 +109,7 @@ class RequestKeys {
   // A comma list of numbers; `count` > 0 takes exactly that many (one value
   // is repeated), 0 any number but none. An empty list is absent.
   RequestKeys& NumberList(std::string name, Field<std::vector<double>> field,
-                          size_t count, std::string unit, Range range,
+                          size_t count, std::string unit, const Range& range,
                           std::string help) {
     KeyDecl d = Decl(std::move(name), KeyKind::kNumber, std::move(help));
     d.unit = std::move(unit);

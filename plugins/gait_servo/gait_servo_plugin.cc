@@ -160,7 +160,7 @@ void GaitServoPlugin::ReplaceGait(
   Activate(keys, where);
 }
 
-void GaitServoPlugin::Activate(std::map<std::string, std::string> keys,
+void GaitServoPlugin::Activate(const std::map<std::string, std::string>& keys,
                                const std::string& where) {
   Config config(where, keys);
   gait::Gait g = gait::ParseGait(config, layout_);

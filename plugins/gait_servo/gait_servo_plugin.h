@@ -121,7 +121,7 @@ class GaitServoPlugin : public Plugin, public PrescribedDofs {
   // The gait plugin_state names (the last one set without an mjData).
   const ParsedGait& Live() const;
   // Makes `keys` (strict) the live gait.
-  void Activate(std::map<std::string, std::string> keys,
+  void Activate(const std::map<std::string, std::string>& keys,
                 const std::string& where);
   // JointPaths into `p` (resized; no allocation once it has the size).
   void FillJointPaths(double t, std::vector<gait::PathSample>* p) const;

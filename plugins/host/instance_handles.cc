@@ -51,6 +51,7 @@ void RemoveInstanceHandle(const mjData* d, int instance) {
   std::lock_guard lock(r.mutex);
   const auto it = r.by_data.find(d);
   if (it == r.by_data.end()) return;
+  // cppcheck-suppress unreadVariable ; held for its destructor
   gone = std::move(it->second.instances[instance]);
   bool empty = true;
   for (const auto& h : it->second.instances) empty = empty && !h;

@@ -185,9 +185,13 @@ void CheckSweepable(Simulation& sim, const std::string& at,
 namespace {
 
 // What a grid point's result columns are made of.
+// (cppcheck does not see the members' uses in FishFields' lambdas.)
 struct FishPoint {
+  // cppcheck-suppress unusedStructMember
   const run::RunSummary& s;
-  double amp;    // the first coordinate's amplitude [rad]; NaN: none
+  // cppcheck-suppress unusedStructMember
+  double amp;  // the first coordinate's amplitude [rad]; NaN: none
+  // cppcheck-suppress unusedStructMember
   double omega;  // [rad/s]
 };
 
